@@ -1,0 +1,45 @@
+//! The paper engine in each integration mode, on varied inputs.
+#![allow(missing_docs, clippy::expect_used, clippy::unwrap_used)] // a benchmark may stop on a broken fixture
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use fuzzy_core::{Defuzzifier, Engine};
+use std::hint::black_box;
+
+const PAPER: &str = include_str!("../../examples/rule-bases/paper_table1.yaml");
+
+fn paper_engine(c: &mut Criterion) {
+    let base = Engine::from_yaml_str(PAPER).expect("paper engine");
+    let points = benches::points(1024, -6.0, 6.0);
+    let mut group = c.benchmark_group("paper_engine");
+    group.throughput(Throughput::Elements(1));
+    for spec in [
+        "centroid",
+        "centroid-midpoint:100",
+        "centroid-midpoint:1000",
+        "centroid-trapezoid:101",
+        "centroid-trapezoid:1001",
+        "centroid-samples:101",
+        "bisector-midpoint:1000",
+        "mom-midpoint:1000",
+    ] {
+        let d: Defuzzifier = spec.parse().expect("spec");
+        let engine = base.with_defuzzifier(d).expect("engine");
+        let mut scratch = engine.scratch();
+        let mut out = [0.0];
+        let mut i = 0usize;
+        group.bench_function(spec, |b| {
+            b.iter(|| {
+                let p = &points[i & 1023];
+                i = i.wrapping_add(1);
+                engine
+                    .evaluate(black_box(p), &mut out, &mut scratch)
+                    .expect("evaluate");
+                black_box(out[0])
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper_engine);
+criterion_main!(benches);

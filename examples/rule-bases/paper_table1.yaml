@@ -1,0 +1,103 @@
+# The fuzzy PI rule base of Wen et al., "Unactuated Force Control of 5-DOF Parallel Robot Based
+# on Fuzzy PI" (Table 1), as a fuzzy-core YAML rule base. This file also documents the schema.
+#
+# Top level
+#   name:         the engine's name
+#   description:  free text (optional)
+#   inputs:       list of input variables, in the order `evaluate` takes them
+#   outputs:      list of output variables, in the order `evaluate` writes them
+#   rules:        the rule base: operators, text rules and/or rule tables
+#
+# A variable
+#   name:         letters, digits, `_` or `.`; not a rule keyword
+#   range:        [lo, hi], the universe of discourse, lo < hi
+#   terms:        list of `{ name: NAME, type: SHAPE, ...parameters }`, shapes and parameters:
+#                   gaussian     mean, sigma (> 0)
+#                   gaussian2    mean1, sigma1, mean2, sigma2   (MATLAB gauss2mf)
+#                   triangle     a <= b <= c
+#                   trapezoid    a <= b <= c <= d
+#                   bell         width (> 0), slope (> 0), center (MATLAB gbellmf a b c)
+#                   sigmoid      slope, center
+#                   diff_sigmoid, prod_sigmoid   slope1, center1, slope2, center2
+#                   s_shape, z_shape   start < end
+#                   pi_shape     a < b <= c < d
+#                   rectangle    start <= end
+#                   constant     value
+#   out_of_range: (inputs only) `as_given` (default: memberships evaluated where the value lies,
+#                 as fuzzylite, MATLAB and Octave do) or `clamp` (clamp to the range first)
+#   aggregation:  (outputs only) s-norm combining the activated terms; default `maximum`
+#                 (also probabilistic_sum, bounded_sum, drastic_sum, einstein_sum, hamacher_sum,
+#                 nilpotent_maximum, and MATLAB's unbounded `sum`)
+#   defuzzifier:  (outputs only) METHOD[-INTEGRATION[:N]]; default `centroid` (exact, no grid).
+#                 METHOD: centroid, bisector, som, mom, lom
+#                 INTEGRATION: exact | midpoint:N (fuzzylite, N cells; activations below 1e-6 do
+#                 not fire) | trapezoid:N (Octave, N points) | samples:N (MATLAB, N points)
+#   default:      (outputs only) value when no rule fires (may be .nan); without it that is an error
+#
+# rules
+#   conjunction:  t-norm of `and`: minimum (default), product, bounded_difference,
+#                 drastic_product, einstein_product, hamacher_product, nilpotent_minimum
+#   disjunction:  s-norm of `or` (default maximum)
+#   implication:  t-norm that shapes a consequent by its rule's activation (default minimum)
+#   text:         list of rules: `if E is NB and (EC is Z or EC is not PS) then U is PB with 0.5`
+#                 (hedges: very, somewhat, extremely, seldom, any, not)
+#   tables:       list of two-input tables; cell (r, c) is the output term of
+#                 `if COLUMNS is column_terms[c] and ROWS is row_terms[r] then OUTPUT is cell`;
+#                 row_terms/column_terms default to all terms of the variable in order; `-` = no rule
+#
+# The paper gives no membership widths: sigma = 1/sqrt(2 ln 2) makes neighbouring terms cross at
+# 0.5 (robot-model.md section 7.2). Note the table's sign: it gives PB for E = NB, so a loop must
+# use e = y - r (or negate U).
+name: paper_table1
+description: Fuzzy PI rule base of Wen et al., Table 1 (rows EC, columns E), Gaussian terms.
+inputs:
+  - name: E
+    range: [-6, 6]
+    terms:
+      - { name: NB, type: gaussian, mean: -6, sigma: 0.8493218002880191 }
+      - { name: NM, type: gaussian, mean: -4, sigma: 0.8493218002880191 }
+      - { name: NS, type: gaussian, mean: -2, sigma: 0.8493218002880191 }
+      - { name: Z,  type: gaussian, mean: 0,  sigma: 0.8493218002880191 }
+      - { name: PS, type: gaussian, mean: 2,  sigma: 0.8493218002880191 }
+      - { name: PM, type: gaussian, mean: 4,  sigma: 0.8493218002880191 }
+      - { name: PB, type: gaussian, mean: 6,  sigma: 0.8493218002880191 }
+  - name: EC
+    range: [-6, 6]
+    terms:
+      - { name: NB, type: gaussian, mean: -6, sigma: 0.8493218002880191 }
+      - { name: NM, type: gaussian, mean: -4, sigma: 0.8493218002880191 }
+      - { name: NS, type: gaussian, mean: -2, sigma: 0.8493218002880191 }
+      - { name: Z,  type: gaussian, mean: 0,  sigma: 0.8493218002880191 }
+      - { name: PS, type: gaussian, mean: 2,  sigma: 0.8493218002880191 }
+      - { name: PM, type: gaussian, mean: 4,  sigma: 0.8493218002880191 }
+      - { name: PB, type: gaussian, mean: 6,  sigma: 0.8493218002880191 }
+outputs:
+  - name: U
+    range: [-6, 6]
+    aggregation: maximum
+    defuzzifier: centroid
+    terms:
+      - { name: NB, type: gaussian, mean: -6, sigma: 0.8493218002880191 }
+      - { name: NM, type: gaussian, mean: -4, sigma: 0.8493218002880191 }
+      - { name: NS, type: gaussian, mean: -2, sigma: 0.8493218002880191 }
+      - { name: Z,  type: gaussian, mean: 0,  sigma: 0.8493218002880191 }
+      - { name: PS, type: gaussian, mean: 2,  sigma: 0.8493218002880191 }
+      - { name: PM, type: gaussian, mean: 4,  sigma: 0.8493218002880191 }
+      - { name: PB, type: gaussian, mean: 6,  sigma: 0.8493218002880191 }
+rules:
+  conjunction: minimum
+  disjunction: maximum
+  implication: minimum
+  tables:
+    - rows: EC
+      columns: E
+      output: U
+      cells:
+        #  E:  NB  NM  NS  Z   PS  PM  PB
+        - [PB, PB, PB, PB, PM, PS, Z ]   # EC = NB
+        - [PB, PB, PM, PM, PS, Z,  Z ]   # EC = NM
+        - [PB, PM, PM, PS, Z,  Z,  NS]   # EC = NS
+        - [PM, PS, PS, Z,  NS, NS, NM]   # EC = Z
+        - [PS, Z,  Z,  NS, NM, NM, NB]   # EC = PS
+        - [Z,  Z,  Z,  NM, NM, NB, NB]   # EC = PM
+        - [Z,  NS, NS, NB, NB, NB, NB]   # EC = PB

@@ -1,0 +1,278 @@
+//! Defuzzifiers and the centroid's integration rule.
+//!
+//! A defuzzifier is written the same way in YAML and on the command line:
+//! `METHOD[-INTEGRATION[:N]]`, e.g. `centroid` (exact), `centroid-midpoint:100` (fuzzylite),
+//! `centroid-trapezoid:1001` (Octave), `centroid-samples:101` (MATLAB), `bisector-midpoint:1000`,
+//! `mom-midpoint:1000`.
+
+use alloc::format;
+use alloc::string::String;
+use core::fmt;
+use core::str::FromStr;
+use serde::{Deserialize, Serialize};
+
+/// How the integrals of the aggregated set are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Integration {
+    /// No grid: closed form on every smooth piece of the aggregated set (Gaussian and
+    /// piecewise-linear terms with min/product implication and max aggregation), else adaptive
+    /// Gauss-Kronrod quadrature between the terms' kinks.
+    #[default]
+    Exact,
+    /// fuzzylite's midpoint rule: `cells` cells, `x_i = lo + (i + 0.5) dx`. It also carries
+    /// fuzzylite's rule that an activation below 1e-6 does not fire.
+    Midpoint {
+        /// Number of cells (fuzzylite's `resolution`).
+        cells: usize,
+    },
+    /// Octave's `trapz` on `linspace(lo, hi, points)`.
+    Trapezoid {
+        /// Number of points, at least 2.
+        points: usize,
+    },
+    /// MATLAB's `sum(x mu) / sum(mu)` on `linspace(lo, hi, points)`.
+    Samples {
+        /// Number of points, at least 2.
+        points: usize,
+    },
+}
+
+impl Integration {
+    /// The number of grid points, `None` for `Exact`.
+    pub fn points(&self) -> Option<usize> {
+        match *self {
+            Integration::Exact => None,
+            Integration::Midpoint { cells } => Some(cells),
+            Integration::Trapezoid { points } | Integration::Samples { points } => Some(points),
+        }
+    }
+
+    /// The fuzzylite firing threshold this integration carries (activations below it do not
+    /// fire), or 0.
+    pub fn firing_threshold(&self) -> f64 {
+        match self {
+            Integration::Midpoint { .. } => 1e-6,
+            _ => 0.0,
+        }
+    }
+
+    /// The grid abscissa `i` on `[lo, hi]`.
+    #[inline]
+    pub fn abscissa(&self, lo: f64, hi: f64, i: usize) -> f64 {
+        match *self {
+            Integration::Exact => lo,
+            Integration::Midpoint { cells } => lo + (i as f64 + 0.5) * ((hi - lo) / cells as f64),
+            Integration::Trapezoid { points } | Integration::Samples { points } => {
+                if i + 1 == points {
+                    hi
+                } else {
+                    lo + i as f64 * ((hi - lo) / (points - 1) as f64)
+                }
+            }
+        }
+    }
+}
+
+/// Which number is read off the aggregated set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Method {
+    /// Centre of gravity `integral x mu / integral mu`.
+    #[default]
+    Centroid,
+    /// The point that splits the area in two halves.
+    Bisector,
+    /// The smallest point where the set is maximal.
+    SmallestOfMaximum,
+    /// The mean of the points where the set is maximal.
+    MeanOfMaximum,
+    /// The largest point where the set is maximal.
+    LargestOfMaximum,
+}
+
+/// A defuzzifier: a [`Method`] and its [`Integration`].
+///
+/// ```
+/// use fuzzy_core::{Defuzzifier, Integration, Method};
+/// let d: Defuzzifier = "centroid-midpoint:100".parse().unwrap();
+/// assert_eq!(d, Defuzzifier { method: Method::Centroid, integration: Integration::Midpoint { cells: 100 } });
+/// assert_eq!(d.to_string(), "centroid-midpoint:100");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub struct Defuzzifier {
+    /// What is computed.
+    pub method: Method,
+    /// How the set is integrated or sampled.
+    pub integration: Integration,
+}
+
+impl Defuzzifier {
+    /// The exact centroid.
+    pub const EXACT_CENTROID: Defuzzifier = Defuzzifier {
+        method: Method::Centroid,
+        integration: Integration::Exact,
+    };
+}
+
+impl FromStr for Defuzzifier {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let s = s.trim();
+        let (method_s, rest) = match s.find('-') {
+            Some(i) => (&s[..i], Some(&s[i + 1..])),
+            None => (s, None),
+        };
+        let method = match method_s.to_ascii_lowercase().as_str() {
+            "centroid" | "cog" => Method::Centroid,
+            "bisector" => Method::Bisector,
+            "som" | "smallest_of_maximum" => Method::SmallestOfMaximum,
+            "mom" | "mean_of_maximum" => Method::MeanOfMaximum,
+            "lom" | "largest_of_maximum" => Method::LargestOfMaximum,
+            other => {
+                return Err(format!(
+                    "unknown defuzzifier `{other}` in `{s}`: expected centroid, bisector, som, mom or lom"
+                ));
+            }
+        };
+        let integration = match rest {
+            None => Integration::Exact,
+            Some(r) => {
+                let (kind, n) = match r.find(':') {
+                    Some(i) => (&r[..i], Some(&r[i + 1..])),
+                    None => (r, None),
+                };
+                let n =
+                    match n {
+                        None => None,
+                        Some(t) => Some(t.trim().parse::<usize>().map_err(|_| {
+                            format!("`{t}` in `{s}` is not a whole number of points")
+                        })?),
+                    };
+                let need = |min: usize| -> Result<usize, String> {
+                    match n {
+                        Some(v) if v >= min => Ok(v),
+                        Some(v) => Err(format!("`{s}`: {v} points is too few (at least {min})")),
+                        None => Err(format!(
+                            "`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"
+                        )),
+                    }
+                };
+                match kind.to_ascii_lowercase().as_str() {
+                    "exact" if n.is_none() => Integration::Exact,
+                    "midpoint" => Integration::Midpoint { cells: need(1)? },
+                    "trapezoid" => Integration::Trapezoid { points: need(2)? },
+                    "samples" => Integration::Samples { points: need(2)? },
+                    other => {
+                        return Err(format!(
+                            "unknown integration `{other}` in `{s}`: expected exact, midpoint:N, trapezoid:N or samples:N"
+                        ));
+                    }
+                }
+            }
+        };
+        Ok(Defuzzifier {
+            method,
+            integration,
+        })
+    }
+}
+
+impl TryFrom<String> for Defuzzifier {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        s.parse()
+    }
+}
+
+impl From<Defuzzifier> for String {
+    fn from(d: Defuzzifier) -> String {
+        format!("{d}")
+    }
+}
+
+impl fmt::Display for Defuzzifier {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let m = match self.method {
+            Method::Centroid => "centroid",
+            Method::Bisector => "bisector",
+            Method::SmallestOfMaximum => "som",
+            Method::MeanOfMaximum => "mom",
+            Method::LargestOfMaximum => "lom",
+        };
+        match self.integration {
+            Integration::Exact => write!(f, "{m}"),
+            Integration::Midpoint { cells } => write!(f, "{m}-midpoint:{cells}"),
+            Integration::Trapezoid { points } => write!(f, "{m}-trapezoid:{points}"),
+            Integration::Samples { points } => write!(f, "{m}-samples:{points}"),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parse_and_print_round_trip() {
+        for s in [
+            "centroid",
+            "centroid-midpoint:100",
+            "centroid-trapezoid:1001",
+            "centroid-samples:101",
+            "bisector-midpoint:1000",
+            "mom",
+            "lom-samples:11",
+            "som-trapezoid:5",
+        ] {
+            let d: Defuzzifier = s.parse().unwrap();
+            assert_eq!(d.to_string(), s);
+        }
+        assert_eq!(
+            "centroid-exact".parse::<Defuzzifier>().unwrap(),
+            Defuzzifier::EXACT_CENTROID
+        );
+    }
+
+    #[test]
+    fn bad_specs_say_why() {
+        assert!(
+            "median"
+                .parse::<Defuzzifier>()
+                .unwrap_err()
+                .contains("unknown defuzzifier")
+        );
+        assert!(
+            "centroid-midpoint"
+                .parse::<Defuzzifier>()
+                .unwrap_err()
+                .contains("give the number")
+        );
+        assert!(
+            "centroid-trapezoid:1"
+                .parse::<Defuzzifier>()
+                .unwrap_err()
+                .contains("too few")
+        );
+        assert!(
+            "centroid-simpson:3"
+                .parse::<Defuzzifier>()
+                .unwrap_err()
+                .contains("unknown integration")
+        );
+        assert!(
+            "centroid-midpoint:x"
+                .parse::<Defuzzifier>()
+                .unwrap_err()
+                .contains("whole number")
+        );
+    }
+
+    #[test]
+    fn grid_abscissae() {
+        let m = Integration::Midpoint { cells: 10 };
+        assert_eq!(m.abscissa(0.0, 10.0, 0), 0.5);
+        let t = Integration::Trapezoid { points: 11 };
+        assert_eq!(t.abscissa(0.0, 10.0, 10), 10.0);
+        assert_eq!(t.abscissa(0.0, 10.0, 3), 3.0);
+    }
+}

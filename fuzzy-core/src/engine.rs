@@ -1,0 +1,1464 @@
+//! The engine: validated once from an [`EngineSpec`], then evaluated any number of times without
+//! allocating.
+//!
+//! Evaluation runs in three steps: the input memberships, the rule activations (one t-norm fold
+//! per rule; with max aggregation they reduce at once to one cut level per output term), and the
+//! defuzzification of each output. The tables a grid integration needs (the terms sampled on the
+//! grid and their prefix sums) are built here, once.
+
+use crate::defuzz::{Defuzzifier, Integration, Method};
+use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
+use crate::equal_width::EqualWidth;
+use crate::error::{Error, Result};
+use crate::math::{fmax, fmin};
+use crate::membership::MembershipFunction;
+use crate::norm::{SNorm, TNorm};
+use crate::quad;
+use crate::rule::{self, Names, Op};
+use crate::spec::{EngineSpec, OutOfRange};
+use alloc::format;
+use alloc::string::{String, ToString};
+use alloc::sync::Arc;
+use alloc::vec;
+use alloc::vec::Vec;
+
+/// The largest grid (points times output terms) an output may tabulate.
+const MAX_TABLE: usize = 20_000_000;
+
+/// Below this many grid-point-term products a straight loop beats walking the envelope.
+const DIRECT_LIMIT: usize = 0;
+
+#[derive(Clone, Debug)]
+struct Input {
+    name: Arc<str>,
+    lo: f64,
+    hi: f64,
+    clamp: bool,
+    offset: usize,
+    terms: Vec<MembershipFunction>,
+    partition: Option<GaussianPartition>,
+    /// `(mean, 1/sigma)` of every term when all are Gaussian: their logs are then exact and free.
+    gaussian: Option<Vec<(f64, f64)>>,
+}
+
+/// Gaussians of one width at equally spaced centres `m0 + k delta`: their degrees follow from
+/// two exponentials, `g_{k+1} = g_k R q^k` with `R = exp(t0 d - d^2/2)` and `q = exp(-d^2)`.
+#[derive(Clone, Copy, Debug)]
+struct GaussianPartition {
+    m0: f64,
+    inv_sigma: f64,
+    /// `delta / sigma`.
+    d: f64,
+    q: f64,
+    last: f64,
+}
+
+impl GaussianPartition {
+    fn detect(terms: &[MembershipFunction]) -> Option<GaussianPartition> {
+        let mut ms = Vec::new();
+        let mut sigma = None;
+        for t in terms {
+            match *t {
+                MembershipFunction::Gaussian { mean, sigma: s } if sigma.is_none_or(|x| x == s) => {
+                    sigma = Some(s);
+                    ms.push(mean);
+                }
+                _ => return None,
+            }
+        }
+        let sigma = sigma?;
+        if ms.len() < 2 {
+            return None;
+        }
+        let delta = ms[1] - ms[0];
+        if !(delta > 0.0) {
+            return None;
+        }
+        let scale = ms.iter().fold(0.0f64, |a, m| a.max(m.abs())).max(delta);
+        if ms
+            .iter()
+            .enumerate()
+            .any(|(k, m)| (m - (ms[0] + k as f64 * delta)).abs() > 1e-13 * scale)
+        {
+            return None;
+        }
+        let d = delta / sigma;
+        Some(GaussianPartition {
+            m0: ms[0],
+            inv_sigma: 1.0 / sigma,
+            d,
+            q: crate::math::exp(-d * d),
+            last: (ms.len() - 1) as f64 * d,
+        })
+    }
+
+    /// Writes the degrees of `x`; `false` (nothing written) when `x` is too far out for the
+    /// recurrence to stay accurate.
+    #[inline]
+    fn degrees(&self, x: f64, out: &mut [f64]) -> bool {
+        let t0 = (x - self.m0) * self.inv_sigma;
+        if !(t0.abs() <= 30.0 && (t0 - self.last).abs() <= 30.0) {
+            return false;
+        }
+        let mut g = crate::math::exp(-0.5 * t0 * t0);
+        let mut r = crate::math::exp(t0 * self.d - 0.5 * self.d * self.d);
+        for o in out.iter_mut() {
+            *o = g;
+            g *= r;
+            r *= self.q;
+        }
+        true
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Grid {
+    n: usize,
+    xs: Vec<f64>,
+    /// `tab[k * n + i] = mu_k(x_i)`.
+    tab: Vec<f64>,
+    /// `p0[k * (n + 1) + i] = sum_{j < i} mu_k(x_j)`.
+    p0: Vec<f64>,
+    /// `p1[k * (n + 1) + i] = sum_{j < i} x_j mu_k(x_j)`.
+    p1: Vec<f64>,
+    /// `px[i] = sum_{j < i} x_j`.
+    px: Vec<f64>,
+    /// `x_i = lo + (i + offset) / inv_dx`.
+    inv_dx: f64,
+    offset: f64,
+    n_f64: f64,
+}
+
+impl Grid {
+    /// How many grid points lie strictly left of `x`.
+    #[inline]
+    fn count_below(&self, lo: f64, x: f64) -> usize {
+        // Signed conversions: x86 has no fast unsigned <-> f64 conversion.
+        let t = (x - lo) * self.inv_dx - self.offset;
+        if !(t > 0.0) {
+            0
+        } else if t >= self.n_f64 {
+            self.n
+        } else {
+            let f = t as i64;
+            (if (f as f64) < t { f + 1 } else { f }) as usize
+        }
+    }
+}
+
+/// Grid sums of an envelope by prefix sums: constant time per piece.
+struct GridSum<'a> {
+    g: &'a Grid,
+    lo: f64,
+    hi: f64,
+    i0: usize,
+    m0: f64,
+    m1: f64,
+}
+
+impl PieceSink for GridSum<'_> {
+    #[inline(always)]
+    fn piece(&mut self, p: &Piece) {
+        let g = self.g;
+        let n = g.n;
+        let i1 = if p.hi >= self.hi {
+            n
+        } else {
+            g.count_below(self.lo, p.hi).max(self.i0)
+        };
+        let i0 = self.i0;
+        if i1 > i0 {
+            match p.shape {
+                Shape::Const(v) => {
+                    self.m0 += v * (i1 - i0) as i64 as f64;
+                    self.m1 += v * (g.px[i1] - g.px[i0]);
+                }
+                _ => {
+                    let base = p.term as usize * (n + 1);
+                    self.m0 += p.factor * (g.p0[base + i1] - g.p0[base + i0]);
+                    self.m1 += p.factor * (g.p1[base + i1] - g.p1[base + i0]);
+                }
+            }
+        }
+        self.i0 = i1;
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Output {
+    name: Arc<str>,
+    lo: f64,
+    hi: f64,
+    default: Option<f64>,
+    aggregation: SNorm,
+    defuzzifier: Defuzzifier,
+    terms: Vec<MembershipFunction>,
+    cut_offset: usize,
+    /// Max aggregation: every rule reduces to a cut level per term.
+    per_term: bool,
+    /// The terms as elementary segments, when the envelope can be walked exactly.
+    segments: Option<Vec<Segments>>,
+    /// Gaussian terms of one width under min implication: the linear-time walk.
+    equal_width: Option<EqualWidth>,
+    grid: Option<Grid>,
+    threshold: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Body {
+    /// A conjunction of plain propositions: `loads[start..start + len]`.
+    Conjunction { start: u32, len: u32 },
+    /// A general expression: `ops[start..start + len]`.
+    Program { start: u32, len: u32 },
+}
+
+/// The common rule `if A is a and B is b then O is o` (weight 1, min conjunction, max
+/// aggregation): two membership indices and the flat index of the cut it raises.
+#[derive(Clone, Copy, Debug)]
+struct PairRule {
+    a: u32,
+    b: u32,
+    cut: u32,
+    threshold: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct CompiledRule {
+    body: Body,
+    weight: f64,
+    cons_start: u32,
+    cons_len: u32,
+}
+
+/// A validated, compiled fuzzy inference engine. Immutable, `Send + Sync`, cheap to share.
+///
+/// ```
+/// use fuzzy_core::{Engine, EngineSpec};
+/// let yaml = r#"
+/// name: tiny
+/// inputs:
+///   - name: E
+///     range: [-1, 1]
+///     terms:
+///       - { name: N, type: triangle, a: -2, b: -1, c: 1 }
+///       - { name: P, type: triangle, a: -1, b: 1, c: 2 }
+/// outputs:
+///   - name: U
+///     range: [-1, 1]
+///     terms:
+///       - { name: N, type: triangle, a: -2, b: -1, c: 1 }
+///       - { name: P, type: triangle, a: -1, b: 1, c: 2 }
+/// rules:
+///   text:
+///     - if E is N then U is P
+///     - if E is P then U is N
+/// "#;
+/// let engine = Engine::from_yaml_str(yaml).unwrap();
+/// let mut scratch = engine.scratch();
+/// let mut u = [0.0];
+/// engine.evaluate(&[0.0], &mut u, &mut scratch).unwrap();
+/// assert!(u[0].abs() < 1e-15);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Engine {
+    spec: EngineSpec,
+    inputs: Vec<Input>,
+    outputs: Vec<Output>,
+    rules: Vec<CompiledRule>,
+    pair_rules: Vec<PairRule>,
+    ops: Vec<Op>,
+    loads: Vec<u32>,
+    consequents: Vec<(u32, u32)>,
+    conjunction: TNorm,
+    disjunction: SNorm,
+    implication: TNorm,
+    n_mu: usize,
+    max_stack: usize,
+    /// Every input is Gaussian and every rule a pair rule: the logs of the cuts come free from
+    /// the logs of the memberships, and the envelope walk needs no `ln`.
+    log_cuts: bool,
+}
+
+/// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    mu: Vec<f64>,
+    /// `ln mu`, kept for Gaussian inputs when `Engine::log_cuts`.
+    lmu: Vec<f64>,
+    stack: Vec<f64>,
+    cuts: Vec<f64>,
+    /// `ln cuts`, when `Engine::log_cuts`.
+    lcuts: Vec<f64>,
+    acts: Vec<(u32, u32, f64)>,
+    env: Envelope,
+    buf: Vec<f64>,
+    kinks: Vec<f64>,
+    quad: Vec<(f64, f64)>,
+    pieces: Vec<Piece>,
+}
+
+struct NameTable<'a> {
+    spec: &'a EngineSpec,
+}
+
+impl Names for NameTable<'_> {
+    fn input(&self, name: &str) -> Option<usize> {
+        self.spec.inputs.iter().position(|v| v.name == name)
+    }
+    fn input_term(&self, input: usize, term: &str) -> Option<usize> {
+        self.spec.inputs[input]
+            .terms
+            .iter()
+            .position(|t| t.name == term)
+    }
+    fn output(&self, name: &str) -> Option<usize> {
+        self.spec.outputs.iter().position(|v| v.name == name)
+    }
+    fn output_term(&self, output: usize, term: &str) -> Option<usize> {
+        self.spec.outputs[output]
+            .terms
+            .iter()
+            .position(|t| t.name == term)
+    }
+}
+
+fn param(path: String, message: impl Into<String>) -> Error {
+    Error::Parameter {
+        path,
+        message: message.into(),
+    }
+}
+
+fn check_name(path: &str, name: &str) -> Result<()> {
+    let ok = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
+        && !name.chars().next().is_some_and(|c| c.is_ascii_digit())
+        && !["if", "then", "and", "or", "is", "with", "not"]
+            .iter()
+            .any(|k| name.eq_ignore_ascii_case(k));
+    if ok {
+        Ok(())
+    } else {
+        Err(param(
+            path.to_string(),
+            format!("`{name}` is not a usable name (letters, digits, `_`, `.`; not a keyword)"),
+        ))
+    }
+}
+
+fn check_range(path: &str, r: [f64; 2]) -> Result<()> {
+    if !(r[0].is_finite() && r[1].is_finite()) || r[0] >= r[1] {
+        return Err(param(
+            format!("{path}.range"),
+            format!("must be finite with lo < hi, got [{}, {}]", r[0], r[1]),
+        ));
+    }
+    Ok(())
+}
+
+fn check_terms(path: &str, terms: &[crate::spec::TermSpec]) -> Result<()> {
+    if terms.is_empty() {
+        return Err(param(
+            format!("{path}.terms"),
+            "a variable needs at least one term",
+        ));
+    }
+    for (i, t) in terms.iter().enumerate() {
+        let tp = format!("{path}.terms[{i}] ({})", t.name);
+        check_name(&tp, &t.name)?;
+        if terms[..i].iter().any(|u| u.name == t.name) {
+            return Err(param(tp, "duplicate term name"));
+        }
+        t.function
+            .validate()
+            .map_err(|m| param(format!("{tp} {}", t.function.kind()), m))?;
+    }
+    Ok(())
+}
+
+impl Engine {
+    /// Validates and compiles a specification. Every problem is reported with its place.
+    pub fn new(spec: EngineSpec) -> Result<Engine> {
+        if spec.inputs.is_empty() || spec.outputs.is_empty() {
+            return Err(param(
+                "engine".into(),
+                "needs at least one input and one output",
+            ));
+        }
+        // Variables.
+        let mut all_names: Vec<&str> = Vec::new();
+        let mut inputs = Vec::new();
+        let mut n_mu = 0;
+        for (i, v) in spec.inputs.iter().enumerate() {
+            let path = format!("inputs[{i}] ({})", v.name);
+            check_name(&path, &v.name)?;
+            if all_names.contains(&v.name.as_str()) {
+                return Err(param(path, "duplicate variable name"));
+            }
+            all_names.push(&v.name);
+            check_range(&path, v.range)?;
+            check_terms(&path, &v.terms)?;
+            inputs.push(Input {
+                name: Arc::from(v.name.as_str()),
+                lo: v.range[0],
+                hi: v.range[1],
+                clamp: v.out_of_range == OutOfRange::Clamp,
+                offset: n_mu,
+                terms: v.terms.iter().map(|t| t.function).collect(),
+                partition: None,
+                gaussian: None,
+            });
+            if let Some(last) = inputs.last_mut() {
+                last.partition = GaussianPartition::detect(&last.terms);
+                last.gaussian = last
+                    .terms
+                    .iter()
+                    .map(|t| match *t {
+                        MembershipFunction::Gaussian { mean, sigma } => Some((mean, 1.0 / sigma)),
+                        _ => None,
+                    })
+                    .collect();
+            }
+            n_mu += v.terms.len();
+        }
+        let implication = spec.rules.implication;
+        let mut outputs = Vec::new();
+        let mut n_cuts = 0;
+        for (i, v) in spec.outputs.iter().enumerate() {
+            let path = format!("outputs[{i}] ({})", v.name);
+            check_name(&path, &v.name)?;
+            if all_names.contains(&v.name.as_str()) {
+                return Err(param(path, "duplicate variable name"));
+            }
+            all_names.push(&v.name);
+            check_range(&path, v.range)?;
+            check_terms(&path, &v.terms)?;
+            if let Some(d) = v.default {
+                if d.is_infinite() {
+                    return Err(param(format!("{path}.default"), "must be finite or NaN"));
+                }
+            }
+            outputs.push(build_output(&path, v, implication, n_cuts)?);
+            n_cuts += v.terms.len();
+        }
+        // Rules.
+        let names = NameTable { spec: &spec };
+        let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();
+        let mut texts: Vec<String> = spec.rules.text.clone();
+        for (t, table) in spec.rules.tables.iter().enumerate() {
+            let terms_of = |name: &str| -> Option<Vec<String>> {
+                spec.inputs
+                    .iter()
+                    .map(|v| (&v.name, &v.terms))
+                    .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
+                    .find(|(n, _)| n.as_str() == name)
+                    .map(|(_, terms)| terms.iter().map(|t| t.name.clone()).collect())
+            };
+            texts.extend(rule::expand_table(table, t, &terms_of)?);
+        }
+        if texts.is_empty() {
+            return Err(param("rules".into(), "the rule base has no rules"));
+        }
+        let mut rules = Vec::new();
+        let mut pair_rules = Vec::new();
+        let mut ops = Vec::new();
+        let mut loads = Vec::new();
+        let mut consequents = Vec::new();
+        let mut max_stack = 1;
+        for (index, text) in texts.iter().enumerate() {
+            let parsed =
+                rule::parse_rule(text).map_err(|(position, message)| Error::RuleSyntax {
+                    index,
+                    rule: text.clone(),
+                    position,
+                    message,
+                })?;
+            let (prog, cons) = rule::compile_rule(index, text, &parsed, &names, &input_offsets)?;
+            // `L L And` into a per-term output: the pair fast path.
+            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)]) =
+                (prog.as_slice(), cons.as_slice())
+            {
+                let out = &outputs[*o as usize];
+                if parsed.weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum
+                {
+                    pair_rules.push(PairRule {
+                        a: *a,
+                        b: *b,
+                        cut: (out.cut_offset + *t as usize) as u32,
+                        threshold: out.threshold,
+                    });
+                    continue;
+                }
+            }
+            // A chain `L L And L And ...` is a flat conjunction; anything else runs as a program.
+            let flat = is_left_chain(&prog);
+            let body = if flat {
+                let start = loads.len() as u32;
+                for op in &prog {
+                    if let Op::Load(i) = op {
+                        loads.push(*i);
+                    }
+                }
+                Body::Conjunction {
+                    start,
+                    len: loads.len() as u32 - start,
+                }
+            } else {
+                max_stack = max_stack.max(stack_depth(&prog));
+                let start = ops.len() as u32;
+                ops.extend_from_slice(&prog);
+                Body::Program {
+                    start,
+                    len: prog.len() as u32,
+                }
+            };
+            let cons_start = consequents.len() as u32;
+            consequents.extend_from_slice(&cons);
+            rules.push(CompiledRule {
+                body,
+                weight: parsed.weight,
+                cons_start,
+                cons_len: cons.len() as u32,
+            });
+        }
+        let log_cuts = rules.is_empty() && inputs.iter().all(|i| i.gaussian.is_some());
+        Ok(Engine {
+            log_cuts,
+            conjunction: spec.rules.conjunction,
+            disjunction: spec.rules.disjunction,
+            implication,
+            spec,
+            inputs,
+            outputs,
+            rules,
+            pair_rules,
+            ops,
+            loads,
+            consequents,
+            n_mu,
+            max_stack,
+        })
+    }
+
+    /// The specification the engine was built from (write it back with `io::yaml`).
+    pub fn spec(&self) -> &EngineSpec {
+        &self.spec
+    }
+
+    /// The engine's name.
+    pub fn name(&self) -> &str {
+        &self.spec.name
+    }
+
+    /// The input names, in evaluation order.
+    pub fn input_names(&self) -> impl Iterator<Item = &str> {
+        self.inputs.iter().map(|i| &*i.name)
+    }
+
+    /// The output names, in evaluation order.
+    pub fn output_names(&self) -> impl Iterator<Item = &str> {
+        self.outputs.iter().map(|o| &*o.name)
+    }
+
+    /// The number of inputs.
+    pub fn input_count(&self) -> usize {
+        self.inputs.len()
+    }
+
+    /// The number of outputs.
+    pub fn output_count(&self) -> usize {
+        self.outputs.len()
+    }
+
+    /// The number of rules, table cells included.
+    pub fn rule_count(&self) -> usize {
+        self.rules.len() + self.pair_rules.len()
+    }
+
+    /// The range `[lo, hi]` of input `i`.
+    pub fn input_range(&self, i: usize) -> Option<[f64; 2]> {
+        self.inputs.get(i).map(|v| [v.lo, v.hi])
+    }
+
+    /// The range `[lo, hi]` of output `i`.
+    pub fn output_range(&self, i: usize) -> Option<[f64; 2]> {
+        self.outputs.get(i).map(|v| [v.lo, v.hi])
+    }
+
+    /// The index of the input named `name`.
+    pub fn input_index(&self, name: &str) -> Option<usize> {
+        self.inputs.iter().position(|v| &*v.name == name)
+    }
+
+    /// The index of the output named `name`.
+    pub fn output_index(&self, name: &str) -> Option<usize> {
+        self.outputs.iter().position(|v| &*v.name == name)
+    }
+
+    /// The same engine with every output's defuzzifier replaced.
+    pub fn with_defuzzifier(&self, defuzzifier: Defuzzifier) -> Result<Engine> {
+        let mut spec = self.spec.clone();
+        for o in &mut spec.outputs {
+            o.defuzzifier = defuzzifier;
+        }
+        Engine::new(spec)
+    }
+
+    /// Work space sized for this engine.
+    pub fn scratch(&self) -> Scratch {
+        let max_terms = self
+            .outputs
+            .iter()
+            .map(|o| o.terms.len())
+            .max()
+            .unwrap_or(0);
+        let max_grid = self
+            .outputs
+            .iter()
+            .filter_map(|o| o.grid.as_ref().map(|g| g.n))
+            .max()
+            .unwrap_or(0);
+        Scratch {
+            mu: vec![0.0; self.n_mu],
+            lmu: vec![0.0; self.n_mu],
+            lcuts: vec![0.0; self.outputs.iter().map(|o| o.terms.len()).sum()],
+            stack: Vec::with_capacity(self.max_stack + 1),
+            cuts: vec![0.0; self.outputs.iter().map(|o| o.terms.len()).sum()],
+            acts: Vec::with_capacity(self.consequents.len()),
+            env: Envelope::with_capacity(max_terms),
+            buf: vec![0.0; max_grid],
+            kinks: Vec::with_capacity(4 * max_terms + 2),
+            quad: Vec::with_capacity(128),
+            pieces: Vec::with_capacity(8 * max_terms * max_terms + 16),
+        }
+    }
+
+    fn fits(&self, s: &Scratch) -> bool {
+        let max_terms = self
+            .outputs
+            .iter()
+            .map(|o| o.terms.len())
+            .max()
+            .unwrap_or(0);
+        let max_grid = self
+            .outputs
+            .iter()
+            .filter_map(|o| o.grid.as_ref().map(|g| g.n))
+            .max()
+            .unwrap_or(0);
+        s.mu.len() == self.n_mu
+            && s.lmu.len() == self.n_mu
+            && s.lcuts.len() == s.cuts.len()
+            && s.cuts.len() == self.outputs.iter().map(|o| o.terms.len()).sum::<usize>()
+            && s.stack.capacity() > self.max_stack
+            && s.acts.capacity() >= self.consequents.len()
+            && s.env.capacity_terms() >= max_terms
+            && s.buf.len() >= max_grid
+            && s.kinks.capacity() >= 4 * max_terms + 2
+            && s.quad.capacity() >= 128
+            && s.pieces.capacity() >= 8 * max_terms * max_terms + 16
+    }
+
+    /// Evaluates the engine: `inputs` in input order, `outputs` written in output order.
+    ///
+    /// Allocates nothing when `scratch` came from [`Engine::scratch`] (any other scratch is
+    /// resized first). Errors: wrong lengths, a NaN or infinite input, or an output for which no
+    /// rule fired and which has no default.
+    pub fn evaluate(
+        &self,
+        inputs: &[f64],
+        outputs: &mut [f64],
+        scratch: &mut Scratch,
+    ) -> Result<()> {
+        if inputs.len() != self.inputs.len() {
+            return Err(Error::Arity {
+                what: "inputs",
+                expected: self.inputs.len(),
+                got: inputs.len(),
+            });
+        }
+        if outputs.len() != self.outputs.len() {
+            return Err(Error::Arity {
+                what: "outputs",
+                expected: self.outputs.len(),
+                got: outputs.len(),
+            });
+        }
+        if !self.fits(scratch) {
+            *scratch = self.scratch();
+        }
+        let s = scratch;
+        for (v, &x0) in self.inputs.iter().zip(inputs) {
+            if !x0.is_finite() {
+                return Err(Error::NonFiniteInput {
+                    variable: v.name.clone(),
+                    value: x0,
+                });
+            }
+            let x = if v.clamp {
+                fmin(fmax(x0, v.lo), v.hi)
+            } else {
+                x0
+            };
+            let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
+            if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
+                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                    *m = mf.degree(x);
+                }
+            }
+            if self.log_cuts {
+                if let Some(g) = &v.gaussian {
+                    for (l, &(mean, inv)) in
+                        s.lmu[v.offset..v.offset + v.terms.len()].iter_mut().zip(g)
+                    {
+                        let t = (x - mean) * inv;
+                        *l = -0.5 * t * t;
+                    }
+                }
+            }
+        }
+        self.activate(s);
+        for (o, y) in outputs.iter_mut().enumerate() {
+            *y = self.defuzzify(o, s)?;
+        }
+        Ok(())
+    }
+
+    /// Evaluates and returns the outputs in a new vector (allocates; for scripts and tests).
+    pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>> {
+        let mut out = vec![0.0; self.outputs.len()];
+        let mut s = self.scratch();
+        self.evaluate(inputs, &mut out, &mut s)?;
+        Ok(out)
+    }
+
+    fn activate(&self, s: &mut Scratch) {
+        s.cuts.fill(0.0);
+        s.acts.clear();
+        let mu: &[f64] = &s.mu;
+        if self.log_cuts {
+            let (lmu, cuts, lcuts): (&[f64], &mut [f64], &mut [f64]) =
+                (&s.lmu, &mut s.cuts, &mut s.lcuts);
+            lcuts.fill(f64::NEG_INFINITY);
+            for r in &self.pair_rules {
+                let (a, b, k) = (r.a as usize, r.b as usize, r.cut as usize);
+                let v = fmin(mu[a], mu[b]);
+                if v >= r.threshold {
+                    cuts[k] = fmax(cuts[k], v);
+                    lcuts[k] = fmax(lcuts[k], fmin(lmu[a], lmu[b]));
+                }
+            }
+        } else {
+            let cuts: &mut [f64] = &mut s.cuts;
+            for r in &self.pair_rules {
+                let (a, b, k) = (r.a as usize, r.b as usize, r.cut as usize);
+                let v = fmin(mu[a], mu[b]);
+                if v >= r.threshold {
+                    cuts[k] = fmax(cuts[k], v);
+                }
+            }
+        }
+        for r in &self.rules {
+            let a = match r.body {
+                Body::Conjunction { start, len } => {
+                    let idx = &self.loads[start as usize..(start + len) as usize];
+                    let mut acc = mu[idx[0] as usize];
+                    match self.conjunction {
+                        TNorm::Minimum => {
+                            for &i in &idx[1..] {
+                                acc = fmin(acc, mu[i as usize]);
+                            }
+                        }
+                        t => {
+                            for &i in &idx[1..] {
+                                acc = t.apply(acc, mu[i as usize]);
+                            }
+                        }
+                    }
+                    acc
+                }
+                Body::Program { start, len } => run_program(
+                    &self.ops[start as usize..(start + len) as usize],
+                    mu,
+                    &mut s.stack,
+                    self.conjunction,
+                    self.disjunction,
+                ),
+            } * r.weight;
+            if !(a > 0.0) {
+                continue;
+            }
+            for &(o, t) in
+                &self.consequents[r.cons_start as usize..(r.cons_start + r.cons_len) as usize]
+            {
+                let out = &self.outputs[o as usize];
+                if a < out.threshold {
+                    continue;
+                }
+                if out.per_term {
+                    let c = &mut s.cuts[out.cut_offset + t as usize];
+                    *c = fmax(*c, a);
+                } else if s.acts.len() < s.acts.capacity() {
+                    s.acts.push((o, t, a));
+                }
+            }
+        }
+    }
+
+    fn fallback(&self, o: usize) -> Result<f64> {
+        let out = &self.outputs[o];
+        out.default.ok_or_else(|| Error::NoRuleFired {
+            variable: out.name.clone(),
+        })
+    }
+
+    fn defuzzify(&self, o: usize, s: &mut Scratch) -> Result<f64> {
+        let out = &self.outputs[o];
+        let nt = out.terms.len();
+        let Scratch {
+            cuts,
+            lcuts,
+            acts,
+            env,
+            buf,
+            kinks,
+            quad,
+            pieces,
+            ..
+        } = s;
+        let cuts = &cuts[out.cut_offset..out.cut_offset + nt];
+        let lcuts = if self.log_cuts {
+            Some(&lcuts[out.cut_offset..out.cut_offset + nt])
+        } else {
+            None
+        };
+        let fired = if out.per_term {
+            cuts.iter().any(|&c| c > 0.0)
+        } else {
+            acts.iter().any(|a| a.0 as usize == o)
+        };
+        if !fired {
+            return self.fallback(o);
+        }
+        let how = match self.implication {
+            TNorm::Product => Implication::Scale,
+            _ => Implication::Clip,
+        };
+        let value = match (out.defuzzifier.method, out.defuzzifier.integration) {
+            (Method::Centroid, Integration::Exact) => {
+                let mut sum = MomentSum::default();
+                let walked = walk(out, env, cuts, lcuts, how, true, &mut sum);
+                let (m0, m1) = if walked {
+                    (sum.m0, sum.m1)
+                } else {
+                    self.quadrature(o, cuts, acts, kinks, quad)
+                };
+                ratio(m1, m0)
+            }
+            (Method::Centroid, integration) => {
+                let Some(g) = &out.grid else {
+                    return self.fallback(o);
+                };
+                let active = cuts.iter().filter(|&&c| c > 0.0).count();
+                let (mut m0, mut m1);
+                let mut sum = GridSum {
+                    g,
+                    lo: out.lo,
+                    hi: out.hi,
+                    i0: 0,
+                    m0: 0.0,
+                    m1: 0.0,
+                };
+                let walked = g.n * active > DIRECT_LIMIT
+                    && walk(out, env, cuts, lcuts, how, false, &mut sum);
+                if walked {
+                    (m0, m1) = (sum.m0, sum.m1);
+                } else {
+                    let e = &mut buf[..g.n];
+                    self.fill_grid(o, g, cuts, acts, e);
+                    (m0, m1) = (0.0, 0.0);
+                    for (v, x) in e.iter().zip(&g.xs) {
+                        m0 += v;
+                        m1 += v * x;
+                    }
+                }
+                if let Integration::Trapezoid { .. } = integration {
+                    let n = g.n;
+                    let (e0, e1) = (
+                        self.grid_value(o, g, cuts, acts, 0),
+                        self.grid_value(o, g, cuts, acts, n - 1),
+                    );
+                    m0 -= 0.5 * (e0 + e1);
+                    m1 -= 0.5 * (e0 * g.xs[0] + e1 * g.xs[n - 1]);
+                }
+                ratio(m1, m0)
+            }
+            (method, Integration::Exact) => {
+                pieces.clear();
+                if !walk(out, env, cuts, lcuts, how, true, pieces) {
+                    return self.fallback(o);
+                }
+                exact_non_centroid(method, pieces)
+            }
+            (method, integration) => {
+                let Some(g) = &out.grid else {
+                    return self.fallback(o);
+                };
+                let e = &mut buf[..g.n];
+                self.fill_grid(o, g, cuts, acts, e);
+                grid_non_centroid(method, integration, e, &g.xs, out.lo, out.hi)
+            }
+        };
+        match value {
+            Some(v) if v.is_finite() => Ok(v),
+            _ => self.fallback(o),
+        }
+    }
+
+    /// The aggregated set at grid point `i`.
+    #[inline]
+    fn grid_value(
+        &self,
+        o: usize,
+        g: &Grid,
+        cuts: &[f64],
+        acts: &[(u32, u32, f64)],
+        i: usize,
+    ) -> f64 {
+        let out = &self.outputs[o];
+        let mut v = 0.0;
+        if out.per_term {
+            for (k, &c) in cuts.iter().enumerate() {
+                if c > 0.0 {
+                    v = fmax(v, self.implication.apply(c, g.tab[k * g.n + i]));
+                }
+            }
+        } else {
+            for &(oo, t, a) in acts {
+                if oo as usize == o {
+                    v = out
+                        .aggregation
+                        .apply(v, self.implication.apply(a, g.tab[t as usize * g.n + i]));
+                }
+            }
+        }
+        v
+    }
+
+    /// The aggregated set on the whole grid, into `e`.
+    fn fill_grid(&self, o: usize, g: &Grid, cuts: &[f64], acts: &[(u32, u32, f64)], e: &mut [f64]) {
+        let out = &self.outputs[o];
+        let n = g.n;
+        e.fill(0.0);
+        if out.per_term {
+            for (k, &c) in cuts.iter().enumerate() {
+                if c <= 0.0 {
+                    continue;
+                }
+                let row = &g.tab[k * n..(k + 1) * n];
+                match self.implication {
+                    TNorm::Minimum => {
+                        for (v, &m) in e.iter_mut().zip(row) {
+                            *v = fmax(*v, fmin(c, m));
+                        }
+                    }
+                    TNorm::Product => {
+                        for (v, &m) in e.iter_mut().zip(row) {
+                            *v = fmax(*v, c * m);
+                        }
+                    }
+                    t => {
+                        for (v, &m) in e.iter_mut().zip(row) {
+                            *v = fmax(*v, t.apply(c, m));
+                        }
+                    }
+                }
+            }
+        } else {
+            for &(oo, t, a) in acts {
+                if oo as usize != o {
+                    continue;
+                }
+                let row = &g.tab[t as usize * n..(t as usize + 1) * n];
+                for (v, &m) in e.iter_mut().zip(row) {
+                    *v = out.aggregation.apply(*v, self.implication.apply(a, m));
+                }
+            }
+        }
+    }
+
+    /// The aggregated set at any `x`.
+    #[inline]
+    fn set_value(&self, o: usize, cuts: &[f64], acts: &[(u32, u32, f64)], x: f64) -> f64 {
+        let out = &self.outputs[o];
+        let mut v = 0.0;
+        if out.per_term {
+            for (k, &c) in cuts.iter().enumerate() {
+                if c > 0.0 {
+                    v = fmax(v, self.implication.apply(c, out.terms[k].degree(x)));
+                }
+            }
+        } else {
+            for &(oo, t, a) in acts {
+                if oo as usize == o {
+                    v = out.aggregation.apply(
+                        v,
+                        self.implication.apply(a, out.terms[t as usize].degree(x)),
+                    );
+                }
+            }
+        }
+        v
+    }
+
+    /// Adaptive quadrature of the aggregated set between the active terms' kinks.
+    fn quadrature(
+        &self,
+        o: usize,
+        cuts: &[f64],
+        acts: &[(u32, u32, f64)],
+        kinks: &mut Vec<f64>,
+        stack: &mut Vec<(f64, f64)>,
+    ) -> (f64, f64) {
+        let out = &self.outputs[o];
+        kinks.clear();
+        kinks.push(out.lo);
+        kinks.push(out.hi);
+        for (k, mf) in out.terms.iter().enumerate() {
+            let active = if out.per_term {
+                cuts[k] > 0.0
+            } else {
+                acts.iter().any(|a| a.0 as usize == o && a.1 as usize == k)
+            };
+            if !active {
+                continue;
+            }
+            let mut pts = [0.0; 4];
+            let n = mf.kinks(&mut pts);
+            for &p in &pts[..n] {
+                if p > out.lo && p < out.hi && kinks.len() < kinks.capacity() {
+                    kinks.push(p);
+                }
+            }
+        }
+        kinks.sort_unstable_by(f64::total_cmp);
+        let mut f = |x: f64| self.set_value(o, cuts, acts, x);
+        let (mut m0, mut m1) = (0.0, 0.0);
+        let mut budget = 20_000;
+        let width = out.hi - out.lo;
+        for w in kinks.windows(2) {
+            if w[1] > w[0] {
+                let tol = 1e-14 * (w[1] - w[0]) / width;
+                let (a, b) = quad::moments(&mut f, w[0], w[1], tol, &mut budget, stack);
+                m0 += a;
+                m1 += b;
+            }
+        }
+        (m0, m1)
+    }
+}
+
+/// Walks the envelope of the output's activated terms, if their shapes allow it.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn walk<S: PieceSink>(
+    out: &Output,
+    env: &mut Envelope,
+    cuts: &[f64],
+    lcuts: Option<&[f64]>,
+    how: Implication,
+    exact: bool,
+    sink: &mut S,
+) -> bool {
+    if let Some(ew) = &out.equal_width {
+        ew.walk(env, cuts, lcuts, out.lo, out.hi, exact, sink);
+        return true;
+    }
+    match &out.segments {
+        Some(segs) => {
+            if !env.build(segs, cuts, how, out.lo, out.hi) {
+                return false;
+            }
+            for p in &env.pieces {
+                sink.piece(p);
+            }
+            true
+        }
+        None => false,
+    }
+}
+
+fn ratio(m1: f64, m0: f64) -> Option<f64> {
+    if m0 > 0.0 { Some(m1 / m0) } else { None }
+}
+
+fn is_left_chain(prog: &[Op]) -> bool {
+    // L (L And)*
+    if prog.is_empty() || !matches!(prog[0], Op::Load(_)) {
+        return false;
+    }
+    let rest = &prog[1..];
+    rest.len() % 2 == 0
+        && rest
+            .chunks(2)
+            .all(|c| matches!(c[0], Op::Load(_)) && matches!(c[1], Op::And))
+}
+
+fn stack_depth(prog: &[Op]) -> usize {
+    let mut d: usize = 0;
+    let mut max = 0;
+    for op in prog {
+        match op {
+            Op::Load(_) => d += 1,
+            Op::And | Op::Or => d = d.saturating_sub(1),
+            Op::Hedge(_) | Op::Not => {}
+        }
+        max = max.max(d);
+    }
+    max
+}
+
+fn run_program(ops: &[Op], mu: &[f64], stack: &mut Vec<f64>, and: TNorm, or: SNorm) -> f64 {
+    stack.clear();
+    for op in ops {
+        match *op {
+            Op::Load(i) => stack.push(mu[i as usize]),
+            Op::Hedge(h) => {
+                if let Some(t) = stack.last_mut() {
+                    *t = h.apply(*t);
+                }
+            }
+            Op::Not => {
+                if let Some(t) = stack.last_mut() {
+                    *t = 1.0 - *t;
+                }
+            }
+            Op::And | Op::Or => {
+                let b = stack.pop().unwrap_or(0.0);
+                if let Some(a) = stack.last_mut() {
+                    *a = if matches!(op, Op::And) {
+                        and.apply(*a, b)
+                    } else {
+                        or.apply(*a, b)
+                    };
+                }
+            }
+        }
+    }
+    stack.last().copied().unwrap_or(0.0)
+}
+
+fn build_output(
+    path: &str,
+    v: &crate::spec::OutputSpec,
+    implication: TNorm,
+    cut_offset: usize,
+) -> Result<Output> {
+    let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function).collect();
+    let per_term = v.aggregation == SNorm::Maximum;
+    let mut segments = None;
+    if per_term && matches!(implication, TNorm::Minimum | TNorm::Product) {
+        let mut segs = Vec::with_capacity(terms.len());
+        let (mut any_gauss, mut any_linear, mut all) = (false, false, true);
+        for t in &terms {
+            let mut s = Segments::default();
+            if !t.segments(&mut s) {
+                all = false;
+                break;
+            }
+            let (g, l) = s.families();
+            any_gauss |= g;
+            any_linear |= l;
+            segs.push(s);
+        }
+        if all && !(any_gauss && any_linear) {
+            segments = Some(segs);
+        }
+    }
+    let d = v.defuzzifier;
+    if d.method != Method::Centroid && d.integration == Integration::Exact && segments.is_none() {
+        return Err(param(
+            format!("{path}.defuzzifier"),
+            format!(
+                "`{d}` needs a grid for these terms and operators (exact form only for Gaussian or piecewise-linear terms with max aggregation and min/product implication): use e.g. `{d}-midpoint:1000`"
+            ),
+        ));
+    }
+    let grid = match d.integration.points() {
+        None => None,
+        Some(n) => {
+            if n.saturating_mul(terms.len()) > MAX_TABLE {
+                return Err(param(
+                    format!("{path}.defuzzifier"),
+                    format!(
+                        "{n} points is more than this engine tabulates ({MAX_TABLE} points x terms)"
+                    ),
+                ));
+            }
+            Some(build_grid(d.integration, v.range[0], v.range[1], n, &terms))
+        }
+    };
+    let equal_width = if segments.is_some() && implication == TNorm::Minimum {
+        let gs: Option<Vec<(f64, f64)>> = terms
+            .iter()
+            .map(|t| match *t {
+                MembershipFunction::Gaussian { mean, sigma } => Some((mean, sigma)),
+                _ => None,
+            })
+            .collect();
+        gs.and_then(|g| EqualWidth::new(&g, v.range[0], v.range[1]))
+    } else {
+        None
+    };
+    Ok(Output {
+        equal_width,
+        name: Arc::from(v.name.as_str()),
+        lo: v.range[0],
+        hi: v.range[1],
+        default: v.default,
+        aggregation: v.aggregation,
+        defuzzifier: d,
+        terms,
+        cut_offset,
+        per_term,
+        segments,
+        grid,
+        threshold: d.integration.firing_threshold(),
+    })
+}
+
+fn build_grid(
+    integration: Integration,
+    lo: f64,
+    hi: f64,
+    n: usize,
+    terms: &[MembershipFunction],
+) -> Grid {
+    let xs: Vec<f64> = (0..n).map(|i| integration.abscissa(lo, hi, i)).collect();
+    let mut tab = Vec::with_capacity(n * terms.len());
+    let mut p0 = Vec::with_capacity((n + 1) * terms.len());
+    let mut p1 = Vec::with_capacity((n + 1) * terms.len());
+    for t in terms {
+        let (mut s0, mut s1) = (0.0, 0.0);
+        p0.push(0.0);
+        p1.push(0.0);
+        for &x in &xs {
+            let m = t.degree(x);
+            tab.push(m);
+            s0 += m;
+            s1 += x * m;
+            p0.push(s0);
+            p1.push(s1);
+        }
+    }
+    let (inv_dx, offset) = match integration {
+        Integration::Midpoint { cells } => (cells as f64 / (hi - lo), 0.5),
+        _ => ((n.max(2) - 1) as f64 / (hi - lo), 0.0),
+    };
+    let mut px = Vec::with_capacity(n + 1);
+    let mut s = 0.0;
+    px.push(0.0);
+    for &x in &xs {
+        s += x;
+        px.push(s);
+    }
+    Grid {
+        n,
+        xs,
+        tab,
+        p0,
+        p1,
+        px,
+        inv_dx,
+        offset,
+        n_f64: n as f64,
+    }
+}
+
+/// Bisector and the maxima, exactly, from the envelope's pieces.
+fn exact_non_centroid(method: Method, pieces: &[Piece]) -> Option<f64> {
+    if pieces.is_empty() {
+        return None;
+    }
+    match method {
+        Method::Centroid => None,
+        Method::Bisector => {
+            let total: f64 = pieces.iter().map(|p| p.shape.moments(p.lo, p.hi).0).sum();
+            if !(total > 0.0) {
+                return None;
+            }
+            let half = 0.5 * total;
+            let mut acc = 0.0;
+            for p in pieces {
+                let a = p.shape.moments(p.lo, p.hi).0;
+                if acc + a >= half && a > 0.0 {
+                    // Bisection on the piece's own closed-form integral.
+                    let (mut lo, mut hi) = (p.lo, p.hi);
+                    for _ in 0..200 {
+                        let mid = 0.5 * (lo + hi);
+                        if mid <= lo || mid >= hi {
+                            break;
+                        }
+                        if acc + p.shape.moments(p.lo, mid).0 < half {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    return Some(0.5 * (lo + hi));
+                }
+                acc += a;
+            }
+            pieces.last().map(|p| p.hi)
+        }
+        _ => {
+            let peak = |p: &Piece| -> (f64, f64) {
+                match p.shape {
+                    Shape::Const(v) => (v, 0.5 * (p.lo + p.hi)),
+                    Shape::Linear { .. } => {
+                        let (a, b) = (p.shape.value(p.lo), p.shape.value(p.hi));
+                        if a >= b { (a, p.lo) } else { (b, p.hi) }
+                    }
+                    Shape::Gauss { mean, .. } => {
+                        let x = fmin(fmax(mean, p.lo), p.hi);
+                        (p.shape.value(x), x)
+                    }
+                }
+            };
+            let h = pieces.iter().map(|p| peak(p).0).fold(0.0, fmax);
+            if !(h > 0.0) {
+                return None;
+            }
+            let tol = 1e-12 * h;
+            let (mut smallest, mut largest) = (f64::INFINITY, f64::NEG_INFINITY);
+            let (mut measure, mut weighted, mut points, mut count) = (0.0, 0.0, 0.0, 0.0);
+            for p in pieces {
+                let (v, x) = peak(p);
+                if v < h - tol {
+                    continue;
+                }
+                let (l, r) = match p.shape {
+                    Shape::Const(_) => (p.lo, p.hi),
+                    Shape::Linear { slope: 0.0, .. } => (p.lo, p.hi),
+                    _ => (x, x),
+                };
+                smallest = fmin(smallest, l);
+                largest = fmax(largest, r);
+                measure += r - l;
+                weighted += (r - l) * 0.5 * (l + r);
+                points += x;
+                count += 1.0;
+            }
+            match method {
+                Method::SmallestOfMaximum => Some(smallest),
+                Method::LargestOfMaximum => Some(largest),
+                _ => Some(if measure > 0.0 {
+                    weighted / measure
+                } else {
+                    points / count
+                }),
+            }
+        }
+    }
+}
+
+/// Bisector and the maxima on a grid. The bisector walks in from both ends as fuzzylite does;
+/// the maxima use fuzzylite's 1e-6 tolerance with the midpoint rule and exact ties otherwise.
+fn grid_non_centroid(
+    method: Method,
+    integration: Integration,
+    e: &[f64],
+    xs: &[f64],
+    lo: f64,
+    hi: f64,
+) -> Option<f64> {
+    let n = e.len();
+    if n == 0 {
+        return None;
+    }
+    match method {
+        Method::Centroid => None,
+        Method::Bisector => {
+            let (mut left, mut right) = (0usize, 0usize);
+            let (mut la, mut ra) = (0.0, 0.0);
+            let (mut xl, mut xr) = (lo, hi);
+            for _ in 0..n {
+                if la <= ra {
+                    xl = xs[left];
+                    la += e[left];
+                    left += 1;
+                } else {
+                    xr = xs[n - 1 - right];
+                    ra += e[n - 1 - right];
+                    right += 1;
+                }
+            }
+            let total = la + ra;
+            if total > 0.0 {
+                Some((la * xr + ra * xl) / total)
+            } else {
+                None
+            }
+        }
+        _ => {
+            let tol = if let Integration::Midpoint { .. } = integration {
+                1e-6
+            } else {
+                0.0
+            };
+            let h = e.iter().copied().fold(0.0, fmax);
+            if !(h > 0.0) {
+                return None;
+            }
+            let at_max = |v: f64| v >= h - tol;
+            let first = e.iter().position(|&v| at_max(v))?;
+            let last = e.iter().rposition(|&v| at_max(v))?;
+            match method {
+                Method::SmallestOfMaximum => Some(xs[first]),
+                Method::LargestOfMaximum => Some(xs[last]),
+                _ => {
+                    let (mut s, mut c) = (0.0, 0.0);
+                    for (v, x) in e.iter().zip(xs) {
+                        if at_max(*v) {
+                            s += x;
+                            c += 1.0;
+                        }
+                    }
+                    Some(s / c)
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send_sync<T: Send + Sync>() {}
+
+    #[test]
+    fn engine_and_scratch_are_send_and_sync() {
+        assert_send_sync::<Engine>();
+        assert_send_sync::<Scratch>();
+    }
+
+    #[test]
+    fn chains() {
+        assert!(is_left_chain(&[Op::Load(0)]));
+        assert!(is_left_chain(&[
+            Op::Load(0),
+            Op::Load(1),
+            Op::And,
+            Op::Load(2),
+            Op::And
+        ]));
+        assert!(!is_left_chain(&[Op::Load(0), Op::Load(1), Op::Or]));
+        assert!(!is_left_chain(&[
+            Op::Load(0),
+            Op::Hedge(crate::rule::Hedge::Very)
+        ]));
+    }
+}

@@ -1,0 +1,600 @@
+//! The aggregated output set as a list of elementary pieces, for the exact centroid and for grid
+//! sums whose cost does not grow with the resolution.
+//!
+//! With max aggregation and min (or product) implication the aggregated set is the upper envelope
+//! `max_k min(c_k, mu_k(x))` of the clipped output terms. When every term is made of constant,
+//! Gaussian or linear segments, the envelope is too: [`Envelope::build`] walks it from left to
+//! right, finding the exact points where one clipped term overtakes another (closed form: a
+//! quadratic in the log domain for Gaussians, a line otherwise). On each piece the integrals of
+//! `mu` and `x mu` are closed form (erf and exp, or polynomials), and a grid sum over the piece is
+//! the difference of two prefix sums of the tabulated term.
+
+use crate::math::{erf_diff, exp, fmax, fmin, ln, sqrt};
+
+/// An elementary function on one segment of the real line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// `value`.
+    Const(f64),
+    /// `scale * exp(-(x - mean)^2 / (2 sigma^2))`.
+    Gauss {
+        /// Centre.
+        mean: f64,
+        /// Width.
+        sigma: f64,
+        /// Height factor (`> 0`).
+        scale: f64,
+    },
+    /// `slope * x + intercept`.
+    Linear {
+        /// Slope.
+        slope: f64,
+        /// Value at 0.
+        intercept: f64,
+    },
+}
+
+impl Shape {
+    /// The value at `x`.
+    #[inline]
+    pub fn value(&self, x: f64) -> f64 {
+        match *self {
+            Shape::Const(v) => v,
+            Shape::Gauss { mean, sigma, scale } => {
+                let t = (x - mean) / sigma;
+                scale * exp(-0.5 * t * t)
+            }
+            Shape::Linear { slope, intercept } => slope * x + intercept,
+        }
+    }
+
+    /// Multiplies the shape by `f >= 0` (product implication).
+    #[inline]
+    fn scaled(self, f: f64) -> Shape {
+        match self {
+            Shape::Const(v) => Shape::Const(v * f),
+            Shape::Gauss { mean, sigma, scale } => Shape::Gauss {
+                mean,
+                sigma,
+                scale: scale * f,
+            },
+            Shape::Linear { slope, intercept } => Shape::Linear {
+                slope: slope * f,
+                intercept: intercept * f,
+            },
+        }
+    }
+
+    /// `(integral of mu, integral of x mu)` over `[a, b]`, closed form.
+    #[inline]
+    pub fn moments(&self, a: f64, b: f64) -> (f64, f64) {
+        let w = b - a;
+        match *self {
+            Shape::Const(v) => (v * w, v * w * 0.5 * (a + b)),
+            Shape::Linear { slope, intercept } => {
+                let m0 = w * (slope * 0.5 * (a + b) + intercept);
+                let m1 = w * (slope * (a * a + a * b + b * b) / 3.0 + intercept * 0.5 * (a + b));
+                (m0, m1)
+            }
+            Shape::Gauss { mean, sigma, scale } => {
+                const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
+                const FRAC_1_SQRT_2: f64 = core::f64::consts::FRAC_1_SQRT_2;
+                let ta = (a - mean) / sigma;
+                let tb = (b - mean) / sigma;
+                let m0 =
+                    scale * sigma * SQRT_HALF_PI * erf_diff(ta * FRAC_1_SQRT_2, tb * FRAC_1_SQRT_2);
+                let ga = exp(-0.5 * ta * ta);
+                let gb = exp(-0.5 * tb * tb);
+                let m1 = mean * m0 + scale * sigma * sigma * (ga - gb);
+                (m0, m1)
+            }
+        }
+    }
+
+    /// Whether the shape belongs to the log-quadratic family (constants and Gaussians).
+    #[inline]
+    fn is_linear(&self) -> bool {
+        matches!(self, Shape::Linear { .. })
+    }
+}
+
+/// A shape on `[lo, hi)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Segment {
+    /// Left end (may be `-inf`).
+    pub lo: f64,
+    /// Right end (may be `+inf`).
+    pub hi: f64,
+    /// The function on it.
+    pub shape: Shape,
+}
+
+/// Maximum number of segments of one (clipped) term.
+pub const MAX_SEGMENTS: usize = 8;
+
+/// A short, fixed-capacity list of segments (no allocation).
+#[derive(Clone, Copy, Debug)]
+pub struct Segments {
+    len: usize,
+    items: [Segment; MAX_SEGMENTS],
+}
+
+impl Default for Segments {
+    fn default() -> Self {
+        Segments {
+            len: 0,
+            items: [Segment {
+                lo: 0.0,
+                hi: 0.0,
+                shape: Shape::Const(0.0),
+            }; MAX_SEGMENTS],
+        }
+    }
+}
+
+impl Segments {
+    /// Empties the list.
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+    /// Appends a segment; silently ignores overflow (never reached by the shapes we build).
+    pub fn push(&mut self, s: Segment) {
+        if self.len < MAX_SEGMENTS {
+            self.items[self.len] = s;
+            self.len += 1;
+        }
+    }
+    /// Removes segments of zero width.
+    pub fn drop_empty(&mut self) {
+        let mut j = 0;
+        for i in 0..self.len {
+            if self.items[i].hi > self.items[i].lo {
+                self.items[j] = self.items[i];
+                j += 1;
+            }
+        }
+        self.len = j;
+    }
+    /// The segments.
+    pub fn as_slice(&self) -> &[Segment] {
+        &self.items[..self.len]
+    }
+    /// Whether any segment is Gaussian, and whether any is linear.
+    pub fn families(&self) -> (bool, bool) {
+        let mut g = false;
+        let mut l = false;
+        for s in self.as_slice() {
+            match s.shape {
+                Shape::Gauss { .. } => g = true,
+                Shape::Linear { .. } => l = true,
+                Shape::Const(_) => {}
+            }
+        }
+        (g, l)
+    }
+}
+
+/// One piece of the envelope: `shape` on `[lo, hi)`, which is `factor * mu_term(x)` unless the
+/// shape is constant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Piece {
+    /// Left end.
+    pub lo: f64,
+    /// Right end.
+    pub hi: f64,
+    /// The function.
+    pub shape: Shape,
+    /// The output term the piece comes from.
+    pub term: u32,
+    /// `shape = factor * mu_term` on the piece (1 for min implication, the cut for product).
+    pub factor: f64,
+    /// For a Gaussian piece, `[E(lo), g(lo), E(hi), g(hi)]` when the builder already knows them
+    /// (`E(x) = erf((x - mean)/(sigma sqrt 2))`, `g` the unscaled Gaussian); NaN otherwise.
+    pub known: [f64; 4],
+}
+
+/// No endpoint values known.
+pub const UNKNOWN: [f64; 4] = [f64::NAN; 4];
+
+impl Piece {
+    /// `(integral of mu, integral of x mu)` over the piece, closed form.
+    #[inline]
+    pub fn moments(&self) -> (f64, f64) {
+        if let Shape::Gauss { mean, sigma, scale } = self.shape {
+            if !(self.known[0].is_nan() || self.known[2].is_nan()) {
+                const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
+                let [ea, ga, eb, gb] = self.known;
+                let m0 = scale * sigma * SQRT_HALF_PI * (eb - ea);
+                return (m0, mean * m0 + scale * sigma * sigma * (ga - gb));
+            }
+        }
+        self.shape.moments(self.lo, self.hi)
+    }
+}
+
+/// Where an envelope walk hands its pieces: a list, or a running sum.
+pub trait PieceSink {
+    /// Takes the next piece (left to right).
+    fn piece(&mut self, p: &Piece);
+}
+
+impl PieceSink for alloc::vec::Vec<Piece> {
+    #[inline]
+    fn piece(&mut self, p: &Piece) {
+        self.push(*p);
+    }
+}
+
+/// Sums `(integral of mu, integral of x mu)` exactly.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct MomentSum {
+    /// Integral of mu so far.
+    pub m0: f64,
+    /// Integral of x mu so far.
+    pub m1: f64,
+}
+
+impl PieceSink for MomentSum {
+    #[inline(always)]
+    fn piece(&mut self, p: &Piece) {
+        let (a, b) = p.moments();
+        self.m0 += a;
+        self.m1 += b;
+    }
+}
+
+/// How a term's activation shapes its set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Implication {
+    /// `min(c, mu)`.
+    Clip,
+    /// `c * mu`.
+    Scale,
+}
+
+/// Builds the clipped (or scaled) segments of one term, restricted to `[lo, hi]`.
+pub fn implicate(
+    term: &Segments,
+    cut: f64,
+    how: Implication,
+    lo: f64,
+    hi: f64,
+    out: &mut Segments,
+) {
+    out.clear();
+    for s in term.as_slice() {
+        let a = fmax(s.lo, lo);
+        let b = fmin(s.hi, hi);
+        if !(b > a) {
+            continue;
+        }
+        match how {
+            Implication::Scale => out.push(Segment {
+                lo: a,
+                hi: b,
+                shape: s.shape.scaled(cut),
+            }),
+            Implication::Clip => clip_into(s.shape, cut, a, b, out),
+        }
+    }
+    out.drop_empty();
+}
+
+fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
+    match shape {
+        Shape::Const(v) => out.push(Segment {
+            lo: a,
+            hi: b,
+            shape: Shape::Const(fmin(v, c)),
+        }),
+        Shape::Gauss { mean, sigma, scale } => {
+            if scale <= c {
+                out.push(Segment {
+                    lo: a,
+                    hi: b,
+                    shape,
+                });
+                return;
+            }
+            let w = sigma * sqrt(2.0 * ln(scale / c));
+            let (l, r) = (mean - w, mean + w);
+            let l1 = fmin(fmax(l, a), b);
+            let r1 = fmin(fmax(r, a), b);
+            out.push(Segment {
+                lo: a,
+                hi: l1,
+                shape,
+            });
+            out.push(Segment {
+                lo: l1,
+                hi: r1,
+                shape: Shape::Const(c),
+            });
+            out.push(Segment {
+                lo: r1,
+                hi: b,
+                shape,
+            });
+        }
+        Shape::Linear { slope, intercept } => {
+            let va = slope * a + intercept;
+            let vb = slope * b + intercept;
+            if va <= c && vb <= c {
+                out.push(Segment {
+                    lo: a,
+                    hi: b,
+                    shape,
+                });
+            } else if va >= c && vb >= c {
+                out.push(Segment {
+                    lo: a,
+                    hi: b,
+                    shape: Shape::Const(c),
+                });
+            } else {
+                let xc = fmin(fmax((c - intercept) / slope, a), b);
+                if va < c {
+                    out.push(Segment {
+                        lo: a,
+                        hi: xc,
+                        shape,
+                    });
+                    out.push(Segment {
+                        lo: xc,
+                        hi: b,
+                        shape: Shape::Const(c),
+                    });
+                } else {
+                    out.push(Segment {
+                        lo: a,
+                        hi: xc,
+                        shape: Shape::Const(c),
+                    });
+                    out.push(Segment {
+                        lo: xc,
+                        hi: b,
+                        shape,
+                    });
+                }
+            }
+        }
+    }
+}
+
+/// `(ln value, d/dx ln, half the second derivative of ln)` of a log-quadratic shape at `x`.
+#[inline]
+fn log_quad(s: &Shape, x: f64) -> (f64, f64, f64) {
+    match *s {
+        Shape::Const(v) => (ln(v), 0.0, 0.0),
+        Shape::Gauss { mean, sigma, scale } => {
+            let inv = 1.0 / (sigma * sigma);
+            let d = x - mean;
+            (ln(scale) - 0.5 * d * d * inv, -d * inv, -0.5 * inv)
+        }
+        Shape::Linear { .. } => (f64::NAN, f64::NAN, f64::NAN),
+    }
+}
+
+const TOL: f64 = 1e-12;
+
+/// The first point in `[a, b)` from which `s` lies strictly above `d`, if any.
+#[inline]
+fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
+    if s.is_linear() || d.is_linear() {
+        let (sa, da) = (s.value(a), d.value(a));
+        let slope = |sh: &Shape| match *sh {
+            Shape::Linear { slope, .. } => slope,
+            _ => 0.0,
+        };
+        let q0 = (sa - da) / fmax(fmax(sa.abs(), da.abs()), 1e-300);
+        let q1 = slope(s) - slope(d);
+        if q0 > TOL {
+            return Some(a);
+        }
+        if q1 > 0.0 {
+            if q0 >= -TOL {
+                return Some(a);
+            }
+            let t = -(sa - da) / q1;
+            if t > eps && a + t < b {
+                return Some(a + t);
+            }
+        }
+        return None;
+    }
+    // Log domain: both shapes are constants or Gaussians.
+    let sv = match *s {
+        Shape::Const(v) => v,
+        _ => 1.0,
+    };
+    if sv <= 0.0 {
+        return None;
+    }
+    if let Shape::Const(v) = *d {
+        if v <= 0.0 {
+            return Some(a);
+        }
+    }
+    let (ls, ds, hs) = log_quad(s, a);
+    let (ld, dd, hd) = log_quad(d, a);
+    let (q0, q1, q2) = (ls - ld, ds - dd, hs - hd);
+    if q0 > TOL {
+        return Some(a);
+    }
+    if q0 >= -TOL && (q1 > 1e-12 * (ds.abs() + dd.abs()) || (q1 >= 0.0 && q2 > 0.0)) {
+        return Some(a);
+    }
+    // Smallest t > eps with q(t) = q2 t^2 + q1 t + q0 crossing upwards.
+    let t = if q2.abs() <= 1e-14 * (hs.abs() + hd.abs()) {
+        if q1 > 0.0 { -q0 / q1 } else { return None }
+    } else {
+        let disc = q1 * q1 - 4.0 * q2 * q0;
+        if disc < 0.0 {
+            return None;
+        }
+        let sq = sqrt(disc);
+        let qq = -0.5 * (q1 + if q1 >= 0.0 { sq } else { -sq });
+        let (mut r1, mut r2) = (qq / q2, if qq != 0.0 { q0 / qq } else { qq / q2 });
+        if r1 > r2 {
+            core::mem::swap(&mut r1, &mut r2);
+        }
+        let up = |r: f64| 2.0 * q2 * r + q1 >= 0.0;
+        if r1 > eps && up(r1) {
+            r1
+        } else if r2 > eps && up(r2) {
+            r2
+        } else {
+            return None;
+        }
+    };
+    if t > eps && a + t < b {
+        Some(a + t)
+    } else {
+        None
+    }
+}
+
+/// Work space for building an envelope (allocated once, reused).
+#[derive(Clone, Debug, Default)]
+pub struct Envelope {
+    /// The pieces, left to right, covering `[lo, hi]`.
+    pub pieces: alloc::vec::Vec<Piece>,
+    /// Work space of the equal-width walk: `(term, start)` of the terms on the envelope.
+    pub(crate) stack: alloc::vec::Vec<(u32, f64, u8)>,
+    /// Per term: plateau edge `sqrt(-ln c)` and `erf` at it (NaN until needed).
+    pub(crate) plateau: alloc::vec::Vec<(f64, f64)>,
+    terms: alloc::vec::Vec<(u32, f64, Segments)>,
+    cursor: alloc::vec::Vec<usize>,
+}
+
+impl Envelope {
+    /// Work space for outputs with up to `terms` terms.
+    pub fn with_capacity(terms: usize) -> Self {
+        Envelope {
+            pieces: alloc::vec::Vec::with_capacity(8 * terms * terms + 16),
+            stack: alloc::vec::Vec::with_capacity(terms + 1),
+            plateau: alloc::vec::Vec::with_capacity(terms),
+            terms: alloc::vec::Vec::with_capacity(terms),
+            cursor: alloc::vec::Vec::with_capacity(terms),
+        }
+    }
+
+    /// How many terms the work space holds without growing.
+    pub fn capacity_terms(&self) -> usize {
+        self.terms
+            .capacity()
+            .min(self.cursor.capacity())
+            .min(self.plateau.capacity())
+            .min(self.stack.capacity().saturating_sub(1))
+    }
+
+    /// Walks the envelope of the active terms (`cuts[k] > 0`) over `[lo, hi]`.
+    /// Returns `false` when the walk could not be completed (it then falls back to quadrature).
+    pub fn build(
+        &mut self,
+        term_segments: &[Segments],
+        cuts: &[f64],
+        how: Implication,
+        lo: f64,
+        hi: f64,
+    ) -> bool {
+        self.pieces.clear();
+        self.terms.clear();
+        self.cursor.clear();
+        for (k, (segs, &c)) in term_segments.iter().zip(cuts).enumerate() {
+            if c > 0.0 {
+                let mut out = Segments::default();
+                implicate(segs, c, how, lo, hi, &mut out);
+                if out.len > 0 {
+                    let factor = if how == Implication::Scale { c } else { 1.0 };
+                    self.terms.push((k as u32, factor, out));
+                    self.cursor.push(0);
+                }
+            }
+        }
+        if self.terms.is_empty() {
+            return true;
+        }
+        // Dominant term at lo.
+        let mut d = 0;
+        let mut best = f64::NEG_INFINITY;
+        for (j, (_, _, segs)) in self.terms.iter().enumerate() {
+            let v = segs.items[0].shape.value(lo);
+            if v > best {
+                best = v;
+                d = j;
+            }
+        }
+        let mut dseg = 0usize;
+        let mut x = lo;
+        let eps = 1e-12 * (hi - lo);
+        let total: usize = self.terms.iter().map(|t| t.2.len).sum();
+        let mut guard = 4 * total * total + 64;
+        loop {
+            if guard == 0 {
+                return false;
+            }
+            guard -= 1;
+            let dshape = self.terms[d].2.items[dseg].shape;
+            let dend = fmin(self.terms[d].2.items[dseg].hi, hi);
+            let mut next = dend;
+            let mut who: Option<(usize, usize)> = None;
+            for j in 0..self.terms.len() {
+                if j == d {
+                    continue;
+                }
+                let segs = &self.terms[j].2;
+                let mut c = self.cursor[j];
+                while c + 1 < segs.len && segs.items[c].hi <= x {
+                    c += 1;
+                }
+                self.cursor[j] = c;
+                while c < segs.len {
+                    let s = &segs.items[c];
+                    let a = fmax(x, s.lo);
+                    if a >= next {
+                        break;
+                    }
+                    let b = fmin(next, s.hi);
+                    if let Some(t) = overtake(&s.shape, &dshape, a, b, eps) {
+                        if t < next || who.is_none() && t <= next {
+                            next = t;
+                            who = Some((j, c));
+                        }
+                        break;
+                    }
+                    c += 1;
+                }
+            }
+            if next > x {
+                let (term, factor, _) = self.terms[d];
+                self.pieces.push(Piece {
+                    lo: x,
+                    hi: next,
+                    shape: dshape,
+                    term,
+                    factor,
+                    known: UNKNOWN,
+                });
+            }
+            x = next;
+            if x >= hi {
+                break;
+            }
+            match who {
+                Some((j, s)) => {
+                    d = j;
+                    dseg = s;
+                }
+                None => {
+                    if dseg + 1 < self.terms[d].2.len {
+                        dseg += 1;
+                    } else {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
+}

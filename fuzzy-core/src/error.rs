@@ -1,0 +1,104 @@
+//! The one error type of the crate: every variant says what went wrong and where.
+
+use alloc::string::String;
+use alloc::sync::Arc;
+
+/// Everything that can go wrong while reading, validating or evaluating an engine.
+///
+/// Build-time variants carry the place as a path into the specification (`inputs[0].terms[2]`,
+/// the rule text, the variable and term names); parse errors of a file carry line and column.
+/// Evaluation variants carry the variable's name without allocating.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// The file is not well-formed, or does not match the schema.
+    #[error("{}{message}", location_prefix(*line, *column))]
+    Parse {
+        /// 1-based line, when known.
+        line: Option<usize>,
+        /// 1-based column, when known.
+        column: Option<usize>,
+        /// What the parser says.
+        message: String,
+    },
+    /// A membership function, range or setting has a value it cannot have.
+    #[error("{path}: {message}")]
+    Parameter {
+        /// Where in the specification, e.g. `inputs[0] (E).terms[2] (NS)`.
+        path: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A rule names a variable the engine does not have.
+    #[error("rule {index} `{rule}`: unknown variable `{name}`")]
+    UnknownVariable {
+        /// 0-based rule index in the rule base.
+        index: usize,
+        /// The rule's text.
+        rule: String,
+        /// The unknown name.
+        name: String,
+    },
+    /// A rule names a term its variable does not have.
+    #[error("rule {index} `{rule}`: variable `{variable}` has no term `{term}`")]
+    UnknownTerm {
+        /// 0-based rule index in the rule base.
+        index: usize,
+        /// The rule's text.
+        rule: String,
+        /// The variable named in the rule.
+        variable: String,
+        /// The unknown term.
+        term: String,
+    },
+    /// A text rule does not follow the grammar.
+    #[error("rule {index} `{rule}`, at character {position}: {message}")]
+    RuleSyntax {
+        /// 0-based rule index in the rule base.
+        index: usize,
+        /// The rule's text.
+        rule: String,
+        /// 0-based character offset of the problem.
+        position: usize,
+        /// What was expected.
+        message: String,
+    },
+    /// An input was NaN or infinite.
+    #[error("input `{variable}` is {value}: inputs must be finite")]
+    NonFiniteInput {
+        /// The input variable's name.
+        variable: Arc<str>,
+        /// The value given.
+        value: f64,
+    },
+    /// The number of inputs or outputs given does not match the engine.
+    #[error("expected {expected} {what}, got {got}")]
+    Arity {
+        /// `inputs` or `outputs`.
+        what: &'static str,
+        /// How many the engine has.
+        expected: usize,
+        /// How many were given.
+        got: usize,
+    },
+    /// No rule fired for an output that has no default value.
+    #[error("no rule fired for output `{variable}` and it has no default value")]
+    NoRuleFired {
+        /// The output variable's name.
+        variable: Arc<str>,
+    },
+    /// An operation was asked of an engine that does not have the shape it needs.
+    #[error("{0}")]
+    Unsupported(String),
+}
+
+fn location_prefix(line: Option<usize>, column: Option<usize>) -> String {
+    match (line, column) {
+        (Some(l), Some(c)) => alloc::format!("line {l}, column {c}: "),
+        (Some(l), None) => alloc::format!("line {l}: "),
+        _ => String::new(),
+    }
+}
+
+/// The crate's result type.
+pub type Result<T, E = Error> = core::result::Result<T, E>;

@@ -1,0 +1,49 @@
+//! YAML rule bases: [`parse`] a string into an [`EngineSpec`], [`write`] one back. The schema is
+//! documented, with comments, in `examples/rule-bases/paper_table1.yaml`.
+
+use crate::error::{Error, Result};
+use crate::spec::EngineSpec;
+use alloc::string::{String, ToString};
+
+/// The largest YAML document accepted (bounds time and memory on hostile input).
+pub const MAX_BYTES: usize = 16 << 20;
+
+/// Parses a YAML rule base. Errors carry the line and column serde_yaml reports, and the path of
+/// the offending field in the message.
+pub fn parse(text: &str) -> Result<EngineSpec> {
+    if text.len() > MAX_BYTES {
+        return Err(Error::Parse {
+            line: None,
+            column: None,
+            message: alloc::format!("document is larger than {MAX_BYTES} bytes"),
+        });
+    }
+    serde_yaml::from_str(text).map_err(|e| {
+        let loc = e.location();
+        Error::Parse {
+            line: loc.as_ref().map(|l| l.line()),
+            column: loc.as_ref().map(|l| l.column()),
+            message: e.to_string(),
+        }
+    })
+}
+
+/// Writes a specification as YAML; [`parse`] reads it back to an equal specification.
+pub fn write(spec: &EngineSpec) -> Result<String> {
+    serde_yaml::to_string(spec).map_err(|e| Error::Parse {
+        line: None,
+        column: None,
+        message: e.to_string(),
+    })
+}
+
+/// Reads a YAML rule base from a file.
+pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
+        line: None,
+        column: None,
+        message: alloc::format!("{}: {e}", path.display()),
+    })?;
+    parse(&text)
+}

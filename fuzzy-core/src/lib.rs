@@ -1,0 +1,76 @@
+//! # fuzzy-core
+//!
+//! A Mamdani fuzzy inference engine for control: linguistic variables with Gaussian and the usual
+//! family of membership functions, rules as text (`if E is NB and EC is NB then U is PB`) or as a
+//! two-input rule table like a controller's textbook matrix, t-norms and s-norms, and
+//! defuzzification with the centroid above all. The centroid is computed **exactly** (no grid:
+//! closed form on every smooth piece of the aggregated set) or on the grid of a reference tool,
+//! reproducing fuzzylite (midpoint rule), Octave (trapezoid rule) and MATLAB (sample sums) to
+//! 1e-12, at a cost that does not grow with the grid.
+//!
+//! Data flows one way: a specification ([`EngineSpec`], read from YAML by [`io::yaml`]) is
+//! validated once by [`Engine::new`], and the [`Engine`] is then evaluated with a reusable
+//! [`Scratch`], allocating nothing.
+//!
+//! ```
+//! use fuzzy_core::Engine;
+//! let engine = Engine::from_yaml_str(include_str!("../../examples/rule-bases/paper_table1.yaml"))?;
+//! let mut scratch = engine.scratch();
+//! let mut u = [0.0];
+//! engine.evaluate(&[-6.0, -6.0], &mut u, &mut scratch)?;
+//! assert!((u[0] - 5.3222103698428649).abs() < 1e-12);
+//! # Ok::<(), fuzzy_core::Error>(())
+//! ```
+//!
+//! Without the default `std` feature the crate is `no_std` + `alloc` (math through `libm`); YAML
+//! and file I/O need `std`.
+
+#![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
+
+extern crate alloc;
+
+pub mod defuzz;
+pub mod engine;
+mod envelope;
+mod equal_width;
+mod erf;
+pub mod error;
+#[cfg(feature = "std")]
+pub mod io;
+mod math;
+pub mod membership;
+pub mod norm;
+mod quad;
+pub mod rule;
+pub mod spec;
+pub mod surface;
+
+pub use defuzz::{Defuzzifier, Integration, Method};
+pub use engine::{Engine, Scratch};
+pub use error::{Error, Result};
+pub use membership::MembershipFunction;
+pub use norm::{SNorm, TNorm};
+pub use rule::Hedge;
+pub use spec::{
+    EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec, TermSpec,
+};
+pub use surface::Surface;
+
+#[cfg(feature = "std")]
+impl Engine {
+    /// Parses a YAML rule base and builds the engine.
+    pub fn from_yaml_str(text: &str) -> Result<Engine> {
+        Engine::new(io::yaml::parse(text)?)
+    }
+
+    /// Reads a YAML rule base from a file and builds the engine.
+    pub fn from_yaml_file(path: impl AsRef<std::path::Path>) -> Result<Engine> {
+        Engine::new(io::yaml::read_file(path)?)
+    }
+
+    /// The engine's specification as YAML.
+    pub fn to_yaml(&self) -> Result<alloc::string::String> {
+        io::yaml::write(self.spec())
+    }
+}

@@ -1,0 +1,80 @@
+//! The few elementary functions the engine needs, from `std` when it is there (the platform's
+//! libm is the fastest) and from the `libm` crate in `no_std` builds.
+
+#[cfg(feature = "std")]
+mod imp {
+    #[inline]
+    pub fn exp(x: f64) -> f64 {
+        x.exp()
+    }
+    #[inline]
+    pub fn ln(x: f64) -> f64 {
+        x.ln()
+    }
+    #[inline]
+    pub fn sqrt(x: f64) -> f64 {
+        x.sqrt()
+    }
+    #[inline]
+    pub fn powf(x: f64, y: f64) -> f64 {
+        x.powf(y)
+    }
+}
+
+#[cfg(not(feature = "std"))]
+mod imp {
+    #[inline]
+    pub fn exp(x: f64) -> f64 {
+        libm::exp(x)
+    }
+    #[inline]
+    pub fn ln(x: f64) -> f64 {
+        libm::log(x)
+    }
+    #[inline]
+    pub fn sqrt(x: f64) -> f64 {
+        libm::sqrt(x)
+    }
+    #[inline]
+    pub fn powf(x: f64, y: f64) -> f64 {
+        libm::pow(x, y)
+    }
+}
+
+pub use imp::{exp, ln, powf, sqrt};
+
+/// The error function (no platform version exists in `std`).
+#[inline]
+pub fn erf(x: f64) -> f64 {
+    crate::erf::erf(x)
+}
+
+/// The complementary error function, accurate in the tails where `1 - erf` cancels.
+#[inline]
+pub fn erfc(x: f64) -> f64 {
+    crate::erf::erfc(x)
+}
+
+/// `erf(b) - erf(a)` computed without cancellation when both lie in the same tail.
+#[inline]
+pub fn erf_diff(a: f64, b: f64) -> f64 {
+    if a > 0.5 && b > 0.5 {
+        erfc(a) - erfc(b)
+    } else if a < -0.5 && b < -0.5 {
+        erfc(-b) - erfc(-a)
+    } else {
+        erf(b) - erf(a)
+    }
+}
+
+/// The larger of two numbers that are known not to be NaN (compiles to one `maxpd`).
+#[inline(always)]
+pub fn fmax(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// The smaller of two numbers that are known not to be NaN.
+#[inline(always)]
+pub fn fmin(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}

@@ -1,0 +1,574 @@
+//! Membership functions: the closed family of shapes a linguistic term can take.
+//!
+//! Gaussian comes first (the seed paper's choice); the rest are the shapes MATLAB's Fuzzy Logic
+//! Toolbox, Octave's fuzzy-logic-toolkit and fuzzylite share. Parameters are named, validated by
+//! [`MembershipFunction::validate`], and written in YAML as `{ type: gaussian, mean: 0, sigma: 1 }`.
+
+use crate::envelope::{Segment, Segments, Shape};
+use crate::math::{exp, powf};
+use alloc::format;
+use alloc::string::String;
+use serde::{Deserialize, Serialize};
+
+/// A membership function `mu(x)` with values in `[0, 1]` (a `constant` may be any finite value).
+///
+/// ```
+/// use fuzzy_core::MembershipFunction;
+/// let z = MembershipFunction::Gaussian { mean: 0.0, sigma: 1.0 };
+/// assert_eq!(z.degree(0.0), 1.0);
+/// assert!((z.degree(1.0) - (-0.5f64).exp()).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum MembershipFunction {
+    /// `exp(-(x - mean)^2 / (2 sigma^2))` (MATLAB `gaussmf [sigma mean]`). `sigma > 0`.
+    Gaussian {
+        /// Centre.
+        mean: f64,
+        /// Standard deviation, `> 0`.
+        sigma: f64,
+    },
+    /// Two-sided Gaussian (MATLAB `gauss2mf [sigma1 mean1 sigma2 mean2]`): the left flank of the
+    /// first Gaussian below `mean1`, the right flank of the second above `mean2`, 1 between.
+    Gaussian2 {
+        /// Centre of the left flank.
+        mean1: f64,
+        /// Width of the left flank, `> 0`.
+        sigma1: f64,
+        /// Centre of the right flank.
+        mean2: f64,
+        /// Width of the right flank, `> 0`.
+        sigma2: f64,
+    },
+    /// Triangle with feet `a`, `c` and peak `b`, `a <= b <= c` (MATLAB `trimf`).
+    Triangle {
+        /// Left foot.
+        a: f64,
+        /// Peak.
+        b: f64,
+        /// Right foot.
+        c: f64,
+    },
+    /// Trapezoid with feet `a`, `d` and shoulders `b`, `c`, `a <= b <= c <= d` (MATLAB `trapmf`).
+    Trapezoid {
+        /// Left foot.
+        a: f64,
+        /// Left shoulder.
+        b: f64,
+        /// Right shoulder.
+        c: f64,
+        /// Right foot.
+        d: f64,
+    },
+    /// Generalised bell `1 / (1 + |(x - center)/width|^(2 slope))` (MATLAB `gbellmf [a b c]`).
+    Bell {
+        /// Half width `a`, `> 0`.
+        width: f64,
+        /// Slope exponent `b`, `> 0`.
+        slope: f64,
+        /// Centre `c`.
+        center: f64,
+    },
+    /// Sigmoid `1 / (1 + exp(-slope (x - center)))` (MATLAB `sigmf [a c]`).
+    Sigmoid {
+        /// Slope `a` (negative opens to the left).
+        slope: f64,
+        /// Inflection point `c`.
+        center: f64,
+    },
+    /// `|sig1(x) - sig2(x)|` (MATLAB `dsigmf [a1 c1 a2 c2]`, fuzzylite `SigmoidDifference`).
+    DiffSigmoid {
+        /// Slope of the first sigmoid.
+        slope1: f64,
+        /// Centre of the first sigmoid.
+        center1: f64,
+        /// Slope of the second sigmoid.
+        slope2: f64,
+        /// Centre of the second sigmoid.
+        center2: f64,
+    },
+    /// `sig1(x) * sig2(x)` (MATLAB `psigmf [a1 c1 a2 c2]`, fuzzylite `SigmoidProduct`).
+    ProdSigmoid {
+        /// Slope of the first sigmoid.
+        slope1: f64,
+        /// Centre of the first sigmoid.
+        center1: f64,
+        /// Slope of the second sigmoid.
+        slope2: f64,
+        /// Centre of the second sigmoid.
+        center2: f64,
+    },
+    /// S-shaped spline from 0 at `start` to 1 at `end`, `start <= end` (MATLAB `smf`).
+    SShape {
+        /// Foot.
+        start: f64,
+        /// Shoulder.
+        end: f64,
+    },
+    /// Z-shaped spline from 1 at `start` to 0 at `end`, `start <= end` (MATLAB `zmf`).
+    ZShape {
+        /// Shoulder.
+        start: f64,
+        /// Foot.
+        end: f64,
+    },
+    /// Pi shape: S rising over `[a, b]`, Z falling over `[c, d]`, `a <= b <= c <= d` (`pimf`).
+    PiShape {
+        /// Left foot.
+        a: f64,
+        /// Left shoulder.
+        b: f64,
+        /// Right shoulder.
+        c: f64,
+        /// Right foot.
+        d: f64,
+    },
+    /// 1 on `[start, end]`, 0 elsewhere, `start <= end`.
+    Rectangle {
+        /// Left edge.
+        start: f64,
+        /// Right edge.
+        end: f64,
+    },
+    /// The same value everywhere.
+    Constant {
+        /// The value.
+        value: f64,
+    },
+}
+
+#[inline]
+fn sigmoid(slope: f64, center: f64, x: f64) -> f64 {
+    1.0 / (1.0 + exp(-slope * (x - center)))
+}
+
+#[inline]
+fn s_shape(start: f64, end: f64, x: f64) -> f64 {
+    if x <= start {
+        0.0
+    } else if x >= end {
+        1.0
+    } else if x <= 0.5 * (start + end) {
+        let t = (x - start) / (end - start);
+        2.0 * t * t
+    } else {
+        let t = (x - end) / (end - start);
+        1.0 - 2.0 * t * t
+    }
+}
+
+impl MembershipFunction {
+    /// The degree of membership of `x`. Defined for every finite `x`; NaN gives NaN.
+    #[inline]
+    pub fn degree(&self, x: f64) -> f64 {
+        match *self {
+            Self::Gaussian { mean, sigma } => {
+                let t = (x - mean) / sigma;
+                exp(-0.5 * t * t)
+            }
+            Self::Gaussian2 {
+                mean1,
+                sigma1,
+                mean2,
+                sigma2,
+            } => {
+                let mut y = 1.0;
+                if x < mean1 {
+                    let t = (x - mean1) / sigma1;
+                    y *= exp(-0.5 * t * t);
+                }
+                if x > mean2 {
+                    let t = (x - mean2) / sigma2;
+                    y *= exp(-0.5 * t * t);
+                }
+                y
+            }
+            Self::Triangle { a, b, c } => {
+                if x < a || x > c {
+                    0.0
+                } else if x == b {
+                    1.0
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Self::Trapezoid { a, b, c, d } => {
+                if x < a || x > d {
+                    0.0
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else if x <= c {
+                    1.0
+                } else {
+                    (d - x) / (d - c)
+                }
+            }
+            Self::Bell {
+                width,
+                slope,
+                center,
+            } => 1.0 / (1.0 + powf(((x - center) / width).abs(), 2.0 * slope)),
+            Self::Sigmoid { slope, center } => sigmoid(slope, center, x),
+            Self::DiffSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            } => (sigmoid(slope1, center1, x) - sigmoid(slope2, center2, x)).abs(),
+            Self::ProdSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            } => sigmoid(slope1, center1, x) * sigmoid(slope2, center2, x),
+            Self::SShape { start, end } => s_shape(start, end, x),
+            Self::ZShape { start, end } => 1.0 - s_shape(start, end, x),
+            Self::PiShape { a, b, c, d } => s_shape(a, b, x) * (1.0 - s_shape(c, d, x)),
+            Self::Rectangle { start, end } => {
+                if x >= start && x <= end {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            Self::Constant { value } => value,
+        }
+    }
+
+    /// The MATLAB/Octave name of the shape (`gaussmf`, `trimf`, ...), used in messages.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Gaussian { .. } => "gaussian",
+            Self::Gaussian2 { .. } => "gaussian2",
+            Self::Triangle { .. } => "triangle",
+            Self::Trapezoid { .. } => "trapezoid",
+            Self::Bell { .. } => "bell",
+            Self::Sigmoid { .. } => "sigmoid",
+            Self::DiffSigmoid { .. } => "diff_sigmoid",
+            Self::ProdSigmoid { .. } => "prod_sigmoid",
+            Self::SShape { .. } => "s_shape",
+            Self::ZShape { .. } => "z_shape",
+            Self::PiShape { .. } => "pi_shape",
+            Self::Rectangle { .. } => "rectangle",
+            Self::Constant { .. } => "constant",
+        }
+    }
+
+    /// Checks the parameters: all finite, widths positive, breakpoints in order.
+    /// The message says which parameter and why.
+    pub fn validate(&self) -> Result<(), String> {
+        fn finite(name: &str, v: f64) -> Result<(), String> {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(format!("{name} must be finite, got {v}"))
+            }
+        }
+        fn positive(name: &str, v: f64) -> Result<(), String> {
+            finite(name, v)?;
+            if v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("{name} must be > 0, got {v}"))
+            }
+        }
+        fn ordered(names: &[&str], vals: &[f64]) -> Result<(), String> {
+            for (n, v) in names.iter().zip(vals) {
+                finite(n, *v)?;
+            }
+            for i in 1..vals.len() {
+                if vals[i - 1] > vals[i] {
+                    return Err(format!(
+                        "parameters must satisfy {}, but {} = {} > {} = {}",
+                        names.join(" <= "),
+                        names[i - 1],
+                        vals[i - 1],
+                        names[i],
+                        vals[i]
+                    ));
+                }
+            }
+            Ok(())
+        }
+        match *self {
+            Self::Gaussian { mean, sigma } => {
+                finite("mean", mean)?;
+                positive("sigma", sigma)
+            }
+            Self::Gaussian2 {
+                mean1,
+                sigma1,
+                mean2,
+                sigma2,
+            } => {
+                finite("mean1", mean1)?;
+                finite("mean2", mean2)?;
+                positive("sigma1", sigma1)?;
+                positive("sigma2", sigma2)
+            }
+            Self::Triangle { a, b, c } => {
+                ordered(&["a", "b", "c"], &[a, b, c])?;
+                if a == c {
+                    Err(format!("triangle has zero width (a = c = {a})"))
+                } else {
+                    Ok(())
+                }
+            }
+            Self::Trapezoid { a, b, c, d } => ordered(&["a", "b", "c", "d"], &[a, b, c, d]),
+            Self::Bell {
+                width,
+                slope,
+                center,
+            } => {
+                positive("width", width)?;
+                positive("slope", slope)?;
+                finite("center", center)
+            }
+            Self::Sigmoid { slope, center } => {
+                finite("slope", slope)?;
+                finite("center", center)
+            }
+            Self::DiffSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            }
+            | Self::ProdSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            } => {
+                finite("slope1", slope1)?;
+                finite("center1", center1)?;
+                finite("slope2", slope2)?;
+                finite("center2", center2)
+            }
+            Self::SShape { start, end } | Self::ZShape { start, end } => {
+                ordered(&["start", "end"], &[start, end])?;
+                if start == end {
+                    Err(format!("zero width (start = end = {start})"))
+                } else {
+                    Ok(())
+                }
+            }
+            Self::PiShape { a, b, c, d } => {
+                ordered(&["a", "b", "c", "d"], &[a, b, c, d])?;
+                if a == b || c == d {
+                    Err("pi_shape needs a < b and c < d".into())
+                } else {
+                    Ok(())
+                }
+            }
+            Self::Rectangle { start, end } => ordered(&["start", "end"], &[start, end]),
+            Self::Constant { value } => finite("value", value),
+        }
+    }
+
+    /// The points where the shape changes its formula (kinks and plateau edges), for
+    /// quadrature that must not straddle them. At most four.
+    pub(crate) fn kinks(&self, out: &mut [f64; 4]) -> usize {
+        let pts: &[f64] = match self {
+            Self::Gaussian2 { mean1, mean2, .. } => &[*mean1, *mean2],
+            Self::Triangle { a, b, c } => &[*a, *b, *c],
+            Self::Trapezoid { a, b, c, d } | Self::PiShape { a, b, c, d } => &[*a, *b, *c, *d],
+            Self::SShape { start, end } | Self::ZShape { start, end } => {
+                out[0] = *start;
+                out[1] = 0.5 * (start + end);
+                out[2] = *end;
+                return 3;
+            }
+            Self::Rectangle { start, end } => &[*start, *end],
+            Self::Bell { center, .. } => &[*center],
+            Self::DiffSigmoid { .. } => {
+                // |s1 - s2| has a kink where the two sigmoids cross; no closed form in general.
+                return 0;
+            }
+            _ => &[],
+        };
+        out[..pts.len()].copy_from_slice(pts);
+        pts.len()
+    }
+
+    /// Splits the shape into elementary segments (constant, Gaussian, linear) covering the real
+    /// line, or `None` when it has no such form (bells, sigmoids, splines). The exact centroid
+    /// and the constant-time grid sums work on these.
+    pub(crate) fn segments(&self, out: &mut Segments) -> bool {
+        out.clear();
+        const INF: f64 = f64::INFINITY;
+        let ninf = f64::NEG_INFINITY;
+        let lin = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            let slope = (y1 - y0) / (x1 - x0);
+            Shape::Linear {
+                slope,
+                intercept: y0 - slope * x0,
+            }
+        };
+        match *self {
+            Self::Gaussian { mean, sigma } => {
+                out.push(Segment {
+                    lo: ninf,
+                    hi: INF,
+                    shape: Shape::Gauss {
+                        mean,
+                        sigma,
+                        scale: 1.0,
+                    },
+                });
+            }
+            Self::Gaussian2 {
+                mean1,
+                sigma1,
+                mean2,
+                sigma2,
+            } => {
+                if mean1 <= mean2 {
+                    out.push(Segment {
+                        lo: ninf,
+                        hi: mean1,
+                        shape: Shape::Gauss {
+                            mean: mean1,
+                            sigma: sigma1,
+                            scale: 1.0,
+                        },
+                    });
+                    out.push(Segment {
+                        lo: mean1,
+                        hi: mean2,
+                        shape: Shape::Const(1.0),
+                    });
+                    out.push(Segment {
+                        lo: mean2,
+                        hi: INF,
+                        shape: Shape::Gauss {
+                            mean: mean2,
+                            sigma: sigma2,
+                            scale: 1.0,
+                        },
+                    });
+                } else {
+                    // Between mean2 and mean1 both flanks multiply: a Gaussian again.
+                    let (v1, v2) = (sigma1 * sigma1, sigma2 * sigma2);
+                    let v = v1 * v2 / (v1 + v2);
+                    let mean = v * (mean1 / v1 + mean2 / v2);
+                    let d = mean1 - mean2;
+                    let scale = exp(-0.5 * d * d / (v1 + v2));
+                    out.push(Segment {
+                        lo: ninf,
+                        hi: mean2,
+                        shape: Shape::Gauss {
+                            mean: mean1,
+                            sigma: sigma1,
+                            scale: 1.0,
+                        },
+                    });
+                    out.push(Segment {
+                        lo: mean2,
+                        hi: mean1,
+                        shape: Shape::Gauss {
+                            mean,
+                            sigma: crate::math::sqrt(v),
+                            scale,
+                        },
+                    });
+                    out.push(Segment {
+                        lo: mean1,
+                        hi: INF,
+                        shape: Shape::Gauss {
+                            mean: mean2,
+                            sigma: sigma2,
+                            scale: 1.0,
+                        },
+                    });
+                }
+            }
+            Self::Triangle { a, b, c } => {
+                out.push(Segment {
+                    lo: ninf,
+                    hi: a,
+                    shape: Shape::Const(0.0),
+                });
+                if a < b {
+                    out.push(Segment {
+                        lo: a,
+                        hi: b,
+                        shape: lin(a, 0.0, b, 1.0),
+                    });
+                }
+                if b < c {
+                    out.push(Segment {
+                        lo: b,
+                        hi: c,
+                        shape: lin(b, 1.0, c, 0.0),
+                    });
+                }
+                out.push(Segment {
+                    lo: c,
+                    hi: INF,
+                    shape: Shape::Const(0.0),
+                });
+            }
+            Self::Trapezoid { a, b, c, d } => {
+                out.push(Segment {
+                    lo: ninf,
+                    hi: a,
+                    shape: Shape::Const(0.0),
+                });
+                if a < b {
+                    out.push(Segment {
+                        lo: a,
+                        hi: b,
+                        shape: lin(a, 0.0, b, 1.0),
+                    });
+                }
+                out.push(Segment {
+                    lo: b,
+                    hi: c,
+                    shape: Shape::Const(1.0),
+                });
+                if c < d {
+                    out.push(Segment {
+                        lo: c,
+                        hi: d,
+                        shape: lin(c, 1.0, d, 0.0),
+                    });
+                }
+                out.push(Segment {
+                    lo: d,
+                    hi: INF,
+                    shape: Shape::Const(0.0),
+                });
+            }
+            Self::Rectangle { start, end } => {
+                out.push(Segment {
+                    lo: ninf,
+                    hi: start,
+                    shape: Shape::Const(0.0),
+                });
+                out.push(Segment {
+                    lo: start,
+                    hi: end,
+                    shape: Shape::Const(1.0),
+                });
+                out.push(Segment {
+                    lo: end,
+                    hi: INF,
+                    shape: Shape::Const(0.0),
+                });
+            }
+            Self::Constant { value } => {
+                out.push(Segment {
+                    lo: ninf,
+                    hi: INF,
+                    shape: Shape::Const(value),
+                });
+            }
+            _ => return false,
+        }
+        out.drop_empty();
+        true
+    }
+}

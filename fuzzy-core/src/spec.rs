@@ -1,0 +1,134 @@
+//! The specification of an engine as a file states it: names, numbers and rule text, nothing
+//! resolved. [`EngineSpec`] mirrors the YAML schema one to one (see
+//! `examples/rule-bases/paper_table1.yaml`); [`crate::Engine::new`] validates it once and compiles it.
+
+use crate::defuzz::Defuzzifier;
+use crate::membership::MembershipFunction;
+use crate::norm::{SNorm, TNorm};
+use alloc::string::String;
+use alloc::vec::Vec;
+use serde::{Deserialize, Serialize};
+
+/// A whole rule base: variables, terms and rules.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EngineSpec {
+    /// The engine's name.
+    pub name: String,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
+    /// Input variables, in the order `evaluate` takes them.
+    pub inputs: Vec<InputSpec>,
+    /// Output variables, in the order `evaluate` writes them.
+    pub outputs: Vec<OutputSpec>,
+    /// The rules and the operators that combine them.
+    pub rules: RuleBaseSpec,
+}
+
+/// What an input does with a value outside its range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutOfRange {
+    /// Evaluate the memberships at the value as given (fuzzylite, MATLAB and Octave do this).
+    #[default]
+    AsGiven,
+    /// Clamp the value to the range first.
+    Clamp,
+}
+
+impl OutOfRange {
+    fn is_default(&self) -> bool {
+        *self == OutOfRange::AsGiven
+    }
+}
+
+/// A linguistic term: a name and its membership function.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TermSpec {
+    /// The term's name, e.g. `NB`.
+    pub name: String,
+    /// Its shape, written inline: `{ name: NB, type: gaussian, mean: -6, sigma: 0.85 }`.
+    #[serde(flatten)]
+    pub function: MembershipFunction,
+}
+
+/// An input variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    /// The variable's name, e.g. `E`.
+    pub name: String,
+    /// The universe of discourse `[lo, hi]`, `lo < hi`.
+    pub range: [f64; 2],
+    /// What to do with values outside the range.
+    #[serde(default, skip_serializing_if = "OutOfRange::is_default")]
+    pub out_of_range: OutOfRange,
+    /// The terms.
+    pub terms: Vec<TermSpec>,
+}
+
+/// An output variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSpec {
+    /// The variable's name, e.g. `U`.
+    pub name: String,
+    /// The universe of discourse `[lo, hi]` over which the output set is defuzzified.
+    pub range: [f64; 2],
+    /// How the activated terms combine into one set (default `maximum`).
+    #[serde(default)]
+    pub aggregation: SNorm,
+    /// How a number is read off the set (default `centroid`, exact).
+    #[serde(default)]
+    pub defuzzifier: Defuzzifier,
+    /// The value returned when no rule fires; without one, that case is an error.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub default: Option<f64>,
+    /// The terms.
+    pub terms: Vec<TermSpec>,
+}
+
+/// The rules and their operators.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RuleBaseSpec {
+    /// The t-norm of `and` (default `minimum`).
+    #[serde(default)]
+    pub conjunction: TNorm,
+    /// The s-norm of `or` (default `maximum`).
+    #[serde(default)]
+    pub disjunction: SNorm,
+    /// How a rule's activation shapes its consequent term (default `minimum`, i.e. clipping).
+    #[serde(default)]
+    pub implication: TNorm,
+    /// Text rules: `if E is NB and EC is NB then U is PB`, with `or`, `not`, parentheses, hedges
+    /// (`very`, `somewhat`, `extremely`, `seldom`, `any`) and `with WEIGHT`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub text: Vec<String>,
+    /// Rule tables (two inputs, one output), expanded after the text rules.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tables: Vec<RuleTableSpec>,
+}
+
+/// A two-input rule table like the paper's Table 1: cell `(r, c)` is the output term of the rule
+/// `if COLUMNS is column_terms[c] and ROWS is row_terms[r] then OUTPUT is cells[r][c]`.
+/// A cell `-` (or empty) holds no rule.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RuleTableSpec {
+    /// The input whose terms index the rows.
+    pub rows: String,
+    /// The input whose terms index the columns.
+    pub columns: String,
+    /// The output the cells name terms of.
+    pub output: String,
+    /// The row terms, top to bottom (default: all terms of `rows`, in order).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub row_terms: Option<Vec<String>>,
+    /// The column terms, left to right (default: all terms of `columns`, in order).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub column_terms: Option<Vec<String>>,
+    /// One list of output terms per row.
+    pub cells: Vec<Vec<String>>,
+}

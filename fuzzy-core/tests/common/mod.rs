@@ -1,0 +1,57 @@
+//! Helpers shared by the integration tests: the paper engine and the reference tables.
+
+#![allow(dead_code, clippy::expect_used, clippy::unwrap_used)]
+
+use fuzzy_core::Engine;
+use std::path::PathBuf;
+
+/// The workspace's `testdata/` folder.
+pub fn testdata() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata")
+}
+
+/// The shipped paper rule base.
+pub fn paper_yaml() -> String {
+    std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../examples/rule-bases/paper_table1.yaml"),
+    )
+    .expect("paper_table1.yaml is shipped")
+}
+
+/// The paper engine with the given defuzzifier.
+pub fn paper_engine(defuzzifier: &str) -> Engine {
+    let e = Engine::from_yaml_str(&paper_yaml()).expect("paper engine builds");
+    e.with_defuzzifier(defuzzifier.parse().expect("spec"))
+        .expect("defuzzifier")
+}
+
+/// Rows `(e, ec, u)` of a reference CSV under `testdata/paper-engine/`.
+pub fn reference(name: &str) -> Vec<[f64; 3]> {
+    let path = testdata().join("paper-engine").join(name);
+    let mut r = csv::Reader::from_path(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    r.records()
+        .map(|rec| {
+            let rec = rec.expect("record");
+            let f = |i: usize| rec[i].trim().parse::<f64>().expect("number");
+            [f(0), f(1), f(2)]
+        })
+        .collect()
+}
+
+/// The largest absolute difference between the engine and a reference table, and where.
+pub fn max_error(engine: &Engine, rows: &[[f64; 3]]) -> (f64, [f64; 3]) {
+    let mut s = engine.scratch();
+    let mut out = [0.0];
+    let mut worst = (0.0, [0.0; 3]);
+    for row in rows {
+        engine
+            .evaluate(&row[..2], &mut out, &mut s)
+            .expect("evaluates");
+        let d = (out[0] - row[2]).abs();
+        assert!(d.is_finite(), "non-finite at {row:?}: {}", out[0]);
+        if d > worst.0 {
+            worst = (d, *row);
+        }
+    }
+    worst
+}
