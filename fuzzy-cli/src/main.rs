@@ -9,7 +9,7 @@
 mod number;
 
 use clap::{Parser, Subcommand};
-use fuzzy_core::{Defuzzifier, Engine};
+use fuzzy_core::{Defuzzifier, Engine, Integration};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -34,8 +34,10 @@ enum Command {
         /// CSV with a header naming the input variables (any order; extra columns are an error).
         #[arg(long)]
         input: PathBuf,
-        /// Override every output's defuzzifier: centroid (exact), centroid-midpoint:N
-        /// (fuzzylite), centroid-trapezoid:N (Octave), centroid-samples:N (MATLAB), bisector-..., mom-...
+        /// Override every output's defuzzifier: `centroid` (exact), `centroid-midpoint:N`
+        /// (fuzzylite: midpoint rule on N cells, and activations below 1e-6 do not fire, as in
+        /// fuzzylite), `centroid-trapezoid:N` (Octave), `centroid-samples:N` (MATLAB); also
+        /// bisector-, som-, mom-, lom- with the same integrations.
         #[arg(long)]
         defuzzifier: Option<String>,
     },

@@ -19,8 +19,9 @@ pub enum Integration {
     /// Gauss-Kronrod quadrature between the terms' kinks.
     #[default]
     Exact,
-    /// fuzzylite's midpoint rule: `cells` cells, `x_i = lo + (i + 0.5) dx`. It also carries
-    /// fuzzylite's rule that an activation below 1e-6 does not fire.
+    /// fuzzylite's midpoint rule: `cells` cells, `x_i = lo + (i + 0.5) dx`. (fuzzylite's other
+    /// habit, that an activation below 1e-6 does not fire, is the rule base's
+    /// `firing_threshold`.)
     Midpoint {
         /// Number of cells (fuzzylite's `resolution`).
         cells: usize,
@@ -44,15 +45,6 @@ impl Integration {
             Integration::Exact => None,
             Integration::Midpoint { cells } => Some(cells),
             Integration::Trapezoid { points } | Integration::Samples { points } => Some(points),
-        }
-    }
-
-    /// The fuzzylite firing threshold this integration carries (activations below it do not
-    /// fire), or 0.
-    pub fn firing_threshold(&self) -> f64 {
-        match self {
-            Integration::Midpoint { .. } => 1e-6,
-            _ => 0.0,
         }
     }
 

@@ -22,8 +22,14 @@ use alloc::sync::Arc;
 use alloc::vec;
 use alloc::vec::Vec;
 
+/// fuzzylite's firing threshold: it compares activations with 0 to within 1e-6.
+pub const FUZZYLITE_THRESHOLD: f64 = 1e-6;
+
 /// The largest grid (points times output terms) an output may tabulate.
 const MAX_TABLE: usize = 20_000_000;
+
+/// Samples per output range with which the quadrature looks for changes of formula.
+const SAMPLES: usize = 64;
 
 /// Below this many grid-point-term products a straight loop beats walking the envelope.
 const DIRECT_LIMIT: usize = 0;
@@ -424,6 +430,13 @@ impl Engine {
             n_mu += v.terms.len();
         }
         let implication = spec.rules.implication;
+        let ft = spec.rules.firing_threshold;
+        if !(0.0..1.0).contains(&ft) {
+            return Err(param(
+                "rules.firing_threshold".into(),
+                format!("must be in [0, 1), got {ft}"),
+            ));
+        }
         let mut outputs = Vec::new();
         let mut n_cuts = 0;
         for (i, v) in spec.outputs.iter().enumerate() {
@@ -440,7 +453,13 @@ impl Engine {
                     return Err(param(format!("{path}.default"), "must be finite or NaN"));
                 }
             }
-            outputs.push(build_output(&path, v, implication, n_cuts)?);
+            outputs.push(build_output(
+                &path,
+                v,
+                implication,
+                spec.rules.firing_threshold,
+                n_cuts,
+            )?);
             n_cuts += v.terms.len();
         }
         // Rules.
@@ -606,6 +625,24 @@ impl Engine {
         Engine::new(spec)
     }
 
+    /// The same engine with another firing threshold (1e-6 reproduces fuzzylite).
+    pub fn with_firing_threshold(&self, threshold: f64) -> Result<Engine> {
+        let mut spec = self.spec.clone();
+        spec.rules.firing_threshold = threshold;
+        Engine::new(spec)
+    }
+
+    /// The same engine evaluated as fuzzylite does: the midpoint rule on `cells` cells for every
+    /// output, and activations below 1e-6 not firing.
+    pub fn fuzzylite_compatible(&self, cells: usize) -> Result<Engine> {
+        let mut spec = self.spec.clone();
+        spec.rules.firing_threshold = FUZZYLITE_THRESHOLD;
+        for o in &mut spec.outputs {
+            o.defuzzifier.integration = Integration::Midpoint { cells };
+        }
+        Engine::new(spec)
+    }
+
     /// Work space sized for this engine.
     pub fn scratch(&self) -> Scratch {
         let max_terms = self
@@ -629,7 +666,7 @@ impl Engine {
             acts: Vec::with_capacity(self.consequents.len()),
             env: Envelope::with_capacity(max_terms),
             buf: vec![0.0; max_grid],
-            kinks: Vec::with_capacity(4 * max_terms + 2),
+            kinks: Vec::with_capacity(2 * (4 * max_terms + SAMPLES + 2)),
             quad: Vec::with_capacity(128),
             pieces: Vec::with_capacity(8 * max_terms * max_terms + 16),
         }
@@ -656,7 +693,7 @@ impl Engine {
             && s.acts.capacity() >= self.consequents.len()
             && s.env.capacity_terms() >= max_terms
             && s.buf.len() >= max_grid
-            && s.kinks.capacity() >= 4 * max_terms + 2
+            && s.kinks.capacity() >= 2 * (4 * max_terms + SAMPLES + 2)
             && s.quad.capacity() >= 128
             && s.pieces.capacity() >= 8 * max_terms * max_terms + 16
     }
@@ -853,7 +890,7 @@ impl Engine {
                 let (m0, m1) = if walked {
                     (sum.m0, sum.m1)
                 } else {
-                    self.quadrature(o, cuts, acts, kinks, quad)
+                    self.quadrature(o, cuts, acts, kinks, quad, SAMPLES)
                 };
                 ratio(m1, m0)
             }
@@ -1013,6 +1050,33 @@ impl Engine {
         v
     }
 
+    /// Which formula the aggregated set follows at `x`: the term on top and whether it is
+    /// clipped (max aggregation), or which activated terms are clipped (other aggregations).
+    fn set_state(&self, o: usize, cuts: &[f64], acts: &[(u32, u32, f64)], x: f64) -> u64 {
+        let out = &self.outputs[o];
+        if out.per_term {
+            let (mut best, mut arg, mut clipped) = (f64::NEG_INFINITY, 0u64, false);
+            for (k, &c) in cuts.iter().enumerate() {
+                if c > 0.0 {
+                    let mu = out.terms[k].degree(x);
+                    let v = self.implication.apply(c, mu);
+                    if v > best {
+                        (best, arg, clipped) = (v, k as u64, mu > c);
+                    }
+                }
+            }
+            arg << 1 | clipped as u64
+        } else {
+            let mut state = 0u64;
+            for (i, &(oo, t, a)) in acts.iter().enumerate() {
+                if oo as usize == o && out.terms[t as usize].degree(x) > a {
+                    state ^= 1 << (i % 64);
+                }
+            }
+            state
+        }
+    }
+
     /// Adaptive quadrature of the aggregated set between the active terms' kinks.
     fn quadrature(
         &self,
@@ -1021,6 +1085,7 @@ impl Engine {
         acts: &[(u32, u32, f64)],
         kinks: &mut Vec<f64>,
         stack: &mut Vec<(f64, f64)>,
+        samples: usize,
     ) -> (f64, f64) {
         let out = &self.outputs[o];
         kinks.clear();
@@ -1043,14 +1108,60 @@ impl Engine {
                 }
             }
         }
+        // Sample the set between the kinks too, and wherever the set changes its formula between
+        // two samples (another term on top, a term entering or leaving its clipped plateau),
+        // locate the change by bisection: quadrature must not straddle a kink it cannot see.
+        for i in 1..samples {
+            if kinks.len() < kinks.capacity() {
+                kinks.push(out.lo + (out.hi - out.lo) * i as f64 / samples as f64);
+            }
+        }
+        kinks.sort_unstable_by(f64::total_cmp);
+        let n_samples = kinks.len();
+        for i in 1..n_samples {
+            let (a, b) = (kinks[i - 1], kinks[i]);
+            let sb = self.set_state(o, cuts, acts, b);
+            let (mut lo, mut s_lo) = (a, self.set_state(o, cuts, acts, a));
+            // Locate the changes of formula in (lo, b] one after the other.
+            let mut guard = 16;
+            while s_lo != sb && b > lo && guard > 0 && kinks.len() < kinks.capacity() {
+                guard -= 1;
+                let (mut l, mut r) = (lo, b);
+                for _ in 0..64 {
+                    let m = 0.5 * (l + r);
+                    if m <= l || m >= r {
+                        break;
+                    }
+                    if self.set_state(o, cuts, acts, m) == s_lo {
+                        l = m;
+                    } else {
+                        r = m;
+                    }
+                }
+                kinks.push(0.5 * (l + r));
+                lo = r;
+                s_lo = self.set_state(o, cuts, acts, r);
+            }
+        }
         kinks.sort_unstable_by(f64::total_cmp);
         let mut f = |x: f64| self.set_value(o, cuts, acts, x);
         let (mut m0, mut m1) = (0.0, 0.0);
         let mut budget = 20_000;
-        let width = out.hi - out.lo;
+        // The set is at most its largest activation (at most 1 for Constant terms above 1):
+        // the tolerance is relative to that, so tiny activations integrate as precisely.
+        let scale = if out.per_term {
+            cuts.iter().copied().fold(0.0, fmax)
+        } else {
+            acts.iter()
+                .filter(|a| a.0 as usize == o)
+                .map(|a| a.2)
+                .fold(0.0, fmax)
+        };
+        let peak = out.terms.iter().map(|t| t.degree_bound()).fold(1.0, fmax);
+        let scale = fmax(scale * peak, f64::MIN_POSITIVE);
         for w in kinks.windows(2) {
             if w[1] > w[0] {
-                let tol = 1e-14 * (w[1] - w[0]) / width;
+                let tol = 1e-15 * scale * (w[1] - w[0]);
                 let (a, b) = quad::moments(&mut f, w[0], w[1], tol, &mut budget, stack);
                 m0 += a;
                 m1 += b;
@@ -1154,6 +1265,7 @@ fn build_output(
     path: &str,
     v: &crate::spec::OutputSpec,
     implication: TNorm,
+    threshold: f64,
     cut_offset: usize,
 ) -> Result<Output> {
     let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function).collect();
@@ -1225,7 +1337,7 @@ fn build_output(
         per_term,
         segments,
         grid,
-        threshold: d.integration.firing_threshold(),
+        threshold,
     })
 }
 
@@ -1434,8 +1546,150 @@ fn grid_non_centroid(
 }
 
 #[cfg(test)]
+impl Engine {
+    /// The centroid of output 0 by adaptive quadrature alone (no envelope walk), for tests.
+    fn centroid_by_quadrature(&self, inputs: &[f64]) -> Option<f64> {
+        let mut s = self.scratch();
+        let mut out = vec![0.0; self.outputs.len()];
+        self.evaluate(inputs, &mut out, &mut s).ok()?;
+        let nt = self.outputs[0].terms.len();
+        let cuts = s.cuts[..nt].to_vec();
+        let mut kinks = Vec::with_capacity(20_000);
+        let (m0, m1) = self.quadrature(0, &cuts, &s.acts.clone(), &mut kinks, &mut s.quad, 4096);
+        ratio(m1, m0)
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    fn shapes(gauss: bool) -> impl Strategy<Value = MembershipFunction> {
+        use MembershipFunction as M;
+        let g = prop_oneof![
+            (-4f64..4.0, 0.1f64..2.0).prop_map(|(mean, sigma)| M::Gaussian { mean, sigma }),
+            (-4f64..4.0, 0.1f64..2.0, -4f64..4.0, 0.1f64..2.0).prop_map(
+                |(mean1, sigma1, mean2, sigma2)| M::Gaussian2 {
+                    mean1,
+                    sigma1,
+                    mean2,
+                    sigma2
+                }
+            ),
+            (0.05f64..0.9).prop_map(|value| M::Constant { value }),
+        ]
+        .boxed();
+        let l = prop_oneof![
+            (-4f64..4.0, 0f64..3.0, 0f64..3.0).prop_map(|(a, d1, d2)| M::Triangle {
+                a,
+                b: a + d1,
+                c: a + d1 + d2 + 0.05
+            }),
+            (-4f64..4.0, 0f64..2.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2, d3)| {
+                M::Trapezoid {
+                    a,
+                    b: a + d1,
+                    c: a + d1 + d2,
+                    d: a + d1 + d2 + d3,
+                }
+            }),
+            (-4f64..4.0, 0.1f64..3.0).prop_map(|(start, w)| M::Rectangle {
+                start,
+                end: start + w
+            }),
+            (0.05f64..0.9).prop_map(|value| M::Constant { value }),
+        ]
+        .boxed();
+        if gauss { g } else { l }
+    }
+
+    /// An engine whose cuts are the input memberships of `x`: rule k maps term k to term k.
+    fn engine(outs: &[MembershipFunction], implication: TNorm) -> Engine {
+        use crate::spec::*;
+        let terms: Vec<TermSpec> = outs
+            .iter()
+            .enumerate()
+            .map(|(i, f)| TermSpec {
+                name: format!("t{i}"),
+                function: *f,
+            })
+            .collect();
+        let ins: Vec<TermSpec> = (0..outs.len())
+            .map(|i| TermSpec {
+                name: format!("t{i}"),
+                function: MembershipFunction::Gaussian {
+                    mean: i as f64 - 2.0,
+                    sigma: 0.7,
+                },
+            })
+            .collect();
+        let text = (0..outs.len())
+            .map(|i| format!("if x is t{i} then y is t{i}"))
+            .collect();
+        Engine::new(EngineSpec {
+            name: "t".into(),
+            description: String::new(),
+            inputs: vec![InputSpec {
+                name: "x".into(),
+                range: [-5.0, 5.0],
+                out_of_range: OutOfRange::AsGiven,
+                terms: ins,
+            }],
+            outputs: vec![OutputSpec {
+                name: "y".into(),
+                range: [-5.0, 5.0],
+                aggregation: SNorm::Maximum,
+                defuzzifier: Defuzzifier::EXACT_CENTROID,
+                default: None,
+                terms,
+            }],
+            rules: RuleBaseSpec {
+                conjunction: TNorm::Minimum,
+                disjunction: SNorm::Maximum,
+                implication,
+                firing_threshold: 0.0,
+                text,
+                tables: vec![],
+            },
+        })
+        .unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+        /// The envelope walk (closed form between exact crossings) agrees with brute-force
+        /// adaptive quadrature of max_k T(c_k, mu_k(x)), for both shape families and both
+        /// implications.
+        #[test]
+        fn walk_matches_quadrature(
+            outs in any::<bool>().prop_flat_map(|g| prop::collection::vec(shapes(g), 1..6)),
+            product in any::<bool>(),
+            x in -3f64..3.0,
+        ) {
+            let e = engine(&outs, if product { TNorm::Product } else { TNorm::Minimum });
+            prop_assert!(e.outputs[0].segments.is_some());
+            let walked = e.eval(&[x]).unwrap()[0];
+            let quad = e.centroid_by_quadrature(&[x]).unwrap();
+            prop_assert!((walked - quad).abs() < 1e-9, "walk {walked} vs quadrature {quad}: {outs:?}, x = {x}");
+        }
+
+        /// The equal-width walk agrees with quadrature on uniform and non-uniform centres.
+        #[test]
+        fn equal_width_walk_matches_quadrature(
+            means in prop::collection::vec(-5f64..5.0, 1..8),
+            sigma in 0.2f64..2.0,
+            x in -3f64..3.0,
+        ) {
+            let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian { mean, sigma }).collect();
+            let e = engine(&outs, TNorm::Minimum);
+            prop_assert!(e.outputs[0].equal_width.is_some());
+            let walked = e.eval(&[x]).unwrap()[0];
+            let quad = e.centroid_by_quadrature(&[x]).unwrap();
+            prop_assert!((walked - quad).abs() < 1e-9, "walk {walked} vs quadrature {quad}: {means:?}, sigma {sigma}, x = {x}");
+        }
+    }
 
     fn assert_send_sync<T: Send + Sync>() {}
 

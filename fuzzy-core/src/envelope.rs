@@ -25,12 +25,15 @@ pub enum Shape {
         /// Height factor (`> 0`).
         scale: f64,
     },
-    /// `slope * x + intercept`.
+    /// `y0 + slope * (x - x0)`, anchored at a point of its segment (a foot, where the value is
+    /// small) so that values near the anchor carry no cancellation.
     Linear {
         /// Slope.
         slope: f64,
-        /// Value at 0.
-        intercept: f64,
+        /// Anchor abscissa.
+        x0: f64,
+        /// Value at the anchor.
+        y0: f64,
     },
 }
 
@@ -44,7 +47,7 @@ impl Shape {
                 let t = (x - mean) / sigma;
                 scale * exp(-0.5 * t * t)
             }
-            Shape::Linear { slope, intercept } => slope * x + intercept,
+            Shape::Linear { slope, x0, y0 } => y0 + slope * (x - x0),
         }
     }
 
@@ -58,9 +61,10 @@ impl Shape {
                 sigma,
                 scale: scale * f,
             },
-            Shape::Linear { slope, intercept } => Shape::Linear {
+            Shape::Linear { slope, x0, y0 } => Shape::Linear {
                 slope: slope * f,
-                intercept: intercept * f,
+                x0,
+                y0: y0 * f,
             },
         }
     }
@@ -71,9 +75,12 @@ impl Shape {
         let w = b - a;
         match *self {
             Shape::Const(v) => (v * w, v * w * 0.5 * (a + b)),
-            Shape::Linear { slope, intercept } => {
-                let m0 = w * (slope * 0.5 * (a + b) + intercept);
-                let m1 = w * (slope * (a * a + a * b + b * b) / 3.0 + intercept * 0.5 * (a + b));
+            Shape::Linear { slope, x0, y0 } => {
+                // In u = x - x0: m0 = w (y0 + s (ua + ub)/2), m1 = x0 m0 + w (y0 (ua + ub)/2 + s (ua^2 + ua ub + ub^2)/3).
+                let (ua, ub) = (a - x0, b - x0);
+                let m0 = w * (y0 + slope * 0.5 * (ua + ub));
+                let m1 = x0 * m0
+                    + w * (y0 * 0.5 * (ua + ub) + slope * (ua * ua + ua * ub + ub * ub) / 3.0);
                 (m0, m1)
             }
             Shape::Gauss { mean, sigma, scale } => {
@@ -109,13 +116,15 @@ pub struct Segment {
     pub shape: Shape,
 }
 
-/// Maximum number of segments of one (clipped) term.
-pub const MAX_SEGMENTS: usize = 8;
+/// Maximum number of segments of one (clipped) term: a shape has at most 5 segments, and
+/// clipping splits each into at most 3.
+pub const MAX_SEGMENTS: usize = 16;
 
 /// A short, fixed-capacity list of segments (no allocation).
 #[derive(Clone, Copy, Debug)]
 pub struct Segments {
     len: usize,
+    overflow: bool,
     items: [Segment; MAX_SEGMENTS],
 }
 
@@ -123,6 +132,7 @@ impl Default for Segments {
     fn default() -> Self {
         Segments {
             len: 0,
+            overflow: false,
             items: [Segment {
                 lo: 0.0,
                 hi: 0.0,
@@ -136,14 +146,28 @@ impl Segments {
     /// Empties the list.
     pub fn clear(&mut self) {
         self.len = 0;
+        self.overflow = false;
     }
-    /// Appends a segment; silently ignores overflow (never reached by the shapes we build).
+
+    /// Whether a push did not fit.
+    pub fn overflowed(&self) -> bool {
+        self.overflow
+    }
+    /// Appends a segment of positive width (empty ones are skipped). The capacity covers every
+    /// shape this crate builds; should it ever be exceeded, the list is marked overflowed and
+    /// the envelope walk declines (the engine then integrates by quadrature).
     pub fn push(&mut self, s: Segment) {
+        if !(s.hi > s.lo) {
+            return;
+        }
         if self.len < MAX_SEGMENTS {
             self.items[self.len] = s;
             self.len += 1;
+        } else {
+            self.overflow = true;
         }
     }
+
     /// Removes segments of zero width.
     pub fn drop_empty(&mut self) {
         let mut j = 0;
@@ -188,9 +212,31 @@ pub struct Piece {
     pub term: u32,
     /// `shape = factor * mu_term` on the piece (1 for min implication, the cut for product).
     pub factor: f64,
-    /// For a Gaussian piece, `[E(lo), g(lo), E(hi), g(hi)]` when the builder already knows them
-    /// (`E(x) = erf((x - mean)/(sigma sqrt 2))`, `g` the unscaled Gaussian); NaN otherwise.
+    /// For a Gaussian piece, `[v(lo), g(lo), v(hi), g(hi)]` when the builder already knows them,
+    /// NaN otherwise: `g` is the unscaled Gaussian and `v(x) = sign(z) erfc(|z|)` with
+    /// `z = (x - mean)/(sigma sqrt 2)`, the signed complement of `erf(z) = sign(z) (1 - |v|)`,
+    /// which keeps differences of erf in the tails free of cancellation.
     pub known: [f64; 4],
+}
+
+/// `erf(z_b) - erf(z_a)` from signed complements `v = sign(z) erfc(|z|)`.
+#[inline]
+pub fn erf_gap(va: f64, vb: f64) -> f64 {
+    // The sign bit carries the sign of z, also when erfc underflows to 0 (v = -0.0).
+    let sign = |v: f64| if v.is_sign_negative() { -1.0 } else { 1.0 };
+    let (sa, sb) = (sign(va), sign(vb));
+    if sa == sb {
+        sa * (va.abs() - vb.abs())
+    } else {
+        sb * (1.0 - vb.abs()) - sa * (1.0 - va.abs())
+    }
+}
+
+/// The signed complement `sign(z) erfc(|z|)` of `erf(z)` (see [`Piece::known`]).
+#[inline]
+pub fn signed_erfc(z: f64) -> f64 {
+    let q = crate::math::erfc(z.abs());
+    if z < 0.0 { -q } else { q }
 }
 
 /// No endpoint values known.
@@ -203,8 +249,8 @@ impl Piece {
         if let Shape::Gauss { mean, sigma, scale } = self.shape {
             if !(self.known[0].is_nan() || self.known[2].is_nan()) {
                 const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
-                let [ea, ga, eb, gb] = self.known;
-                let m0 = scale * sigma * SQRT_HALF_PI * (eb - ea);
+                let [va, ga, vb, gb] = self.known;
+                let m0 = scale * sigma * SQRT_HALF_PI * erf_gap(va, vb);
                 return (m0, mean * m0 + scale * sigma * sigma * (ga - gb));
             }
         }
@@ -316,9 +362,9 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
                 shape,
             });
         }
-        Shape::Linear { slope, intercept } => {
-            let va = slope * a + intercept;
-            let vb = slope * b + intercept;
+        Shape::Linear { slope, x0, y0 } => {
+            let va = shape.value(a);
+            let vb = shape.value(b);
             if va <= c && vb <= c {
                 out.push(Segment {
                     lo: a,
@@ -332,7 +378,7 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
                     shape: Shape::Const(c),
                 });
             } else {
-                let xc = fmin(fmax((c - intercept) / slope, a), b);
+                let xc = fmin(fmax(x0 + (c - y0) / slope, a), b);
                 if va < c {
                     out.push(Segment {
                         lo: a,
@@ -375,7 +421,13 @@ fn log_quad(s: &Shape, x: f64) -> (f64, f64, f64) {
     }
 }
 
-const TOL: f64 = 1e-12;
+/// Two shapes whose values differ by less than this (relative) at a point count as equal there,
+/// and their slopes decide which is above: crossing points are computed only to about 1e-15
+/// in x, and a value near a crossing inherits that error relative to its own size.
+const TOL: f64 = 1e-10;
+
+/// A few units in the last place of an abscissa.
+const X_ULPS: f64 = 4.0 * f64::EPSILON;
 
 /// The first point in `[a, b)` from which `s` lies strictly above `d`, if any.
 #[inline]
@@ -386,18 +438,24 @@ fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
             Shape::Linear { slope, .. } => slope,
             _ => 0.0,
         };
-        let q0 = (sa - da) / fmax(fmax(sa.abs(), da.abs()), 1e-300);
-        let q1 = slope(s) - slope(d);
-        if q0 > TOL {
+        let (ss, sd) = (slope(s), slope(d));
+        let diff = sa - da;
+        // Equal within rounding: relative, plus what an x rounded to 1 ulp does to the values.
+        let tol = TOL * fmax(sa.abs(), da.abs())
+            + X_ULPS * (a.abs() + 1.0) * (ss.abs() + sd.abs())
+            + 1e-300;
+        let q1 = ss - sd;
+        if diff > tol {
             return Some(a);
         }
         if q1 > 0.0 {
-            if q0 >= -TOL {
+            if diff >= -tol {
                 return Some(a);
             }
-            let t = -(sa - da) / q1;
-            if t > eps && a + t < b {
-                return Some(a + t);
+            // An upward crossing within eps of a counts as at a.
+            let t = fmax(-diff / q1, 0.0);
+            if a + t < b {
+                return Some(if t > eps { a + t } else { a });
             }
         }
         return None;
@@ -418,10 +476,11 @@ fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
     let (ls, ds, hs) = log_quad(s, a);
     let (ld, dd, hd) = log_quad(d, a);
     let (q0, q1, q2) = (ls - ld, ds - dd, hs - hd);
-    if q0 > TOL {
+    let tol = TOL + X_ULPS * (a.abs() + 1.0) * (ds.abs() + dd.abs());
+    if q0 > tol {
         return Some(a);
     }
-    if q0 >= -TOL && (q1 > 1e-12 * (ds.abs() + dd.abs()) || (q1 >= 0.0 && q2 > 0.0)) {
+    if q0 >= -tol && (q1 > 1e-12 * (ds.abs() + dd.abs()) || (q1 >= 0.0 && q2 > 0.0)) {
         return Some(a);
     }
     // Smallest t > eps with q(t) = q2 t^2 + q1 t + q0 crossing upwards.
@@ -438,17 +497,19 @@ fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
         if r1 > r2 {
             core::mem::swap(&mut r1, &mut r2);
         }
-        let up = |r: f64| 2.0 * q2 * r + q1 >= 0.0;
-        if r1 > eps && up(r1) {
+        // The first upward crossing; one within eps of a counts as at a (a downward one there
+        // is the crossing just passed).
+        let up = |r: f64| 2.0 * q2 * r + q1 > 0.0;
+        if r1 > -eps && up(r1) {
             r1
-        } else if r2 > eps && up(r2) {
+        } else if r2 > -eps && up(r2) {
             r2
         } else {
             return None;
         }
     };
-    if t > eps && a + t < b {
-        Some(a + t)
+    if a + t < b {
+        Some(if t > eps { a + t } else { a })
     } else {
         None
     }
@@ -505,6 +566,9 @@ impl Envelope {
             if c > 0.0 {
                 let mut out = Segments::default();
                 implicate(segs, c, how, lo, hi, &mut out);
+                if out.overflowed() || segs.overflowed() {
+                    return false;
+                }
                 if out.len > 0 {
                     let factor = if how == Implication::Scale { c } else { 1.0 };
                     self.terms.push((k as u32, factor, out));

@@ -10,11 +10,11 @@
 //!
 //! The erf and exp values the exact integrals need are known at every breakpoint: at midpoints
 //! and range ends they are tabulated when the engine is built, and at a plateau edge of cut `c`
-//! they are `erf(sqrt(-ln c))` and `c`. One `ln`, `sqrt` and `erf` per visible clipped term is all
+//! they are `erfc(sqrt(-ln c))` and `c`. One `ln`, `sqrt` and `erf` per visible clipped term is all
 //! an evaluation computes.
 
-use crate::envelope::{Envelope, Piece, PieceSink, Shape, UNKNOWN};
-use crate::math::{erf, exp, fmax, fmin, ln, sqrt};
+use crate::envelope::{Envelope, Piece, PieceSink, Shape, UNKNOWN, signed_erfc};
+use crate::math::{erfc, exp, fmax, fmin, ln, sqrt};
 use alloc::vec::Vec;
 
 /// `ln` behind a call boundary: LLVM treats the `ln` intrinsic as free to speculate and would
@@ -33,11 +33,11 @@ pub struct EqualWidth {
     /// Term indices sorted by centre.
     order: Vec<u32>,
     means: Vec<f64>,
-    /// `pair_e[j * n + k] = erf(|m_k - m_j| / (2 sigma sqrt 2))`.
+    /// `pair_e[j * n + k] = erfc(|m_k - m_j| / (2 sigma sqrt 2))`.
     pair_e: Vec<f64>,
     /// `pair_g[j * n + k] = exp(-(m_k - m_j)^2 / (8 sigma^2))`, the value where the flanks cross.
     pair_g: Vec<f64>,
-    /// Per term, `(E, g)` at the range ends.
+    /// Per term, `(v, g)` at the range ends (`v` the signed erfc, see `Piece::known`).
     at_lo: Vec<(f64, f64)>,
     at_hi: Vec<(f64, f64)>,
 }
@@ -66,7 +66,7 @@ impl EqualWidth {
         for j in 0..n {
             for k in 0..n {
                 let z = 0.5 * (means[k] - means[j]).abs() / sigma;
-                pair_e[j * n + k] = erf(z * FRAC_1_SQRT_2);
+                pair_e[j * n + k] = crate::math::erfc(z * FRAC_1_SQRT_2);
                 pair_g[j * n + k] = exp(-0.5 * z * z);
             }
         }
@@ -75,7 +75,7 @@ impl EqualWidth {
                 .iter()
                 .map(|&m| {
                     let t = (x - m) / sigma;
-                    (erf(t * FRAC_1_SQRT_2), exp(-0.5 * t * t))
+                    (signed_erfc(t * FRAC_1_SQRT_2), exp(-0.5 * t * t))
                 })
                 .collect()
         };
@@ -96,14 +96,15 @@ impl EqualWidth {
         core::f64::consts::SQRT_2 * self.sigma * env.plateau[t].0
     }
 
-    /// `erf` at the right plateau edge of term `t`.
+    /// `erfc` at the right plateau edge of term `t` (the signed complement there; the left
+    /// edge has its negative).
     #[inline]
     fn edge_erf(&self, env: &mut Envelope, t: usize) -> f64 {
         let e = env.plateau[t].1;
         if !e.is_nan() {
             return e;
         }
-        let e = erf(env.plateau[t].0);
+        let e = erfc(env.plateau[t].0);
         env.plateau[t].1 = e;
         e
     }
@@ -291,8 +292,9 @@ impl EqualWidth {
 mod tests {
     use super::*;
 
+    /// The pieces tile the range without gaps, in order, and are few (the paper's engine).
     #[test]
-    fn print_pieces_for_inspection() {
+    fn pieces_tile_the_range() {
         let s = 1.0 / (2.0 * core::f64::consts::LN_2).sqrt();
         let terms: Vec<(f64, f64)> = (0..7).map(|k| (-6.0 + 2.0 * k as f64, s)).collect();
         let ew = EqualWidth::new(&terms, -6.0, 6.0).unwrap();

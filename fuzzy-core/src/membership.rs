@@ -237,6 +237,14 @@ impl MembershipFunction {
         }
     }
 
+    /// An upper bound of the degree over all `x` (1, or the value of a constant).
+    pub fn degree_bound(&self) -> f64 {
+        match *self {
+            Self::Constant { value } => value.abs().max(1.0),
+            _ => 1.0,
+        }
+    }
+
     /// The MATLAB/Octave name of the shape (`gaussmf`, `trimf`, ...), used in messages.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -400,11 +408,17 @@ impl MembershipFunction {
         out.clear();
         const INF: f64 = f64::INFINITY;
         let ninf = f64::NEG_INFINITY;
+        // A line through (x0, y0) and (x1, y1), anchored at its foot (the end where it is 0).
         let lin = |x0: f64, y0: f64, x1: f64, y1: f64| {
             let slope = (y1 - y0) / (x1 - x0);
-            Shape::Linear {
-                slope,
-                intercept: y0 - slope * x0,
+            if y0 <= y1 {
+                Shape::Linear { slope, x0, y0 }
+            } else {
+                Shape::Linear {
+                    slope,
+                    x0: x1,
+                    y0: y1,
+                }
             }
         };
         match *self {

@@ -50,8 +50,8 @@ fn kronrod(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64, f64) {
     (k0 * h, k1 * h, err)
 }
 
-/// Integrates `f` and `x f` over `[a, b]` to an absolute tolerance `tol` (per unit length),
-/// bisecting at most `budget` times. `stack` is reused work space.
+/// Integrates `f` and `x f` over `[a, b]` to an absolute tolerance `tol` in all, shared among
+/// the subintervals by length, bisecting at most `budget` times. `stack` is reused work space.
 pub fn moments(
     f: &mut dyn FnMut(f64) -> f64,
     a: f64,

@@ -102,6 +102,10 @@ pub struct RuleBaseSpec {
     /// How a rule's activation shapes its consequent term (default `minimum`, i.e. clipping).
     #[serde(default)]
     pub implication: TNorm,
+    /// A rule whose activation is below this does not fire (default 0: every rule with a
+    /// positive activation fires). fuzzylite uses 1e-6: set it to reproduce fuzzylite.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub firing_threshold: f64,
     /// Text rules: `if E is NB and EC is NB then U is PB`, with `or`, `not`, parentheses, hedges
     /// (`very`, `somewhat`, `extremely`, `seldom`, `any`) and `with WEIGHT`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -109,6 +113,10 @@ pub struct RuleBaseSpec {
     /// Rule tables (two inputs, one output), expanded after the text rules.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub tables: Vec<RuleTableSpec>,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// A two-input rule table like the paper's Table 1: cell `(r, c)` is the output term of the rule

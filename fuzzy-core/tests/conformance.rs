@@ -6,7 +6,13 @@ mod common;
 use common::*;
 
 fn check(file: &str, defuzzifier: &str, tol: f64) {
-    let engine = paper_engine(defuzzifier);
+    let mut engine = paper_engine(defuzzifier);
+    if file.starts_with("fuzzylite") {
+        // fuzzylite's rule: an activation below 1e-6 does not fire.
+        engine = engine
+            .with_firing_threshold(fuzzy_core::engine::FUZZYLITE_THRESHOLD)
+            .unwrap();
+    }
     let rows = reference(file);
     assert!(rows.len() >= 121 * 121, "{file} has {} rows", rows.len());
     let (err, at) = max_error(&engine, &rows);
@@ -48,6 +54,19 @@ fn trapezoid_matches_octave_n101() {
 #[test]
 fn trapezoid_matches_octave_n1001() {
     check("octave_n1001.csv", "centroid-trapezoid:1001", 1e-12);
+}
+
+#[test]
+fn fuzzylite_firing_threshold_matters() {
+    // Without fuzzylite's 1e-6 firing rule the midpoint rule is 2.4e-5 away from fuzzylite.
+    let (err, _) = max_error(
+        &paper_engine("centroid-midpoint:100"),
+        &reference("fuzzylite_midpoint_res100.csv"),
+    );
+    assert!(err > 1e-5, "{err}");
+    let compatible = paper_engine("centroid").fuzzylite_compatible(1000).unwrap();
+    let (err, _) = max_error(&compatible, &reference("fuzzylite_midpoint_res1000.csv"));
+    assert!(err < 1e-12, "{err}");
 }
 
 #[test]
