@@ -67,9 +67,15 @@ fn load_engine(path: &std::path::Path, defuzzifier: Option<&str>) -> Result<Engi
         None => Ok(engine),
         Some(spec) => {
             let d: Defuzzifier = spec.parse().map_err(|e| format!("--defuzzifier: {e}"))?;
-            engine
-                .with_defuzzifier(d)
-                .map_err(|e| format!("--defuzzifier {spec}: {e}"))
+            let err = |e: fuzzy_core::Error| format!("--defuzzifier {spec}: {e}");
+            let engine = engine.with_defuzzifier(d).map_err(err)?;
+            match d.integration {
+                // fuzzylite's midpoint rule comes with its firing rule.
+                Integration::Midpoint { .. } => engine
+                    .with_firing_threshold(fuzzy_core::engine::FUZZYLITE_THRESHOLD)
+                    .map_err(err),
+                _ => Ok(engine),
+            }
         }
     }
 }

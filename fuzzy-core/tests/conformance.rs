@@ -2,6 +2,8 @@
 //! an independent closed-form computation, and (for comparison only) scikit-fuzzy 0.5.
 //! The data are in `testdata/paper-engine/` (see its README for provenance).
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod common;
 use common::*;
 

@@ -1,5 +1,7 @@
 //! Property tests of the engine's invariants (proptest).
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 mod common;
 use common::*;
 use fuzzy_core::{Engine, EngineSpec, io::yaml};
