@@ -57,6 +57,16 @@ pub use spec::{
 };
 pub use surface::Surface;
 
+/// The crate README's example, compiled and run as a doctest.
+#[cfg(all(doctest, feature = "std"))]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctest;
+
+/// The workspace README's example, compiled and run as a doctest.
+#[cfg(all(doctest, feature = "std"))]
+#[doc = include_str!("../../README.md")]
+pub struct WorkspaceReadmeDoctest;
+
 #[cfg(feature = "std")]
 impl Engine {
     /// Parses a YAML rule base and builds the engine.
