@@ -36,19 +36,31 @@ fn write_points(name: &str, rows: &[[f64; 3]]) -> PathBuf {
 }
 
 fn fuzzy(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_fuzzy")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_fuzzy"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn check(reference_file: &str, defuzzifier: Option<&str>) {
     let rows = reference(reference_file);
     let points = write_points(&format!("{reference_file}.points.csv"), &rows);
     let engine = paper();
-    let mut args = vec!["eval", engine.to_str().unwrap(), "--input", points.to_str().unwrap()];
+    let mut args = vec![
+        "eval",
+        engine.to_str().unwrap(),
+        "--input",
+        points.to_str().unwrap(),
+    ];
     if let Some(d) = defuzzifier {
         args.extend(["--defuzzifier", d]);
     }
     let out = fuzzy(&args);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("E,EC,U"));
@@ -56,7 +68,10 @@ fn check(reference_file: &str, defuzzifier: Option<&str>) {
     for (line, row) in lines.zip(&rows) {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         assert_eq!((v[0], v[1]), (row[0], row[1]), "inputs echoed exactly");
-        assert!((v[2] - row[2]).abs() < 1e-12, "{reference_file}: {line} vs {row:?}");
+        assert!(
+            (v[2] - row[2]).abs() < 1e-12,
+            "{reference_file}: {line} vs {row:?}"
+        );
         n += 1;
     }
     assert_eq!(n, rows.len());
@@ -69,7 +84,10 @@ fn exact_centroid_by_default() {
 
 #[test]
 fn fuzzylite_midpoint_including_points_outside_the_universe() {
-    check("fuzzylite_midpoint_res100.csv", Some("centroid-midpoint:100"));
+    check(
+        "fuzzylite_midpoint_res100.csv",
+        Some("centroid-midpoint:100"),
+    );
 }
 
 #[test]
@@ -81,10 +99,20 @@ fn octave_trapezoid() {
 fn numbers_read_back_to_the_same_bits() {
     let rows = [[0.1, -1.0 / 3.0, 0.0], [5.999999999999999, 1e-300, 0.0]];
     let points = write_points("bits.csv", &rows);
-    let out = fuzzy(&["eval", paper().to_str().unwrap(), "--input", points.to_str().unwrap()]);
+    let out = fuzzy(&[
+        "eval",
+        paper().to_str().unwrap(),
+        "--input",
+        points.to_str().unwrap(),
+    ]);
     assert!(out.status.success());
     let engine = fuzzy_core::Engine::from_yaml_file(paper()).unwrap();
-    for (line, row) in String::from_utf8(out.stdout).unwrap().lines().skip(1).zip(&rows) {
+    for (line, row) in String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .zip(&rows)
+    {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         let u = engine.eval(&[row[0], row[1]]).unwrap()[0];
         assert_eq!(v[2].to_bits(), u.to_bits(), "{line}");
@@ -94,7 +122,12 @@ fn numbers_read_back_to_the_same_bits() {
 
 fn fails_with(args: &[&str], code: i32, needle: &str) {
     let out = fuzzy(args);
-    assert_eq!(out.status.code(), Some(code), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains(needle), "{args:?}: {err}");
     if code == 1 {
@@ -109,23 +142,68 @@ fn bad_input_is_one_line_and_exit_code_1() {
     let paper = p.to_str().unwrap();
     let bad_number = dir.join("bad_number.csv");
     std::fs::write(&bad_number, "E,EC\n1,2\n3,x\n").unwrap();
-    fails_with(&["eval", paper, "--input", bad_number.to_str().unwrap()], 1, "line 3: `x` is not a number");
+    fails_with(
+        &["eval", paper, "--input", bad_number.to_str().unwrap()],
+        1,
+        "line 3: `x` is not a number",
+    );
     let bad_column = dir.join("bad_column.csv");
     std::fs::write(&bad_column, "E,ECC\n1,2\n").unwrap();
-    fails_with(&["eval", paper, "--input", bad_column.to_str().unwrap()], 1, "column `ECC` is not an input");
+    fails_with(
+        &["eval", paper, "--input", bad_column.to_str().unwrap()],
+        1,
+        "column `ECC` is not an input",
+    );
     let missing_column = dir.join("missing_column.csv");
     std::fs::write(&missing_column, "E\n1\n").unwrap();
-    fails_with(&["eval", paper, "--input", missing_column.to_str().unwrap()], 1, "no column for input `EC`");
+    fails_with(
+        &["eval", paper, "--input", missing_column.to_str().unwrap()],
+        1,
+        "no column for input `EC`",
+    );
     let nan = dir.join("nan.csv");
     std::fs::write(&nan, "E,EC\nnan,0\n").unwrap();
-    fails_with(&["eval", paper, "--input", nan.to_str().unwrap()], 1, "input `E` is NaN");
+    fails_with(
+        &["eval", paper, "--input", nan.to_str().unwrap()],
+        1,
+        "input `E` is NaN",
+    );
     let ok = dir.join("ok.csv");
     std::fs::write(&ok, "EC,E\n0,0\n").unwrap();
-    fails_with(&["eval", paper, "--input", ok.to_str().unwrap(), "--defuzzifier", "median"], 1, "unknown defuzzifier");
-    fails_with(&["eval", "/no/such/engine.yaml", "--input", ok.to_str().unwrap()], 1, "/no/such/engine.yaml");
+    fails_with(
+        &[
+            "eval",
+            paper,
+            "--input",
+            ok.to_str().unwrap(),
+            "--defuzzifier",
+            "median",
+        ],
+        1,
+        "unknown defuzzifier",
+    );
+    fails_with(
+        &[
+            "eval",
+            "/no/such/engine.yaml",
+            "--input",
+            ok.to_str().unwrap(),
+        ],
+        1,
+        "/no/such/engine.yaml",
+    );
     let broken = dir.join("broken.yaml");
     std::fs::write(&broken, "name: [\n").unwrap();
-    fails_with(&["eval", broken.to_str().unwrap(), "--input", ok.to_str().unwrap()], 1, "line ");
+    fails_with(
+        &[
+            "eval",
+            broken.to_str().unwrap(),
+            "--input",
+            ok.to_str().unwrap(),
+        ],
+        1,
+        "line ",
+    );
 }
 
 #[test]
@@ -138,7 +216,12 @@ fn bad_usage_is_exit_code_2() {
 fn columns_in_any_order() {
     let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("swapped.csv");
     std::fs::write(&path, "EC,E\n-6,-6\n").unwrap();
-    let out = fuzzy(&["eval", paper().to_str().unwrap(), "--input", path.to_str().unwrap()]);
+    let out = fuzzy(&[
+        "eval",
+        paper().to_str().unwrap(),
+        "--input",
+        path.to_str().unwrap(),
+    ]);
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.lines().nth(1), Some("-6,-6,5.3222103698428649"));
 }

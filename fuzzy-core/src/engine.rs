@@ -228,6 +228,15 @@ struct PairRule {
     threshold: f64,
 }
 
+/// The pair rules `start..end` all raise cut `cut`.
+#[derive(Clone, Copy, Debug)]
+struct PairGroup {
+    start: u32,
+    end: u32,
+    cut: u32,
+    threshold: f64,
+}
+
 #[derive(Clone, Copy, Debug)]
 struct CompiledRule {
     body: Body,
@@ -272,22 +281,36 @@ pub struct Engine {
     outputs: Vec<Output>,
     rules: Vec<CompiledRule>,
     pair_rules: Vec<PairRule>,
+    pair_groups: Vec<PairGroup>,
+    /// `[a, b]` of each pair rule, compact for the hot loop.
+    pair_index: Vec<[u32; 2]>,
     ops: Vec<Op>,
     loads: Vec<u32>,
     consequents: Vec<(u32, u32)>,
     conjunction: TNorm,
     disjunction: SNorm,
     implication: TNorm,
-    n_mu: usize,
-    max_stack: usize,
     /// Every input is Gaussian and every rule a pair rule: the logs of the cuts come free from
     /// the logs of the memberships, and the envelope walk needs no `ln`.
     log_cuts: bool,
+    shape: ScratchShape,
+}
+
+/// The sizes a scratch needs for an engine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct ScratchShape {
+    n_mu: usize,
+    n_cuts: usize,
+    max_terms: usize,
+    max_grid: usize,
+    max_stack: usize,
+    n_consequents: usize,
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
+    shape: ScratchShape,
     mu: Vec<f64>,
     /// `ln mu`, kept for Gaussian inputs when `Engine::log_cuts`.
     lmu: Vec<f64>,
@@ -543,6 +566,32 @@ impl Engine {
             });
         }
         let log_cuts = rules.is_empty() && inputs.iter().all(|i| i.gaussian.is_some());
+        pair_rules.sort_by_key(|r| r.cut);
+        let mut pair_groups: Vec<PairGroup> = Vec::new();
+        for (i, r) in pair_rules.iter().enumerate() {
+            match pair_groups.last_mut() {
+                Some(g) if g.cut == r.cut => g.end = i as u32 + 1,
+                _ => pair_groups.push(PairGroup {
+                    start: i as u32,
+                    end: i as u32 + 1,
+                    cut: r.cut,
+                    threshold: r.threshold,
+                }),
+            }
+        }
+        let pair_index = pair_rules.iter().map(|r| [r.a, r.b]).collect();
+        let shape = ScratchShape {
+            n_mu,
+            n_cuts,
+            max_terms: outputs.iter().map(|o| o.terms.len()).max().unwrap_or(0),
+            max_grid: outputs
+                .iter()
+                .filter_map(|o| o.grid.as_ref().map(|g| g.n))
+                .max()
+                .unwrap_or(0),
+            max_stack,
+            n_consequents: consequents.len(),
+        };
         Ok(Engine {
             log_cuts,
             conjunction: spec.rules.conjunction,
@@ -553,11 +602,12 @@ impl Engine {
             outputs,
             rules,
             pair_rules,
+            pair_groups,
+            pair_index,
+            shape,
             ops,
             loads,
             consequents,
-            n_mu,
-            max_stack,
         })
     }
 
@@ -645,25 +695,22 @@ impl Engine {
 
     /// Work space sized for this engine.
     pub fn scratch(&self) -> Scratch {
-        let max_terms = self
-            .outputs
-            .iter()
-            .map(|o| o.terms.len())
-            .max()
-            .unwrap_or(0);
-        let max_grid = self
-            .outputs
-            .iter()
-            .filter_map(|o| o.grid.as_ref().map(|g| g.n))
-            .max()
-            .unwrap_or(0);
+        let ScratchShape {
+            n_mu,
+            n_cuts,
+            max_terms,
+            max_grid,
+            max_stack,
+            n_consequents,
+        } = self.shape;
         Scratch {
-            mu: vec![0.0; self.n_mu],
-            lmu: vec![0.0; self.n_mu],
-            lcuts: vec![0.0; self.outputs.iter().map(|o| o.terms.len()).sum()],
-            stack: Vec::with_capacity(self.max_stack + 1),
-            cuts: vec![0.0; self.outputs.iter().map(|o| o.terms.len()).sum()],
-            acts: Vec::with_capacity(self.consequents.len()),
+            shape: self.shape,
+            mu: vec![0.0; n_mu],
+            lmu: vec![0.0; n_mu],
+            lcuts: vec![0.0; n_cuts],
+            stack: Vec::with_capacity(max_stack + 1),
+            cuts: vec![0.0; n_cuts],
+            acts: Vec::with_capacity(n_consequents),
             env: Envelope::with_capacity(max_terms),
             buf: vec![0.0; max_grid],
             kinks: Vec::with_capacity(2 * (4 * max_terms + SAMPLES + 2)),
@@ -672,30 +719,10 @@ impl Engine {
         }
     }
 
+    /// Whether a scratch was made for an engine of this shape (its buffers cannot grow).
+    #[inline]
     fn fits(&self, s: &Scratch) -> bool {
-        let max_terms = self
-            .outputs
-            .iter()
-            .map(|o| o.terms.len())
-            .max()
-            .unwrap_or(0);
-        let max_grid = self
-            .outputs
-            .iter()
-            .filter_map(|o| o.grid.as_ref().map(|g| g.n))
-            .max()
-            .unwrap_or(0);
-        s.mu.len() == self.n_mu
-            && s.lmu.len() == self.n_mu
-            && s.lcuts.len() == s.cuts.len()
-            && s.cuts.len() == self.outputs.iter().map(|o| o.terms.len()).sum::<usize>()
-            && s.stack.capacity() > self.max_stack
-            && s.acts.capacity() >= self.consequents.len()
-            && s.env.capacity_terms() >= max_terms
-            && s.buf.len() >= max_grid
-            && s.kinks.capacity() >= 2 * (4 * max_terms + SAMPLES + 2)
-            && s.quad.capacity() >= 128
-            && s.pieces.capacity() >= 8 * max_terms * max_terms + 16
+        s.shape == self.shape
     }
 
     /// Evaluates the engine: `inputs` in input order, `outputs` written in output order.
@@ -739,13 +766,9 @@ impl Engine {
             } else {
                 x0
             };
-            let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
-            if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
-                for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                    *m = mf.degree(x);
-                }
-            }
             if self.log_cuts {
+                // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
+                // work on them, and only the cuts are exponentiated.
                 if let Some(g) = &v.gaussian {
                     for (l, &(mean, inv)) in
                         s.lmu[v.offset..v.offset + v.terms.len()].iter_mut().zip(g)
@@ -753,6 +776,13 @@ impl Engine {
                         let t = (x - mean) * inv;
                         *l = -0.5 * t * t;
                     }
+                }
+                continue;
+            }
+            let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
+            if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
+                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                    *m = mf.degree(x);
                 }
             }
         }
@@ -775,27 +805,34 @@ impl Engine {
         s.cuts.fill(0.0);
         s.acts.clear();
         let mu: &[f64] = &s.mu;
-        if self.log_cuts {
-            let (lmu, cuts, lcuts): (&[f64], &mut [f64], &mut [f64]) =
-                (&s.lmu, &mut s.cuts, &mut s.lcuts);
-            lcuts.fill(f64::NEG_INFINITY);
-            for r in &self.pair_rules {
-                let (a, b, k) = (r.a as usize, r.b as usize, r.cut as usize);
-                let v = fmin(mu[a], mu[b]);
-                if v >= r.threshold {
-                    cuts[k] = fmax(cuts[k], v);
-                    lcuts[k] = fmax(lcuts[k], fmin(lmu[a], lmu[b]));
+        // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
+        let (lmu, cuts, lcuts): (&[f64], &mut [f64], &mut [f64]) =
+            (&s.lmu, &mut s.cuts, &mut s.lcuts);
+        lcuts.fill(f64::NEG_INFINITY);
+        for g in &self.pair_groups {
+            let rules = &self.pair_rules[g.start as usize..g.end as usize];
+            let (mut best, mut lbest) = (0.0, f64::NEG_INFINITY);
+            if self.log_cuts {
+                // exp is monotone: the max of the mins of the logs is the log of the cut. A rule
+                // below the threshold never decides the max unless every rule is below it.
+                let pairs = &self.pair_index[g.start as usize..g.end as usize];
+                for &[a, b] in pairs {
+                    lbest = fmax(lbest, fmin(lmu[a as usize], lmu[b as usize]));
+                }
+                best = crate::math::exp(lbest);
+                if !(best >= g.threshold) {
+                    (best, lbest) = (0.0, f64::NEG_INFINITY);
+                }
+            } else {
+                for r in rules {
+                    let v = fmin(mu[r.a as usize], mu[r.b as usize]);
+                    if v >= g.threshold {
+                        best = fmax(best, v);
+                    }
                 }
             }
-        } else {
-            let cuts: &mut [f64] = &mut s.cuts;
-            for r in &self.pair_rules {
-                let (a, b, k) = (r.a as usize, r.b as usize, r.cut as usize);
-                let v = fmin(mu[a], mu[b]);
-                if v >= r.threshold {
-                    cuts[k] = fmax(cuts[k], v);
-                }
-            }
+            cuts[g.cut as usize] = best;
+            lcuts[g.cut as usize] = lbest;
         }
         for r in &self.rules {
             let a = match r.body {

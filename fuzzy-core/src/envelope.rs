@@ -540,15 +540,6 @@ impl Envelope {
         }
     }
 
-    /// How many terms the work space holds without growing.
-    pub fn capacity_terms(&self) -> usize {
-        self.terms
-            .capacity()
-            .min(self.cursor.capacity())
-            .min(self.plateau.capacity())
-            .min(self.stack.capacity().saturating_sub(1))
-    }
-
     /// Walks the envelope of the active terms (`cuts[k] > 0`) over `[lo, hi]`.
     /// Returns `false` when the walk could not be completed (it then falls back to quadrature).
     pub fn build(
