@@ -1,10 +1,43 @@
 //! # fuzzy-pi
 //!
-//! The controller crate of the seed paper (sections 3.3 and 3.4): the fuzzy PI controller over a
-//! two-input `fuzzy-core` engine, conventional PI/PID baselines, linearisation of a fuzzy surface
-//! and the linearised Lyapunov stability analysis of the closed loop.
+//! The controller crate of the seed paper (Wen et al., sections 3.3 and 3.4):
 //!
-//! Not yet implemented: this crate is a workspace member with only its documentation until the
-//! issue "fuzzy-pi" is done. It contains no functions yet.
+//! - [`FuzzyPi`]: the fuzzy PI controller over any two-input `fuzzy-core` engine, in the
+//!   incremental form of the paper's eqs. 22-23 or a positional PI form, with scaling factors,
+//!   an explicit error sign convention, an optional `ec` filter, output limits and anti-windup,
+//!   reset and bumpless start;
+//! - [`Pi`] and [`Pid`] baselines (parallel form, derivative on measurement with a filter,
+//!   conditional integration) and [`ZieglerNichols`] tuning;
+//! - [`linearize`]: local gains and sector bounds of a fuzzy surface;
+//! - [`StateSpace`], [`lyapunov`] (continuous and discrete Lyapunov equations), [`stability`]
+//!   (the paper's eq. 30, the PI loop the controller really forms, in continuous time or
+//!   sampled with a zero-order hold, stable-gain regions), and [`analysis`], which puts them
+//!   together for a controller and a plant.
+//!
+//! ```
+//! use fuzzy_pi::{Controller, FuzzyPi, FuzzyPiConfig};
+//! let engine = fuzzy_core::Engine::from_yaml_file("../examples/rule-bases/paper_table1.yaml")?;
+//! let mut c = FuzzyPi::new(engine, FuzzyPiConfig::paper_table3(1e-3))?;
+//! let u = c.update(1.0, 0.0)?; // e = y - r = -1: the table pushes u up
+//! assert!((u - 0.208_745_364_678_801_9).abs() < 1e-12);
+//! # Ok::<(), fuzzy_pi::Error>(())
+//! ```
 
 #![forbid(unsafe_code)]
+
+pub mod analysis;
+pub mod controller;
+pub mod error;
+pub mod fuzzy_pi;
+pub mod linearize;
+pub mod lyapunov;
+pub mod pid;
+pub mod stability;
+pub mod state_space;
+
+pub use controller::{Controller, Limits};
+pub use error::{Error, Result};
+pub use fuzzy_pi::{ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Rate};
+pub use pid::{Pi, Pid, PidGains, ZieglerNichols};
+pub use stability::{LoopForm, StabilityReport, Time};
+pub use state_space::StateSpace;
