@@ -3,10 +3,15 @@
 //! `fuzzy eval ENGINE.yaml --input POINTS.csv [--defuzzifier SPEC]` reads a CSV whose header
 //! names the input variables and writes to stdout a CSV of the inputs and every output, with
 //! numbers that read back to the same bits.
+//!
+//! `fuzzy stability PLANT.yaml --k1 X --k2 Y [--ts T] [--form paper|pi]` prints the linearised
+//! loop's stability report as JSON; with `--map K1MIN:K1MAX:N,K2MIN:K2MAX:N` the stable region
+//! as CSV.
 
 #![forbid(unsafe_code)]
 
 mod number;
+mod stability;
 
 use clap::{Parser, Subcommand};
 use fuzzy_core::{Defuzzifier, Engine, Integration};
@@ -41,6 +46,9 @@ enum Command {
         #[arg(long)]
         defuzzifier: Option<String>,
     },
+    /// Linearised closed-loop stability of a plant under u = K1 e + K2 ec (JSON report), or
+    /// the stable region over a grid of gains (CSV).
+    Stability(stability::Args),
 }
 
 fn main() -> ExitCode {
@@ -51,6 +59,7 @@ fn main() -> ExitCode {
             input,
             defuzzifier,
         } => eval(&engine, &input, defuzzifier.as_deref()),
+        Command::Stability(args) => stability::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -225,3 +225,86 @@ fn columns_in_any_order() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(text.lines().nth(1), Some("-6,-6,5.3222103698428649"));
 }
+
+#[test]
+fn stability_report_and_map() {
+    let plant = root().join("examples/plants/first_order.yaml");
+    let plant = plant.to_str().unwrap();
+    let out = fuzzy(&[
+        "stability",
+        plant,
+        "--k1",
+        "80.3",
+        "--k2",
+        "0.1365",
+        "--ts",
+        "0.001",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    for key in [
+        "\"stable\": true",
+        "\"phi\"",
+        "\"p\"",
+        "\"eigenvalues\"",
+        "\"re\"",
+        "\"im\"",
+        "\"residual\"",
+    ] {
+        assert!(text.contains(key), "{key} missing in {text}");
+    }
+    let out = fuzzy(&[
+        "stability",
+        plant,
+        "--k1",
+        "80.3",
+        "--k2",
+        "136.5",
+        "--ts",
+        "0.001",
+    ]);
+    assert!(
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .contains("\"stable\": false")
+    );
+    // Continuous time sees no problem with the same gains.
+    let out = fuzzy(&["stability", plant, "--k1", "80.3", "--k2", "136.5"]);
+    assert!(
+        String::from_utf8(out.stdout)
+            .unwrap()
+            .contains("\"stable\": true")
+    );
+    fails_with(
+        &[
+            "stability",
+            plant,
+            "--k1",
+            "1",
+            "--k2",
+            "-0.05",
+            "--form",
+            "paper",
+        ],
+        1,
+        "1 + K2 C B = 0",
+    );
+    let out = fuzzy(&[
+        "stability",
+        plant,
+        "--map",
+        "0:100:3,0:200:3",
+        "--ts",
+        "0.001",
+    ]);
+    let csv = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(csv.lines().next(), Some("k1,k2,stable,margin"));
+    assert_eq!(csv.lines().count(), 10);
+    assert!(csv.contains("50,0,true,"), "{csv}");
+    fails_with(&["stability", plant, "--map", "0:1"], 1, "K1MIN:K1MAX:N");
+    fails_with(&["stability", plant], 2, "--k1");
+}

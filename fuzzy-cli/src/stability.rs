@@ -1,0 +1,104 @@
+//! `fuzzy stability`: the linearised loop of a plant and the gains `K1`, `K2`.
+
+use fuzzy_pi::stability::{self, LoopForm, Time};
+use fuzzy_pi::state_space::PlantFile;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Arguments of `fuzzy stability`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The plant: YAML with `a` (nested lists), `b` and `c`.
+    plant: PathBuf,
+    /// Gain on the error e = r - y.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "map")]
+    k1: Option<f64>,
+    /// Gain on the error rate.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "map")]
+    k2: Option<f64>,
+    /// Sample time (s): analyse the loop sampled with a zero-order hold instead of in
+    /// continuous time.
+    #[arg(long)]
+    ts: Option<f64>,
+    /// `paper`: the paper's eq. 30 (u = K1 e + K2 ec, a PD law); `pi`: the PI loop the
+    /// incremental fuzzy PI forms (u' = K1 e + K2 e').
+    #[arg(long, default_value = "pi", value_parser = ["paper", "pi"])]
+    form: String,
+    /// Print the stable region over a grid instead: K1MIN:K1MAX:N,K2MIN:K2MAX:N.
+    #[arg(long, allow_hyphen_values = true)]
+    map: Option<String>,
+}
+
+fn axis(s: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let bad = || format!("--map: `{s}` is not MIN:MAX:N");
+    if parts.len() != 3 {
+        return Err(bad());
+    }
+    let (lo, hi): (f64, f64) = (
+        parts[0].trim().parse().map_err(|_| bad())?,
+        parts[1].trim().parse().map_err(|_| bad())?,
+    );
+    let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
+    if !(lo.is_finite() && hi.is_finite()) || n == 0 || n > 100_000 {
+        return Err(format!(
+            "--map: `{s}` needs finite bounds and 1 <= N <= 100000"
+        ));
+    }
+    Ok((0..n)
+        .map(|i| {
+            if n == 1 {
+                lo
+            } else {
+                lo + (hi - lo) * i as f64 / (n - 1) as f64
+            }
+        })
+        .collect())
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args) -> Result<(), String> {
+    let text = std::fs::read_to_string(&args.plant)
+        .map_err(|e| format!("{}: {e}", args.plant.display()))?;
+    let plant = PlantFile::parse(&text)
+        .and_then(|f| f.to_state_space())
+        .map_err(|e| format!("{}: {e}", args.plant.display()))?;
+    let form = if args.form == "paper" {
+        LoopForm::Paper
+    } else {
+        LoopForm::Pi
+    };
+    let time = match args.ts {
+        Some(ts) => Time::Discrete { ts },
+        None => Time::Continuous,
+    };
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    let io = |e: std::io::Error| format!("writing output: {e}");
+    if let Some(map) = &args.map {
+        let (a, b) = map
+            .split_once(',')
+            .ok_or_else(|| format!("--map: `{map}` is not K1MIN:K1MAX:N,K2MIN:K2MAX:N"))?;
+        let points = stability::region(&plant, &axis(a)?, &axis(b)?, form, time)
+            .map_err(|e| e.to_string())?;
+        writeln!(out, "k1,k2,stable,margin").map_err(io)?;
+        for p in points {
+            writeln!(
+                out,
+                "{},{},{},{}",
+                crate::number::g17(p.k1),
+                crate::number::g17(p.k2),
+                p.stable,
+                crate::number::g17(p.margin)
+            )
+            .map_err(io)?;
+        }
+        return Ok(());
+    }
+    let (Some(k1), Some(k2)) = (args.k1, args.k2) else {
+        return Err("give --k1 and --k2, or --map".into());
+    };
+    let report = stability::analyse(&plant, k1, k2, form, time).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+    writeln!(out, "{json}").map_err(io)
+}
