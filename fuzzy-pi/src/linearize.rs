@@ -92,7 +92,10 @@ pub fn sector(engine: &Engine, axis: usize, n: usize) -> Result<Sector> {
         }
     };
     let offset = at(&mut s, 0.0)?;
-    let (mut alpha1, mut alpha2) = (f64::INFINITY, f64::NEG_INFINITY);
+    // f(x)/x tends to f'(0) at the origin: include that limit, which the samples step over.
+    let g = local_gains(engine, 0.0, 0.0)?;
+    let slope0 = if axis == 0 { g.k1 } else { g.k2 };
+    let (mut alpha1, mut alpha2) = (slope0, slope0);
     for i in 0..n {
         let x = r[0] + (r[1] - r[0]) * i as f64 / (n - 1) as f64;
         if x.abs() < 1e-9 * (r[1] - r[0]) {

@@ -1,0 +1,72 @@
+//! Linearisation of the paper's surface: local gains, sectors, the gain box, and the analysis
+//! of the whole box.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use fuzzy_core::Engine;
+use fuzzy_pi::{FuzzyPi, FuzzyPiConfig, StateSpace, analysis, linearize};
+
+fn paper() -> Engine {
+    Engine::from_yaml_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/rule-bases/paper_table1.yaml"
+    ))
+    .unwrap()
+}
+
+#[test]
+fn sector_bounds_hold_for_both_signs() {
+    let e = paper();
+    for axis in 0..2 {
+        let s = linearize::sector(&e, axis, 241).unwrap();
+        assert!(s.offset.abs() < 1e-12, "F(0, 0) = {}", s.offset);
+        assert!(s.alpha1 < s.alpha2 && s.alpha2 < 0.0, "{s:?}");
+        // alpha1 x^2 <= x f(x) <= alpha2 x^2 on points between the samples too, for x < 0 and x > 0.
+        for i in 0..1000 {
+            let x = -6.0 + 12.0 * (i as f64 + 0.37) / 1000.0;
+            let f = if axis == 0 {
+                e.eval(&[x, 0.0]).unwrap()[0]
+            } else {
+                e.eval(&[0.0, x]).unwrap()[0]
+            };
+            let tol = 1e-3 * x * x;
+            assert!(
+                s.alpha1 * x * x <= x * f + tol && x * f <= s.alpha2 * x * x + tol,
+                "axis {axis}, x = {x}: {s:?}, f = {f}"
+            );
+        }
+        println!(
+            "axis {axis}: {:.4} x^2 <= x f(x) <= {:.4} x^2",
+            s.alpha1, s.alpha2
+        );
+    }
+}
+
+#[test]
+fn gain_box_contains_the_local_gains() {
+    let e = paper();
+    let b = linearize::gain_box(&e, 25).unwrap();
+    let g = linearize::local_gains(&e, 0.0, 0.0).unwrap();
+    assert!(
+        b.k1[0] <= g.k1 && g.k1 <= b.k1[1] && b.k2[0] <= g.k2 && g.k2 <= b.k2[1],
+        "{b:?} {g:?}"
+    );
+    println!(
+        "dF/dE in [{:.3}, {:.3}], dF/dEC in [{:.3}, {:.3}]",
+        b.k1[0], b.k1[1], b.k2[0], b.k2[1]
+    );
+}
+
+#[test]
+fn analysis_of_the_box_is_consistent() {
+    let c = FuzzyPi::new(paper(), FuzzyPiConfig::paper_table3(1e-3)).unwrap();
+    let plant = StateSpace::first_order(0.05, 1.0).unwrap();
+    let a = analysis::analyse(&c, &plant).unwrap();
+    // A common Lyapunov function for the box implies every frozen loop in it is stable.
+    assert!(!a.box_common_lyapunov || a.box_frozen_gains_stable);
+    assert!(a.loop_box[0][0] <= a.loop_gains[0] && a.loop_gains[0] <= a.loop_box[0][1]);
+    println!(
+        "local loop gains {:?}, box {:?}: frozen-gain stable over the box = {}, common Lyapunov = {}",
+        a.loop_gains, a.loop_box, a.box_frozen_gains_stable, a.box_common_lyapunov
+    );
+}
