@@ -282,8 +282,8 @@ pub struct Engine {
     rules: Vec<CompiledRule>,
     pair_rules: Vec<PairRule>,
     pair_groups: Vec<PairGroup>,
-    /// `[a, b]` of each pair rule, compact for the hot loop.
-    pair_index: Vec<[u32; 2]>,
+    /// `[a, b]` of each pair rule as `u8` (when `log_cuts`), compact and check-free.
+    pair_index: Vec<[u8; 2]>,
     ops: Vec<Op>,
     loads: Vec<u32>,
     consequents: Vec<(u32, u32)>,
@@ -308,12 +308,13 @@ struct ScratchShape {
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Scratch {
     shape: ScratchShape,
     mu: Vec<f64>,
-    /// `ln mu`, kept for Gaussian inputs when `Engine::log_cuts`.
-    lmu: Vec<f64>,
+    /// `ln mu`, kept for Gaussian inputs when `Engine::log_cuts` (at most 256 terms, so that a
+    /// `u8` index needs no bounds check in the rule loop).
+    lmu: Box<[f64; 256]>,
     stack: Vec<f64>,
     cuts: Vec<f64>,
     /// `ln cuts`, when `Engine::log_cuts`.
@@ -565,7 +566,8 @@ impl Engine {
                 cons_len: cons.len() as u32,
             });
         }
-        let log_cuts = rules.is_empty() && inputs.iter().all(|i| i.gaussian.is_some());
+        let log_cuts =
+            rules.is_empty() && n_mu <= 256 && inputs.iter().all(|i| i.gaussian.is_some());
         pair_rules.sort_by_key(|r| r.cut);
         let mut pair_groups: Vec<PairGroup> = Vec::new();
         for (i, r) in pair_rules.iter().enumerate() {
@@ -579,7 +581,10 @@ impl Engine {
                 }),
             }
         }
-        let pair_index = pair_rules.iter().map(|r| [r.a, r.b]).collect();
+        let pair_index = pair_rules
+            .iter()
+            .map(|r| [r.a.min(255) as u8, r.b.min(255) as u8])
+            .collect();
         let shape = ScratchShape {
             n_mu,
             n_cuts,
@@ -706,7 +711,7 @@ impl Engine {
         Scratch {
             shape: self.shape,
             mu: vec![0.0; n_mu],
-            lmu: vec![0.0; n_mu],
+            lmu: Box::new([0.0; 256]),
             lcuts: vec![0.0; n_cuts],
             stack: Vec::with_capacity(max_stack + 1),
             cuts: vec![0.0; n_cuts],
@@ -806,7 +811,7 @@ impl Engine {
         s.acts.clear();
         let mu: &[f64] = &s.mu;
         // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
-        let (lmu, cuts, lcuts): (&[f64], &mut [f64], &mut [f64]) =
+        let (lmu, cuts, lcuts): (&[f64; 256], &mut [f64], &mut [f64]) =
             (&s.lmu, &mut s.cuts, &mut s.lcuts);
         lcuts.fill(f64::NEG_INFINITY);
         for g in &self.pair_groups {
