@@ -140,34 +140,29 @@ fn bad_input_is_one_line_and_exit_code_1() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let p = paper();
     let paper = p.to_str().unwrap();
-    let bad_number = dir.join("bad_number.csv");
-    std::fs::write(&bad_number, "E,EC\n1,2\n3,x\n").unwrap();
-    fails_with(
-        &["eval", paper, "--input", bad_number.to_str().unwrap()],
-        1,
-        "line 3: `x` is not a number",
-    );
-    let bad_column = dir.join("bad_column.csv");
-    std::fs::write(&bad_column, "E,ECC\n1,2\n").unwrap();
-    fails_with(
-        &["eval", paper, "--input", bad_column.to_str().unwrap()],
-        1,
-        "column `ECC` is not an input",
-    );
-    let missing_column = dir.join("missing_column.csv");
-    std::fs::write(&missing_column, "E\n1\n").unwrap();
-    fails_with(
-        &["eval", paper, "--input", missing_column.to_str().unwrap()],
-        1,
-        "no column for input `EC`",
-    );
-    let nan = dir.join("nan.csv");
-    std::fs::write(&nan, "E,EC\nnan,0\n").unwrap();
-    fails_with(
-        &["eval", paper, "--input", nan.to_str().unwrap()],
-        1,
-        "input `E` is NaN",
-    );
+    // (file name, contents, what the one-line error must say)
+    for (name, contents, needle) in [
+        (
+            "bad_number.csv",
+            "E,EC\n1,2\n3,x\n",
+            "line 3: `x` is not a number",
+        ),
+        (
+            "bad_column.csv",
+            "E,ECC\n1,2\n",
+            "column `ECC` is not an input",
+        ),
+        ("missing_column.csv", "E\n1\n", "no column for input `EC`"),
+        ("nan.csv", "E,EC\nnan,0\n", "input `E` is NaN"),
+    ] {
+        let path = dir.join(name);
+        std::fs::write(&path, contents).unwrap();
+        fails_with(
+            &["eval", paper, "--input", path.to_str().unwrap()],
+            1,
+            needle,
+        );
+    }
     let ok = dir.join("ok.csv");
     std::fs::write(&ok, "EC,E\n0,0\n").unwrap();
     fails_with(
