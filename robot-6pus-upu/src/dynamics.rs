@@ -1,0 +1,117 @@
+//! Rigid-body dynamics in the five generalised coordinates (robot-model.md section 5.2) and the
+//! weighted minimum-norm force distribution (the paper's eqs. 2-6, corrected in section 5.4).
+//!
+//! `G f = F'` with `G = J_rho^T` (5 x 6), `F' = M(q) q'' + n(q, q')`, `f` the six screw thrusts.
+
+use crate::error::{Error, Result};
+use crate::kinematics::{Kinematics, Pose, PoseState, Sliders};
+use crate::params::RobotParams;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+/// A 5 x 5 matrix.
+pub type Matrix5 = SMatrix<f64, 5, 5>;
+/// A generalised force.
+pub type Generalised = SVector<f64, 5>;
+
+/// The mechanism's mass model.
+#[derive(Clone, Debug)]
+pub struct Dynamics {
+    mp: f64,
+    ms: f64,
+    ip: Matrix3<f64>,
+    g: f64,
+}
+
+/// `M(q)` and `n(q, q')` at one state.
+#[derive(Clone, Debug)]
+pub struct MassModel {
+    /// Mass matrix.
+    pub m: Matrix5,
+    /// Coriolis, centripetal and gravity terms.
+    pub n: Generalised,
+}
+
+impl Dynamics {
+    /// From the robot parameters.
+    pub fn new(p: &RobotParams) -> Dynamics {
+        let m = &p.masses;
+        Dynamics {
+            mp: m.platform_effective(),
+            ms: m.slider_effective(),
+            ip: Matrix3::from_diagonal(&Vector3::from(m.platform_inertia)),
+            g: m.gravity,
+        }
+    }
+
+    /// `M(q)`, `n(q, q')` given the pose state at `q` and the rate terms
+    /// `(J_rho' q', J_omega' q')`.
+    pub fn model(
+        &self,
+        s: &PoseState,
+        qd: &Pose,
+        jd_qd: &Sliders,
+        jwd_qd: &Vector3<f64>,
+    ) -> MassModel {
+        let iw = s.r * self.ip * s.r.transpose();
+        let mut jv = SMatrix::<f64, 3, 5>::zeros();
+        jv[(0, 0)] = 1.0;
+        jv[(1, 1)] = 1.0;
+        jv[(2, 2)] = 1.0;
+        let m = jv.transpose() * jv * self.mp
+            + s.jw.transpose() * iw * s.jw
+            + s.j.transpose() * s.j * self.ms;
+        let w = s.jw * qd;
+        let gravity = Vector3::new(0.0, 0.0, -self.g);
+        let n = s.jw.transpose() * (iw * jwd_qd + w.cross(&(iw * w)))
+            - jv.transpose() * (gravity * self.mp)
+            + s.j.transpose() * (jd_qd + Sliders::from_element(self.g)) * self.ms;
+        MassModel { m, n }
+    }
+
+    /// The effective platform mass (kg).
+    pub fn platform_mass(&self) -> f64 {
+        self.mp
+    }
+
+    /// The effective slider mass (kg).
+    pub fn slider_mass(&self) -> f64 {
+        self.ms
+    }
+}
+
+/// The weighted minimum-norm thrusts: `min f^T W f` subject to `J_rho^T f = F'`, i.e.
+/// `f* = W^-1 G^T (G W^-1 G^T)^-1 F'` (eq. 5; `W = I` gives eq. 6, `f* = G^+ F'`).
+pub fn min_norm(s: &PoseState, f_prime: &Generalised, weights: &[f64; 6]) -> Result<Sliders> {
+    if weights.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
+        return Err(Error::Config(format!(
+            "weights must be finite and > 0, got {weights:?}"
+        )));
+    }
+    let g = s.j.transpose();
+    let winv = SMatrix::<f64, 6, 6>::from_diagonal(&Sliders::from_fn(|i, _| 1.0 / weights[i]));
+    let gwg = g * winv * g.transpose();
+    let lambda = gwg.lu().solve(f_prime).ok_or_else(|| Error::Singular {
+        pose: [f64::NAN; 5],
+        reason: "G W^-1 G^T is singular".into(),
+    })?;
+    Ok(winv * g.transpose() * lambda)
+}
+
+/// The internal-force index `|P_N f|`: the part of `f` in the null space of `J_rho^T` (0 for a
+/// minimum-norm set).
+pub fn internal_force(s: &PoseState, f: &Sliders) -> f64 {
+    let g = s.j.transpose();
+    let gg = g * g.transpose();
+    match gg.lu().solve(&(g * f)) {
+        Some(l) => (f - g.transpose() * l).norm(),
+        None => f64::NAN,
+    }
+}
+
+/// Static thrusts at rest at pose `q` (no motion): the minimum-norm split of the weight.
+pub fn static_thrusts(k: &Kinematics, d: &Dynamics, q: &Pose) -> Result<Sliders> {
+    let s = k.state(q)?;
+    let zero = Pose::zeros();
+    let mm = d.model(&s, &zero, &Sliders::zeros(), &Vector3::zeros());
+    min_norm(&s, &mm.n, &[1.0; 6])
+}

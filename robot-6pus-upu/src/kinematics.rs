@@ -1,0 +1,238 @@
+//! Kinematics of the 6PUS-UPU (robot-model.md sections 2-4): the UPU constraint as five
+//! generalised coordinates `q = (x, y, z, alpha, beta)`, closed-form inverse kinematics of the six
+//! PUS legs, the analytic Jacobians, and forward kinematics by Newton from five sliders.
+//!
+//! Platform orientation: `R(q) = Rx(theta1) Ry(beta) Rx(alpha - theta1)` with
+//! `theta1 = atan2(-y, z)`: level for `alpha = beta = 0` at every position, and no spin about the
+//! UPU leg (its constraint couple does no work, so it leaves the 5-coordinate equations).
+
+use crate::error::{Error, Result};
+use crate::params::RobotParams;
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+/// Generalised coordinates `(x, y, z, alpha, beta)`.
+pub type Pose = SVector<f64, 5>;
+/// Six slider positions.
+pub type Sliders = SVector<f64, 6>;
+/// The 6 x 5 inverse Jacobian `d rho / d q`.
+pub type Jacobian = SMatrix<f64, 6, 5>;
+/// The 3 x 5 angular-velocity Jacobian.
+pub type AngularJacobian = SMatrix<f64, 3, 5>;
+
+/// Below this link direction cosine a leg counts as near-singular (robot-model.md section 3).
+pub const MIN_LINK_COSINE: f64 = 0.3;
+
+/// The geometry, precomputed for kinematics.
+#[derive(Clone, Debug)]
+pub struct Kinematics {
+    /// Column points `a_i`.
+    pub a: [Vector3<f64>; 6],
+    /// Joint points `b_i` in {B}.
+    pub b: [Vector3<f64>; 6],
+    /// Link length.
+    pub link: f64,
+}
+
+fn rx(t: f64) -> Matrix3<f64> {
+    let (s, c) = t.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+
+fn ry(t: f64) -> Matrix3<f64> {
+    let (s, c) = t.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+
+/// Everything about one pose the dynamics and controllers need.
+#[derive(Clone, Debug)]
+pub struct PoseState {
+    /// Platform rotation.
+    pub r: Matrix3<f64>,
+    /// Slider positions `rho_i`.
+    pub rho: Sliders,
+    /// Unit link vectors `u_i` (slider to platform).
+    pub u: [Vector3<f64>; 6],
+    /// `J_rho = d rho / d q` (6 x 5).
+    pub j: Jacobian,
+    /// `J_omega`, with `omega = J_omega q'` (3 x 5).
+    pub jw: AngularJacobian,
+}
+
+impl Kinematics {
+    /// From the robot parameters.
+    pub fn new(p: &RobotParams) -> Kinematics {
+        Kinematics {
+            a: p.column_points(),
+            b: p.joint_points(),
+            link: p.geometry.link_length,
+        }
+    }
+
+    /// The platform rotation `R(q)`.
+    pub fn rotation(q: &Pose) -> Matrix3<f64> {
+        let th1 = (-q[1]).atan2(q[2]);
+        rx(th1) * ry(q[4]) * rx(q[3] - th1)
+    }
+
+    /// `J_omega(q)` (robot-model.md section 2).
+    pub fn angular_jacobian(q: &Pose) -> AngularJacobian {
+        let (y, z) = (q[1], q[2]);
+        let th1 = (-y).atan2(z);
+        let a = rx(th1);
+        let ab = a * ry(q[4]);
+        let ex = Vector3::x();
+        let abx = ab * ex;
+        let w1 = ex - abx;
+        let r2 = y * y + z * z;
+        let mut jw = AngularJacobian::zeros();
+        jw.set_column(1, &(w1 * (-z / r2)));
+        jw.set_column(2, &(w1 * (y / r2)));
+        jw.set_column(3, &abx);
+        jw.set_column(4, &(a * Vector3::y()));
+        jw
+    }
+
+    /// Inverse kinematics: slider positions of pose `q`, or which leg cannot reach it.
+    pub fn sliders(&self, q: &Pose) -> Result<Sliders> {
+        let r = Self::rotation(q);
+        let p = Vector3::new(q[0], q[1], q[2]);
+        let mut rho = Sliders::zeros();
+        for i in 0..6 {
+            rho[i] = self.leg(i, &p, &r, q)?.0;
+        }
+        Ok(rho)
+    }
+
+    /// `(rho_i, u_i, R b_i)` of leg `i`.
+    fn leg(
+        &self,
+        i: usize,
+        p: &Vector3<f64>,
+        r: &Matrix3<f64>,
+        q: &Pose,
+    ) -> Result<(f64, Vector3<f64>, Vector3<f64>)> {
+        let rb = r * self.b[i];
+        let bi = p + rb;
+        let (dx, dy) = (bi.x - self.a[i].x, bi.y - self.a[i].y);
+        let h2 = self.link * self.link - dx * dx - dy * dy;
+        if !(h2 > 0.0) {
+            return Err(Error::Unreachable {
+                leg: i + 1,
+                pose: q.as_slice().try_into().unwrap_or([f64::NAN; 5]),
+                reason: format!(
+                    "the S joint is {:.4} m from the column, farther than the link ({} m)",
+                    (dx * dx + dy * dy).sqrt(),
+                    self.link
+                ),
+            });
+        }
+        let h = h2.sqrt();
+        let rho = bi.z - h;
+        let u = Vector3::new(dx, dy, h) / self.link;
+        Ok((rho, u, rb))
+    }
+
+    /// Sliders, link vectors and Jacobians at pose `q`.
+    pub fn state(&self, q: &Pose) -> Result<PoseState> {
+        if !q.iter().all(|v| v.is_finite()) {
+            return Err(Error::Unreachable {
+                leg: 0,
+                pose: [q[0], q[1], q[2], q[3], q[4]],
+                reason: "the pose is not finite".into(),
+            });
+        }
+        let r = Self::rotation(q);
+        let jw = Self::angular_jacobian(q);
+        let p = Vector3::new(q[0], q[1], q[2]);
+        let mut rho = Sliders::zeros();
+        let mut u = [Vector3::zeros(); 6];
+        let mut j = Jacobian::zeros();
+        for i in 0..6 {
+            let (rho_i, u_i, rb) = self.leg(i, &p, &r, q)?;
+            if u_i.z < MIN_LINK_COSINE {
+                return Err(Error::Singular {
+                    pose: [q[0], q[1], q[2], q[3], q[4]],
+                    reason: format!(
+                        "leg {} is {:.1} deg from vertical",
+                        i + 1,
+                        u_i.z.acos().to_degrees()
+                    ),
+                });
+            }
+            rho[i] = rho_i;
+            u[i] = u_i;
+            // rho_i' = [u^T, ((R b) x u)^T] / u_z . [p'; omega]
+            let m = rb.cross(&u_i);
+            let row_p = u_i / u_i.z;
+            let row_w = m / u_i.z;
+            let row = row_w.transpose() * jw;
+            for k in 0..3 {
+                j[(i, k)] = row_p[k] + row[k];
+            }
+            for k in 3..5 {
+                j[(i, k)] = row[k];
+            }
+        }
+        Ok(PoseState { r, rho, u, j, jw })
+    }
+
+    /// Forward kinematics from the sliders of legs 1-5 by Newton, starting from `guess`.
+    pub fn forward(
+        &self,
+        rho_measured: &[f64; 5],
+        guess: &Pose,
+        iterations: usize,
+    ) -> Result<Pose> {
+        let mut q = *guess;
+        let mut residual = f64::INFINITY;
+        for _ in 0..iterations.max(1) {
+            let s = self.state(&q)?;
+            let f = SVector::<f64, 5>::from_fn(|i, _| s.rho[i] - rho_measured[i]);
+            residual = f.amax();
+            if residual < 1e-13 {
+                return Ok(q);
+            }
+            let j5 = s.j.fixed_rows::<5>(0).into_owned();
+            let dq = j5.lu().solve(&f).ok_or_else(|| Error::Singular {
+                pose: [q[0], q[1], q[2], q[3], q[4]],
+                reason: "the 5 x 5 slider Jacobian is singular".into(),
+            })?;
+            q -= dq;
+        }
+        let s = self.state(&q)?;
+        residual = residual.min(
+            (0..5)
+                .map(|i| (s.rho[i] - rho_measured[i]).abs())
+                .fold(0.0, f64::max),
+        );
+        if residual < 1e-9 {
+            Ok(q)
+        } else {
+            Err(Error::NoConvergence {
+                start: [guess[0], guess[1], guess[2], guess[3], guess[4]],
+                residual,
+            })
+        }
+    }
+
+    /// `J_rho(q)' q'` by a central difference along `q'` (robot-model.md section 4).
+    pub fn jacobian_rate_times(&self, q: &Pose, qd: &Pose) -> Result<(Sliders, Vector3<f64>)> {
+        let eps = 1e-6;
+        let (plus, minus) = (q + qd * eps, q - qd * eps);
+        let (sp, sm) = (self.state(&plus)?, self.state(&minus)?);
+        let jd = (sp.j - sm.j) / (2.0 * eps);
+        let jwd = (sp.jw - sm.jw) / (2.0 * eps);
+        Ok((jd * qd, jwd * qd))
+    }
+
+    /// The condition number of `J_rho` (ratio of extreme singular values).
+    pub fn condition(j: &Jacobian) -> f64 {
+        let sv = j.svd(false, false).singular_values;
+        sv.max() / sv.min()
+    }
+}
+
+/// The home pose `(0, 0, home_height, 0, 0)`.
+pub fn home(p: &RobotParams) -> Pose {
+    Pose::from([0.0, 0.0, p.geometry.home_height, 0.0, 0.0])
+}
