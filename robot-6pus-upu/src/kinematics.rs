@@ -70,16 +70,21 @@ impl Kinematics {
 
     /// The platform rotation `R(q)`.
     pub fn rotation(q: &Pose) -> Matrix3<f64> {
-        let th1 = (-q[1]).atan2(q[2]);
-        rx(th1) * ry(q[4]) * rx(q[3] - th1)
+        Self::rotation_and_angular_jacobian(q).0
     }
 
     /// `J_omega(q)` (robot-model.md section 2).
     pub fn angular_jacobian(q: &Pose) -> AngularJacobian {
+        Self::rotation_and_angular_jacobian(q).1
+    }
+
+    /// `R(q)` and `J_omega(q)` together, sharing their trigonometry.
+    pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
         let (y, z) = (q[1], q[2]);
         let th1 = (-y).atan2(z);
         let a = rx(th1);
         let ab = a * ry(q[4]);
+        let r = ab * rx(q[3] - th1);
         let ex = Vector3::x();
         let abx = ab * ex;
         let w1 = ex - abx;
@@ -89,7 +94,7 @@ impl Kinematics {
         jw.set_column(2, &(w1 * (y / r2)));
         jw.set_column(3, &abx);
         jw.set_column(4, &(a * Vector3::y()));
-        jw
+        (r, jw)
     }
 
     /// Inverse kinematics: slider positions of pose `q`, or which leg cannot reach it.
@@ -141,8 +146,7 @@ impl Kinematics {
                 reason: "the pose is not finite".into(),
             });
         }
-        let r = Self::rotation(q);
-        let jw = Self::angular_jacobian(q);
+        let (r, jw) = Self::rotation_and_angular_jacobian(q);
         let p = Vector3::new(q[0], q[1], q[2]);
         let mut rho = Sliders::zeros();
         let mut u = [Vector3::zeros(); 6];
@@ -183,14 +187,25 @@ impl Kinematics {
         guess: &Pose,
         iterations: usize,
     ) -> Result<Pose> {
+        self.forward_state(rho_measured, guess, iterations)
+            .map(|(q, _)| q)
+    }
+
+    /// Forward kinematics, also returning the pose state at the solution (to a picometre).
+    pub fn forward_state(
+        &self,
+        rho_measured: &[f64; 5],
+        guess: &Pose,
+        iterations: usize,
+    ) -> Result<(Pose, PoseState)> {
         let mut q = *guess;
         let mut residual = f64::INFINITY;
         for _ in 0..iterations.max(1) {
             let s = self.state(&q)?;
             let f = SVector::<f64, 5>::from_fn(|i, _| s.rho[i] - rho_measured[i]);
             residual = f.amax();
-            if residual < 1e-13 {
-                return Ok(q);
+            if residual < 1e-12 {
+                return Ok((q, s));
             }
             let j5 = s.j.fixed_rows::<5>(0).into_owned();
             let dq = j5.lu().solve(&f).ok_or_else(|| Error::Singular {
@@ -206,7 +221,7 @@ impl Kinematics {
                 .fold(0.0, f64::max),
         );
         if residual < 1e-9 {
-            Ok(q)
+            Ok((q, s))
         } else {
             Err(Error::NoConvergence {
                 start: [guess[0], guess[1], guess[2], guess[3], guess[4]],

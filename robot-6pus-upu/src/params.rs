@@ -67,17 +67,9 @@ impl RobotParams {
         RobotParams::from_yaml(DEFAULT_YAML)
     }
 
-    /// Parses and validates YAML.
+    /// The mechanical part of a configuration file (`config/robot.yaml`), validated.
     pub fn from_yaml(text: &str) -> Result<RobotParams> {
-        let p: RobotParams = serde_yaml::from_str(text).map_err(|e| {
-            let at = e
-                .location()
-                .map(|l| format!("line {}, column {}: ", l.line(), l.column()))
-                .unwrap_or_default();
-            Error::Config(format!("{at}{e}"))
-        })?;
-        p.validate()?;
-        Ok(p)
+        Ok(crate::config::Config::from_yaml(text)?.robot)
     }
 
     /// Checks every parameter: finite, positive where it must be.

@@ -1,0 +1,329 @@
+//! The whole showcase configuration (`config/robot.yaml`): mechanics, servos, plant-only
+//! effects, the controllers' nominal model, control gains, trajectory, interference, simulation.
+
+use crate::error::{Error, Result};
+use crate::params::{Geometry, Masses, RobotParams};
+
+/// PMSM + inverter + ball screw, per axis (paper Table 2, read as robot-model.md section 6 does).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Servo {
+    /// Stator inductance (H).
+    pub inductance: f64,
+    /// Stator resistance (ohm).
+    pub resistance: f64,
+    /// Pole pairs.
+    pub pole_pairs: f64,
+    /// Rotor + screw inertia (kg m^2).
+    pub rotor_inertia: f64,
+    /// Torque constant (N m/A) = back-EMF constant (V s/rad).
+    pub torque_constant: f64,
+    /// Inverter time constant (s).
+    pub inverter_time_constant: f64,
+    /// Inverter gain.
+    pub inverter_gain: f64,
+    /// Screw ratio K_s (m/rad).
+    pub screw_ratio: f64,
+    /// Voltage limit (V).
+    pub voltage_limit: f64,
+    /// Current command limit (A).
+    pub current_limit: f64,
+    /// Current loop model.
+    pub current_model: CurrentModel,
+}
+
+/// Which current-loop model the servos use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CurrentModel {
+    /// `i = i_ref / (2 tau_v s + 1)`, integrated exactly.
+    Reduced,
+    /// The q-axis circuit, inverter lag and PI current controller at 10 kHz.
+    Full,
+}
+
+/// Effects only the plant has.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plant {
+    /// Viscous friction per motor (N m s/rad).
+    pub viscous_friction: f64,
+    /// Coulomb friction per slider (N).
+    pub coulomb_friction: f64,
+}
+
+/// The controllers' nominal model as fractions of the plant's values.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NominalModel {
+    /// Nominal platform mass / true.
+    pub platform_mass_factor: f64,
+    /// Nominal rotor inertia / true.
+    pub rotor_inertia_factor: f64,
+}
+
+/// Position law of branches 1-5.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PositionLaw {
+    /// P position / PI speed / PI current with velocity feedforward.
+    PPi,
+    /// The paper's PID (15, 50, 1.5) on the slider error, no feedforward.
+    PaperPid,
+}
+
+/// Gains of the conventional force PI.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ForcePi {
+    /// Proportional gain.
+    pub kp: f64,
+    /// Integral gain (1/s).
+    pub ki: f64,
+}
+
+/// The force branch's fuzzy PI.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuzzyForce {
+    /// The rule base file.
+    pub rule_base: String,
+    /// Error scaling (1/N).
+    pub k_e: f64,
+    /// Error-rate scaling (s/N).
+    pub k_ec: f64,
+    /// Output scaling.
+    pub k_du: f64,
+    /// Multiple of the equal-linearisation output gain.
+    pub gain_factor: f64,
+    /// Error-rate filter time constant (s).
+    pub ec_filter: f64,
+}
+
+/// Control settings.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Control {
+    /// Position gain K_pp (1/s).
+    pub position_gain: f64,
+    /// Velocity feedforward k_ff.
+    pub velocity_feedforward: f64,
+    /// Speed-loop bandwidth (rad/s).
+    pub speed_bandwidth: f64,
+    /// Position law.
+    pub position_law: PositionLaw,
+    /// Conventional force PI.
+    pub force_pi: ForcePi,
+    /// Fuzzy force PI.
+    pub fuzzy: FuzzyForce,
+    /// Controller sample time (s).
+    pub sample_time: f64,
+}
+
+/// The test trajectory.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Trajectory {
+    /// (x, y) waypoints in mm.
+    pub waypoints_mm: Vec<[f64; 2]>,
+    /// Duration of each quintic segment (s).
+    pub segment_time: f64,
+    /// Rest between segments (s).
+    pub dwell_time: f64,
+    /// Rest before the first segment (s).
+    pub initial_hold: f64,
+    /// Rest after the last segment (s).
+    pub final_hold: f64,
+}
+
+/// Interference on branch 6.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Interference {
+    /// Standard deviation of the process force (N).
+    pub process_sigma: f64,
+    /// Bandwidth of its first-order shaping filter (Hz).
+    pub process_bandwidth: f64,
+    /// Standard deviation of the force-sensor noise (N).
+    pub sensor_sigma: f64,
+}
+
+/// Simulation settings.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Integration step (s).
+    pub step: f64,
+    /// Figures of merit are taken after this time (s).
+    pub metrics_after: f64,
+}
+
+/// Everything.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Config {
+    /// Mechanics.
+    pub robot: RobotParams,
+    /// Servos.
+    pub servo: Servo,
+    /// Plant-only effects.
+    pub plant: Plant,
+    /// The controllers' model.
+    pub nominal_model: NominalModel,
+    /// Control.
+    pub control: Control,
+    /// Trajectory.
+    pub trajectory: Trajectory,
+    /// Interference.
+    pub interference: Interference,
+    /// Simulation.
+    pub simulation: Simulation,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    geometry: Geometry,
+    masses: Masses,
+    servo: Servo,
+    plant: Plant,
+    nominal_model: NominalModel,
+    control: Control,
+    trajectory: Trajectory,
+    interference: Interference,
+    simulation: Simulation,
+}
+
+fn positive(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::Config(format!(
+            "{name} must be finite and > 0, got {v}"
+        )))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::Config(format!(
+            "{name} must be finite and >= 0, got {v}"
+        )))
+    }
+}
+
+impl Config {
+    /// The shipped defaults.
+    pub fn default_config() -> Result<Config> {
+        Config::from_yaml(crate::params::DEFAULT_YAML)
+    }
+
+    /// Parses and validates a configuration.
+    pub fn from_yaml(text: &str) -> Result<Config> {
+        let f: File = serde_yaml::from_str(text).map_err(|e| {
+            let at = e
+                .location()
+                .map(|l| format!("line {}, column {}: ", l.line(), l.column()))
+                .unwrap_or_default();
+            Error::Config(format!("{at}{e}"))
+        })?;
+        let c = Config {
+            robot: RobotParams {
+                geometry: f.geometry,
+                masses: f.masses,
+            },
+            servo: f.servo,
+            plant: f.plant,
+            nominal_model: f.nominal_model,
+            control: f.control,
+            trajectory: f.trajectory,
+            interference: f.interference,
+            simulation: f.simulation,
+        };
+        c.validate()?;
+        Ok(c)
+    }
+
+    fn validate(&self) -> Result<()> {
+        self.robot.validate()?;
+        let s = &self.servo;
+        for (n, v) in [
+            ("servo.inductance", s.inductance),
+            ("servo.resistance", s.resistance),
+            ("servo.pole_pairs", s.pole_pairs),
+            ("servo.rotor_inertia", s.rotor_inertia),
+            ("servo.torque_constant", s.torque_constant),
+            ("servo.inverter_time_constant", s.inverter_time_constant),
+            ("servo.inverter_gain", s.inverter_gain),
+            ("servo.screw_ratio", s.screw_ratio),
+            ("servo.voltage_limit", s.voltage_limit),
+            ("servo.current_limit", s.current_limit),
+            (
+                "nominal_model.platform_mass_factor",
+                self.nominal_model.platform_mass_factor,
+            ),
+            (
+                "nominal_model.rotor_inertia_factor",
+                self.nominal_model.rotor_inertia_factor,
+            ),
+            ("control.position_gain", self.control.position_gain),
+            ("control.speed_bandwidth", self.control.speed_bandwidth),
+            ("control.sample_time", self.control.sample_time),
+            ("control.fuzzy.k_e", self.control.fuzzy.k_e),
+            ("control.fuzzy.k_ec", self.control.fuzzy.k_ec),
+            ("control.fuzzy.k_du", self.control.fuzzy.k_du),
+            ("control.fuzzy.gain_factor", self.control.fuzzy.gain_factor),
+            ("control.fuzzy.ec_filter", self.control.fuzzy.ec_filter),
+            ("trajectory.segment_time", self.trajectory.segment_time),
+            (
+                "interference.process_bandwidth",
+                self.interference.process_bandwidth,
+            ),
+            ("simulation.step", self.simulation.step),
+        ] {
+            positive(n, v)?;
+        }
+        for (n, v) in [
+            ("plant.viscous_friction", self.plant.viscous_friction),
+            ("plant.coulomb_friction", self.plant.coulomb_friction),
+            (
+                "control.velocity_feedforward",
+                self.control.velocity_feedforward,
+            ),
+            ("control.force_pi.kp", self.control.force_pi.kp),
+            ("control.force_pi.ki", self.control.force_pi.ki),
+            ("trajectory.dwell_time", self.trajectory.dwell_time),
+            ("trajectory.initial_hold", self.trajectory.initial_hold),
+            ("trajectory.final_hold", self.trajectory.final_hold),
+            (
+                "interference.process_sigma",
+                self.interference.process_sigma,
+            ),
+            ("interference.sensor_sigma", self.interference.sensor_sigma),
+            ("simulation.metrics_after", self.simulation.metrics_after),
+        ] {
+            non_negative(n, v)?;
+        }
+        if self.trajectory.waypoints_mm.len() < 2
+            || self
+                .trajectory
+                .waypoints_mm
+                .iter()
+                .flatten()
+                .any(|v| !v.is_finite())
+        {
+            return Err(Error::Config(
+                "trajectory.waypoints_mm needs at least two finite (x, y) points".into(),
+            ));
+        }
+        let ratio = self.control.sample_time / self.simulation.step;
+        if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
+            return Err(Error::Config(format!(
+                "control.sample_time ({}) must be a whole multiple of simulation.step ({})",
+                self.control.sample_time, self.simulation.step
+            )));
+        }
+        Ok(())
+    }
+}

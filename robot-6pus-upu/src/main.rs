@@ -1,0 +1,153 @@
+//! `robot-6pus-upu compare [--out DIR] [--seeds N] [--config FILE]`: the showcase. Runs PI and
+//! fuzzy PI, without and with interference, and the feedforward-only baseline; prints the figures
+//! of merit; writes `summary.json`, one CSV per scenario and the figures into DIR (default `out/`).
+
+#![forbid(unsafe_code)]
+
+use clap::{Parser, Subcommand};
+use robot_6pus_upu::config::Config;
+use robot_6pus_upu::{report, scenario};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "robot-6pus-upu",
+    version,
+    about = "The 6PUS-UPU parallel robot under hybrid position/force control: PI against fuzzy PI"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run every scenario and write the summary, time series and figures.
+    Compare {
+        /// Output folder.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Seeds the interference scenarios are averaged over.
+        #[arg(long, default_value_t = 5)]
+        seeds: usize,
+        /// A configuration file (a copy of the shipped robot-6pus-upu/config/robot.yaml).
+        #[arg(long)]
+        config: Option<PathBuf>,
+    },
+}
+
+fn find_rule_base(name: &str, config_dir: Option<&Path>) -> Result<PathBuf, String> {
+    let mut candidates = Vec::new();
+    if let Some(d) = config_dir {
+        candidates.push(d.join(name));
+    }
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    candidates.push(manifest.join("../examples/rule-bases").join(name));
+    candidates.push(PathBuf::from("examples/rule-bases").join(name));
+    candidates.into_iter().find(|p| p.exists()).ok_or_else(|| {
+        format!("rule base `{name}` not found next to the configuration or in examples/rule-bases/")
+    })
+}
+
+fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String> {
+    let cfg = match config {
+        Some(p) => Config::from_yaml(
+            &std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?,
+        )
+        .map_err(|e| format!("{}: {e}", p.display()))?,
+        None => Config::default_config().map_err(|e| e.to_string())?,
+    };
+    let rb = find_rule_base(&cfg.control.fuzzy.rule_base, config.and_then(Path::parent))?;
+    let engine =
+        fuzzy_core::Engine::from_yaml_file(&rb).map_err(|e| format!("{}: {e}", rb.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let runs: usize = scenario::Scenario::ALL
+        .iter()
+        .map(|s| if s.interference { seeds.max(1) } else { 1 })
+        .sum();
+    let bar = if std::io::stdout().is_terminal() {
+        let b = indicatif::ProgressBar::new(runs as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let start = std::time::Instant::now();
+    let mut outcomes = Vec::new();
+    for s in scenario::Scenario::ALL {
+        bar.set_message(s.name());
+        outcomes.push(
+            scenario::run(&cfg, s, seeds, &engine, &mut || bar.inc(1))
+                .map_err(|e| format!("{}: {e}", s.name()))?,
+        );
+    }
+    bar.finish_and_clear();
+    let wall = start.elapsed().as_secs_f64();
+    println!(
+        "{:<26} {:>5} {:>12} {:>12} {:>34} {:>10} {:>9}",
+        "scenario",
+        "seeds",
+        "eF6 max [N]",
+        "eF6 RMS [N]",
+        "max position error 1..5 [um]",
+        "internal",
+        "peak [A]"
+    );
+    for o in &outcomes {
+        let m = &o.metrics;
+        let pos: Vec<String> = m
+            .position_error_max_mm
+            .iter()
+            .map(|v| format!("{:.1}", v * 1e3))
+            .collect();
+        println!(
+            "{:<26} {:>5} {:>12.2} {:>12.2} {:>34} {:>10.2e} {:>9.2}",
+            o.scenario.name(),
+            o.seeds,
+            m.force_error_max_n,
+            m.force_error_rms_n,
+            pos.join(" "),
+            m.internal_force_index,
+            m.peak_current_a
+        );
+    }
+    let claims =
+        report::write_summary(out, &outcomes, wall).map_err(|e| format!("writing summary: {e}"))?;
+    report::write_csv(out, &outcomes).map_err(|e| format!("writing CSV: {e}"))?;
+    report::write_figures(out, &outcomes, &engine).map_err(|e| format!("writing figures: {e}"))?;
+    println!("\nThe paper's claims:");
+    for c in &claims {
+        println!(
+            "  [{}] {}  {}",
+            if c.holds { "holds" } else { "FAILS" },
+            c.claim,
+            c.numbers
+        );
+    }
+    let simulated: f64 = outcomes.iter().map(|o| o.simulated).sum();
+    println!(
+        "\n{simulated:.1} s simulated in {wall:.2} s: {:.0}x real time. Wrote {}/summary.json, *.csv, fig*.svg",
+        simulated / wall,
+        out.display()
+    );
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Compare { out, seeds, config } => compare(&out, seeds, config.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("robot-6pus-upu: {}", e.replace('\n', " "));
+            ExitCode::from(1)
+        }
+    }
+}

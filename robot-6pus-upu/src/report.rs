@@ -1,0 +1,377 @@
+//! The showcase's outputs: `summary.json` (figures of merit and the paper's claims), one CSV of
+//! time series per scenario, and SVG figures like the paper's Figs. 4, 5 and 7-11.
+
+use crate::scenario::{Metrics, Outcome};
+use crate::sim::{ForceLaw, Sample};
+use plotters::prelude::*;
+use std::io::Write;
+use std::path::Path;
+
+/// One claim of the paper, checked.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Claim {
+    /// The claim, in the paper's words (abridged).
+    pub claim: String,
+    /// Whether this simulation bears it out.
+    pub holds: bool,
+    /// The numbers behind the verdict.
+    pub numbers: serde_json::Value,
+}
+
+#[derive(serde::Serialize)]
+struct ScenarioSummary<'a> {
+    name: String,
+    controller: &'static str,
+    interference: bool,
+    seeds: usize,
+    #[serde(flatten)]
+    metrics: &'a Metrics,
+}
+
+/// The summary document.
+#[derive(serde::Serialize)]
+struct Summary<'a> {
+    scenarios: Vec<ScenarioSummary<'a>>,
+    paper_claims: Vec<Claim>,
+    realtime_factor: f64,
+    simulated_seconds: f64,
+    wall_seconds: f64,
+}
+
+fn controller(law: ForceLaw) -> &'static str {
+    match law {
+        ForceLaw::Feedforward => "feedforward",
+        ForceLaw::Pi => "pi",
+        ForceLaw::FuzzyPi => "fuzzy_pi",
+    }
+}
+
+fn find(outcomes: &[Outcome], law: ForceLaw, interference: bool) -> Option<&Outcome> {
+    outcomes
+        .iter()
+        .find(|o| o.scenario.law == law && o.scenario.interference == interference)
+}
+
+/// The paper's claims against the outcomes.
+pub fn claims(outcomes: &[Outcome]) -> Vec<Claim> {
+    let mut out = Vec::new();
+    let fz = find(outcomes, ForceLaw::FuzzyPi, false);
+    let pi = find(outcomes, ForceLaw::Pi, false);
+    let fzi = find(outcomes, ForceLaw::FuzzyPi, true);
+    let pii = find(outcomes, ForceLaw::Pi, true);
+    if let Some(f) = fz {
+        out.push(Claim {
+            claim: "fuzzy PI: force error within 50 N (no interference)".into(),
+            holds: f.metrics.force_error_max_n <= 50.0,
+            numbers: serde_json::json!({ "fuzzy_pi_force_error_max_n": f.metrics.force_error_max_n }),
+        });
+    }
+    for (label, f, p) in [("without", fz, pi), ("with", fzi, pii)] {
+        if let (Some(f), Some(p)) = (f, p) {
+            out.push(Claim {
+                claim: format!("fuzzy PI tracks the branch-6 force better than PI {label} interference (RMS and max error)"),
+                holds: f.metrics.force_error_rms_n < p.metrics.force_error_rms_n && f.metrics.force_error_max_n < p.metrics.force_error_max_n,
+                numbers: serde_json::json!({
+                    "fuzzy_pi_rms_n": f.metrics.force_error_rms_n, "pi_rms_n": p.metrics.force_error_rms_n,
+                    "fuzzy_pi_max_n": f.metrics.force_error_max_n, "pi_max_n": p.metrics.force_error_max_n,
+                }),
+            });
+        }
+    }
+    let worst = outcomes
+        .iter()
+        .filter(|o| o.scenario.law == ForceLaw::FuzzyPi)
+        .flat_map(|o| o.metrics.position_error_max_mm)
+        .fold(0.0f64, f64::max);
+    out.push(Claim {
+        claim: "position errors of branches 1-5 below 1.5 mm (fuzzy PI scenarios)".into(),
+        holds: worst < 1.5,
+        numbers: serde_json::json!({ "max_position_error_mm": worst }),
+    });
+    out
+}
+
+/// Writes `summary.json`.
+pub fn write_summary(dir: &Path, outcomes: &[Outcome], wall: f64) -> std::io::Result<Vec<Claim>> {
+    let simulated: f64 = outcomes.iter().map(|o| o.simulated).sum();
+    let paper_claims = claims(outcomes);
+    let s = Summary {
+        scenarios: outcomes
+            .iter()
+            .map(|o| ScenarioSummary {
+                name: o.scenario.name(),
+                controller: controller(o.scenario.law),
+                interference: o.scenario.interference,
+                seeds: o.seeds,
+                metrics: &o.metrics,
+            })
+            .collect(),
+        paper_claims: paper_claims.clone(),
+        realtime_factor: simulated / wall.max(1e-9),
+        simulated_seconds: simulated,
+        wall_seconds: wall,
+    };
+    let text = serde_json::to_string_pretty(&s).map_err(std::io::Error::other)?;
+    std::fs::write(dir.join("summary.json"), text + "\n")?;
+    Ok(paper_claims)
+}
+
+/// Writes one CSV of time series per scenario (every 10th sample: 200 Hz).
+pub fn write_csv(dir: &Path, outcomes: &[Outcome]) -> std::io::Result<()> {
+    for o in outcomes {
+        let mut w = std::io::BufWriter::new(std::fs::File::create(
+            dir.join(format!("{}.csv", o.scenario.name())),
+        )?);
+        writeln!(
+            w,
+            "t_s,f6_ref_n,f6_n,f6_measured_n,disturbance_n,rho_d1_m,rho_d2_m,rho_d3_m,rho_d4_m,rho_d5_m,rho1_m,rho2_m,rho3_m,rho4_m,rho5_m,internal_force_n,peak_current_a"
+        )?;
+        for s in o.samples.iter().step_by(10) {
+            write!(
+                w,
+                "{},{},{},{},{}",
+                s.t, s.f6_ref, s.f6, s.f6_meas, s.disturbance
+            )?;
+            for v in s.rho_d.iter().chain(&s.rho) {
+                write!(w, ",{v}")?;
+            }
+            writeln!(w, ",{},{}", s.internal, s.peak_current)?;
+        }
+        w.flush()?;
+    }
+    Ok(())
+}
+
+type Plot = Result<(), Box<dyn std::error::Error>>;
+
+/// A labelled, coloured line.
+type Series<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
+
+fn line_chart(path: &Path, title: &str, y_desc: &str, series: &[Series]) -> Plot {
+    let root = SVGBackend::new(path, (960, 520)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for (_, _, pts) in series {
+        for &(x, y) in pts {
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    let pad = ((y1 - y0) * 0.08).max(1e-9);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
+    chart
+        .configure_mesh()
+        .x_desc("time t [s]")
+        .y_desc(y_desc)
+        .draw()?;
+    for (label, colour, pts) in series {
+        let c = *colour;
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
+            .label(*label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+fn pick(o: Option<&Outcome>, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
+    o.map(|o| o.samples.iter().step_by(4).map(|s| (s.t, f(s))).collect())
+        .unwrap_or_default()
+}
+
+const BRANCH_COLOURS: [RGBColor; 5] = [
+    RGBColor(200, 30, 30),
+    RGBColor(30, 120, 200),
+    RGBColor(30, 160, 60),
+    RGBColor(200, 120, 0),
+    RGBColor(120, 50, 170),
+];
+
+/// Writes the figures.
+pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engine) -> Plot {
+    membership_figure(&dir.join("fig04_membership_functions.svg"), engine)?;
+    surface_figure(&dir.join("fig05_control_surface.svg"), engine)?;
+    let (pi, fz) = (
+        find(outcomes, ForceLaw::Pi, false),
+        find(outcomes, ForceLaw::FuzzyPi, false),
+    );
+    let (pii, fzi) = (
+        find(outcomes, ForceLaw::Pi, true),
+        find(outcomes, ForceLaw::FuzzyPi, true),
+    );
+    line_chart(
+        &dir.join("fig07_force_no_interference.svg"),
+        "Branch-6 thrust against its minimum-norm reference, no interference",
+        "thrust f6 [N]",
+        &[
+            ("reference f6,ref", BLACK, pick(fz, |s| s.f6_ref)),
+            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6)),
+            ("fuzzy PI", RGBColor(200, 30, 30), pick(fz, |s| s.f6)),
+        ],
+    )?;
+    line_chart(
+        &dir.join("fig08_force_error_no_interference.svg"),
+        "Branch-6 force error f6,ref - f6, no interference",
+        "force error [N]",
+        &[
+            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6_ref - s.f6)),
+            (
+                "fuzzy PI",
+                RGBColor(200, 30, 30),
+                pick(fz, |s| s.f6_ref - s.f6),
+            ),
+        ],
+    )?;
+    line_chart(
+        &dir.join("fig09_force_interference.svg"),
+        "Branch-6 thrust with interference (process 20 N at 20 Hz, sensor 5 N), seed 1",
+        "thrust f6 [N]",
+        &[
+            ("reference f6,ref", BLACK, pick(fzi, |s| s.f6_ref)),
+            ("PI", RGBColor(30, 120, 200), pick(pii, |s| s.f6)),
+            ("fuzzy PI", RGBColor(200, 30, 30), pick(fzi, |s| s.f6)),
+        ],
+    )?;
+    let names = ["branch 1", "branch 2", "branch 3", "branch 4", "branch 5"];
+    let motion: Vec<Series> = (0..5)
+        .map(|k| (names[k], BRANCH_COLOURS[k], pick(fz, |s| s.rho[k] * 1e3)))
+        .collect();
+    line_chart(
+        &dir.join("fig10_branch_motion.svg"),
+        "Slider positions of branches 1-5 (fuzzy PI, no interference)",
+        "slider position rho [mm]",
+        &motion,
+    )?;
+    let errors: Vec<Series> = (0..5)
+        .map(|k| {
+            (
+                names[k],
+                BRANCH_COLOURS[k],
+                pick(fz, |s| (s.rho_d[k] - s.rho[k]) * 1e6),
+            )
+        })
+        .collect();
+    line_chart(
+        &dir.join("fig11_branch_errors.svg"),
+        "Position errors rho_d - rho of branches 1-5 (fuzzy PI, no interference)",
+        "position error [um]",
+        &errors,
+    )?;
+    Ok(())
+}
+
+fn membership_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
+    let spec = engine.spec();
+    let Some(input) = spec.inputs.first() else {
+        return Ok(());
+    };
+    let root = SVGBackend::new(path, (900, 480)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let [lo, hi] = input.range;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "Membership functions of {} (and of every variable of the rule base)",
+                input.name
+            ),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(lo..hi, 0f64..1.05f64)?;
+    chart
+        .configure_mesh()
+        .x_desc(format!("{} (normalised universe)", input.name))
+        .y_desc("membership degree [-]")
+        .draw()?;
+    for (i, t) in input.terms.iter().enumerate() {
+        let c = Palette99::pick(i).to_rgba();
+        let pts: Vec<(f64, f64)> = (0..=600)
+            .map(|k| lo + (hi - lo) * k as f64 / 600.0)
+            .map(|x| (x, t.function.degree(x)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(2)))?
+            .label(t.name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.9))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}
+
+fn surface_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
+    let n = 61;
+    let s = engine.surface(0, 1, 0, n, n, &[0.0, 0.0])?;
+    let root = SVGBackend::new(path, (760, 660)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (ex, ey) = (
+        engine.input_range(0).unwrap_or([-1.0, 1.0]),
+        engine.input_range(1).unwrap_or([-1.0, 1.0]),
+    );
+    let names: Vec<&str> = engine.input_names().collect();
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "Control surface U(E, EC) of the paper's Table 1 (exact centroid); colour = U",
+            ("sans-serif", 17),
+        )
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(ex[0]..ex[1], ey[0]..ey[1])?;
+    chart
+        .configure_mesh()
+        .x_desc(names.first().copied().unwrap_or("E"))
+        .y_desc(names.get(1).copied().unwrap_or("EC"))
+        .draw()?;
+    let (dx, dy) = (
+        (ex[1] - ex[0]) / (n - 1) as f64,
+        (ey[1] - ey[0]) / (n - 1) as f64,
+    );
+    let [ulo, uhi] = engine.output_range(0).unwrap_or([-1.0, 1.0]);
+    chart.draw_series(
+        (0..n)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .map(|(i, j)| {
+                let u = s.at(i, j).unwrap_or(0.0);
+                let t = ((u - ulo) / (uhi - ulo)).clamp(0.0, 1.0);
+                let c = RGBColor(
+                    (255.0 * t) as u8,
+                    (80.0 + 100.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
+                    (255.0 * (1.0 - t)) as u8,
+                );
+                let (x, y) = (s.xs[i], s.ys[j]);
+                Rectangle::new(
+                    [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
+                    c.filled(),
+                )
+            }),
+    )?;
+    root.present()?;
+    Ok(())
+}

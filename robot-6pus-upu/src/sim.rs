@@ -1,0 +1,432 @@
+//! The closed-loop simulation (robot-model.md sections 5.3, 7, 8): the plant ODE with rotor
+//! inertia, friction and interference, integrated by RK4; branches 1-5 under cascade position
+//! control; branch 6 under force control (PI, fuzzy PI, or feedforward only) with its reference
+//! from the minimum-norm distribution at the measured pose. Controllers run on their own sample
+//! clock with a zero-order hold. Same seed, same bits.
+
+use crate::config::{Config, PositionLaw};
+use crate::dynamics::{self, Dynamics, Generalised};
+use crate::error::{Error, Result};
+use crate::kinematics::{Kinematics, Pose, PoseState, Sliders};
+use crate::servo::CurrentLoop;
+use crate::trajectory::Trajectory;
+use fuzzy_pi::{Controller, ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Limits, Pi, Rate};
+use rand::SeedableRng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// `(J_rho' q', J_omega' q')`.
+type Rates = (Sliders, nalgebra::Vector3<f64>);
+
+/// The branch-6 force controller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForceLaw {
+    /// Model feedforward only (`u_F = 0`).
+    Feedforward,
+    /// The conventional PI of Table 3.
+    Pi,
+    /// The fuzzy PI over the paper's rule base.
+    FuzzyPi,
+}
+
+enum ForceController {
+    None,
+    Pi(Pi),
+    Fuzzy(Box<FuzzyPi>),
+}
+
+/// One sample of the recorded time series.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+pub struct Sample {
+    /// Time (s).
+    pub t: f64,
+    /// Branch-6 force reference (N).
+    pub f6_ref: f64,
+    /// Branch-6 thrust, true (N).
+    pub f6: f64,
+    /// Branch-6 thrust as measured (N).
+    pub f6_meas: f64,
+    /// Desired slider positions 1-5 (m).
+    pub rho_d: [f64; 5],
+    /// Slider positions 1-5 (m).
+    pub rho: [f64; 5],
+    /// Internal-force index |P_N f| (N).
+    pub internal: f64,
+    /// Largest |motor current| (A).
+    pub peak_current: f64,
+    /// Interference force on slider 6 (N).
+    pub disturbance: f64,
+}
+
+/// A simulation run.
+pub struct Simulation {
+    cfg: Config,
+    kin: Kinematics,
+    plant: Dynamics,
+    nominal: Dynamics,
+    traj: Trajectory,
+    law: ForceLaw,
+    force: ForceController,
+    interference: bool,
+    rng: rand::rngs::StdRng,
+    // State.
+    t: f64,
+    q: Pose,
+    qd: Pose,
+    loops: [CurrentLoop; 6],
+    speed_integral: [f64; 5],
+    pid_integral: [f64; 5],
+    pid_prev: [f64; 5],
+    i_ref: [f64; 6],
+    fk_guess: Pose,
+    disturbance: f64,
+    f_true: Sliders,
+    f6_ref: f64,
+    f6_meas: f64,
+    /// Pose state and Jacobian rates at the current state (from the end of the last step).
+    here: Option<(PoseState, Rates)>,
+    ticks: usize,
+    every: usize,
+    steps: usize,
+}
+
+impl Simulation {
+    /// A run of `law`, with or without interference, seeded. The fuzzy PI's rule base is
+    /// `rule_base` (a fuzzy-core engine with inputs E, EC).
+    pub fn new(
+        cfg: &Config,
+        law: ForceLaw,
+        interference: bool,
+        seed: u64,
+        rule_base: Option<&fuzzy_core::Engine>,
+    ) -> Result<Simulation> {
+        let kin = Kinematics::new(&cfg.robot);
+        let plant = Dynamics::new(&cfg.robot);
+        let mut nominal_robot = cfg.robot.clone();
+        nominal_robot.masses.platform *= cfg.nominal_model.platform_mass_factor;
+        let nominal = Dynamics::new(&nominal_robot);
+        let traj = Trajectory::new(&cfg.trajectory, cfg.robot.geometry.home_height);
+        let ts = cfg.control.sample_time;
+        let force = match law {
+            ForceLaw::Feedforward => ForceController::None,
+            ForceLaw::Pi => ForceController::Pi(
+                Pi::new(
+                    cfg.control.force_pi.kp,
+                    cfg.control.force_pi.ki,
+                    ts,
+                    Limits::NONE,
+                )
+                .map_err(cfg_err)?,
+            ),
+            ForceLaw::FuzzyPi => {
+                let engine = rule_base
+                    .ok_or_else(|| Error::Config("the fuzzy PI needs a rule base".into()))?
+                    .clone();
+                let slope = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
+                    .map_err(cfg_err)?
+                    .k1
+                    .abs();
+                let f = &cfg.control.fuzzy;
+                // u'_F = G k_du U with U = -F / |slope| and G = factor K_FI / (k_du k_e |slope|):
+                // equal linearisation with the PI for factor 1 (robot-model.md 7.2).
+                let g = f.gain_factor * cfg.control.force_pi.ki / (f.k_du * f.k_e * slope);
+                let k_du = -g * f.k_du * ts / slope;
+                let fc = FuzzyPiConfig {
+                    k_e: f.k_e,
+                    k_ec: f.k_ec,
+                    form: Form::Incremental { k_du },
+                    ts,
+                    error_sign: ErrorSign::SetpointMinusMeasurement,
+                    rate: Rate::PerSecond,
+                    ec_filter: Some(f.ec_filter),
+                    limits: Limits::NONE,
+                    initial_output: 0.0,
+                };
+                ForceController::Fuzzy(Box::new(FuzzyPi::new(engine, fc).map_err(cfg_err)?))
+            }
+        };
+        let every = (ts / cfg.simulation.step).round() as usize;
+        let steps = (traj.duration() / cfg.simulation.step).round() as usize;
+        let q0 = traj.at(0.0).q;
+        let mut s = Simulation {
+            cfg: cfg.clone(),
+            kin,
+            plant,
+            nominal,
+            traj,
+            law,
+            force,
+            interference,
+            rng: rand::rngs::StdRng::seed_from_u64(seed),
+            t: 0.0,
+            q: q0,
+            qd: Pose::zeros(),
+            loops: [CurrentLoop::default(); 6],
+            speed_integral: [0.0; 5],
+            pid_integral: [0.0; 5],
+            pid_prev: [0.0; 5],
+            i_ref: [0.0; 6],
+            fk_guess: q0,
+            disturbance: 0.0,
+            f_true: Sliders::zeros(),
+            f6_ref: 0.0,
+            f6_meas: 0.0,
+            here: None,
+            ticks: 0,
+            every: every.max(1),
+            steps,
+        };
+        s.start_at_rest()?;
+        Ok(s)
+    }
+
+    /// The controllers' law.
+    pub fn law(&self) -> ForceLaw {
+        self.law
+    }
+
+    fn ks(&self) -> f64 {
+        self.cfg.servo.screw_ratio
+    }
+
+    /// Starts at rest with the static minimum-norm currents, so the platform does not sag.
+    fn start_at_rest(&mut self) -> Result<()> {
+        let f = dynamics::static_thrusts(&self.kin, &self.plant, &self.q)?;
+        let (ks, kt) = (self.ks(), self.cfg.servo.torque_constant);
+        for i in 0..6 {
+            let current = ks * f[i] / kt;
+            self.loops[i].i = current;
+            self.loops[i].uq = self.cfg.servo.resistance * current;
+            self.loops[i].integral = self.loops[i].uq / self.cfg.servo.inverter_gain;
+            self.i_ref[i] = current;
+            if i < 5 {
+                self.speed_integral[i] = current;
+            }
+        }
+        self.f_true = f;
+        self.f6_ref = f[5];
+        self.f6_meas = f[5];
+        Ok(())
+    }
+
+    /// The pose state and Jacobian rates at the current state.
+    fn here(&mut self) -> Result<(PoseState, Rates)> {
+        if let Some(h) = &self.here {
+            return Ok(h.clone());
+        }
+        let s = self.kin.state(&self.q)?;
+        let r = self.kin.jacobian_rate_times(&self.q, &self.qd)?;
+        self.here = Some((s.clone(), r));
+        Ok((s, r))
+    }
+
+    /// The plant's generalised acceleration for motor currents `i` and interference `d`.
+    /// `rates` are `(J_rho' q', J_omega' q')`, evaluated once per step: they change little over
+    /// one step and cost two extra kinematic evaluations each.
+    fn acceleration(
+        &self,
+        q: &Pose,
+        qd: &Pose,
+        i: &[f64; 6],
+        d: f64,
+        rates: &Rates,
+    ) -> Result<(Pose, PoseState, Sliders)> {
+        let s = self.kin.state(q)?;
+        let (jd_qd, jwd_qd) = *rates;
+        let mm = self.plant.model(&s, qd, &jd_qd, &jwd_qd);
+        let sv = &self.cfg.servo;
+        let (ks, jm) = (sv.screw_ratio, sv.rotor_inertia);
+        let ma = jm / (ks * ks);
+        let rhod = s.j * qd;
+        let mut force = Sliders::zeros();
+        for k in 0..6 {
+            let fric = self.cfg.plant.coulomb_friction * (rhod[k] / 1e-3).tanh();
+            force[k] = sv.torque_constant * i[k] / ks
+                - self.cfg.plant.viscous_friction / (ks * ks) * rhod[k]
+                - ma * jd_qd[k]
+                - fric;
+        }
+        force[5] += d;
+        let lhs = mm.m + s.j.transpose() * s.j * ma;
+        let rhs = s.j.transpose() * force - mm.n;
+        let qdd = lhs.lu().solve(&rhs).ok_or_else(|| Error::Singular {
+            pose: pose_array(q),
+            reason: "the mass matrix is singular".into(),
+        })?;
+        Ok((qdd, s, jd_qd))
+    }
+
+    /// The controllers' tick: commands for the next sample period.
+    fn control(&mut self) -> Result<()> {
+        let (s, here_rates) = self.here()?;
+        let c = &self.cfg.control;
+        let sv = &self.cfg.servo;
+        let (ks, kt) = (sv.screw_ratio, sv.torque_constant);
+        let ts = c.sample_time;
+        let des = self.traj.at(self.t);
+        let sd = self.kin.state(&des.q)?;
+        let rho_d = sd.rho;
+        let rhod_d = sd.j * des.qd;
+        let rho = s.rho;
+        let rhod = s.j * self.qd;
+        let kpv = sv.rotor_inertia * c.speed_bandwidth / kt;
+        let kiv = kpv * c.speed_bandwidth / 4.0;
+        for k in 0..5 {
+            let omega = rhod[k] / ks;
+            let omega_ref = match c.position_law {
+                PositionLaw::PPi => {
+                    (c.velocity_feedforward * rhod_d[k] + c.position_gain * (rho_d[k] - rho[k]))
+                        / ks
+                }
+                PositionLaw::PaperPid => {
+                    let e = rho_d[k] - rho[k];
+                    self.pid_integral[k] += e * ts;
+                    let de = (e - self.pid_prev[k]) / ts;
+                    self.pid_prev[k] = e;
+                    (15.0 * e + 50.0 * self.pid_integral[k] + 1.5 * de) / ks
+                }
+            };
+            let err = omega_ref - omega;
+            let step = kiv * err * ts;
+            let candidate = kpv * err + self.speed_integral[k] + step;
+            let lim = sv.current_limit;
+            if !((candidate > lim && step > 0.0) || (candidate < -lim && step < 0.0)) {
+                self.speed_integral[k] += step;
+            }
+            self.i_ref[k] = (kpv * err + self.speed_integral[k]).clamp(-lim, lim);
+        }
+        // Branch 6: the reference thrust from the minimum-norm split at the measured pose.
+        let meas = [rho[0], rho[1], rho[2], rho[3], rho[4]];
+        let (qm, sm) = self.kin.forward_state(&meas, &self.fk_guess, 4)?;
+        self.fk_guess = qm;
+        let j5 = sm.j.fixed_rows::<5>(0).into_owned();
+        let rhod5 = nalgebra::SVector::<f64, 5>::from_fn(|i, _| rhod[i]);
+        let qdm = j5.lu().solve(&rhod5).unwrap_or_else(Pose::zeros);
+        // The measured pose is within a picometre of the state the rates were taken at when the
+        // encoders are exact; otherwise take the rates afresh.
+        let (jd_qd, jwd_qd) = if (qm - self.q).amax() < 1e-9 && (qdm - self.qd).amax() < 1e-9 {
+            here_rates
+        } else {
+            self.kin.jacobian_rate_times(&qm, &qdm)?
+        };
+        let mm = self.nominal.model(&sm, &qdm, &jd_qd, &jwd_qd);
+        let fprime: Generalised = mm.m * des.qdd + mm.n;
+        let tau = dynamics::min_norm(&sm, &fprime, &[1.0; 6])?;
+        self.f6_ref = tau[5];
+        let u_f = match &mut self.force {
+            ForceController::None => 0.0,
+            ForceController::Pi(pi) => pi.update(self.f6_ref, self.f6_meas).map_err(cfg_err)?,
+            ForceController::Fuzzy(fz) => fz.update(self.f6_ref, self.f6_meas).map_err(cfg_err)?,
+        };
+        // Feedforward of the rotor inertia along the desired slider acceleration, with the
+        // Jacobian rate of the measured pose (micrometres from the desired one).
+        let rhodd6 = (sd.j * des.qdd)[5] + jd_qd[5];
+        let jm_nom = sv.rotor_inertia * self.cfg.nominal_model.rotor_inertia_factor;
+        self.i_ref[5] = ((ks * (self.f6_ref + u_f) + jm_nom * rhodd6 / ks) / kt)
+            .clamp(-sv.current_limit, sv.current_limit);
+        Ok(())
+    }
+
+    /// One integration step; returns the sample at its end.
+    pub fn step(&mut self) -> Result<Sample> {
+        let h = self.cfg.simulation.step;
+        if self.ticks % self.every == 0 {
+            self.control()?;
+        }
+        self.ticks += 1;
+        // Currents over the step (mean, for the torque), with the motor speeds held.
+        let (s0, rates0) = self.here()?;
+        let rhod = s0.j * self.qd;
+        let mut i_mean = [0.0; 6];
+        for k in 0..6 {
+            i_mean[k] = self.loops[k].step(&self.cfg.servo, self.i_ref[k], rhod[k] / self.ks(), h);
+        }
+        // Interference: white noise through a first-order filter, stationary sigma.
+        let d = if self.interference {
+            let i = &self.cfg.interference;
+            let a = (-2.0 * core::f64::consts::PI * i.process_bandwidth * h).exp();
+            let w: f64 = StandardNormal.sample(&mut self.rng);
+            self.disturbance = a * self.disturbance + (1.0 - a * a).sqrt() * i.process_sigma * w;
+            self.disturbance
+        } else {
+            0.0
+        };
+        // RK4 on (q, q'), the Jacobian rates taken at the middle of the step.
+        let (q, v) = (self.q, self.qd);
+        let (a1, _, _) = self.acceleration(&q, &v, &i_mean, d, &rates0)?;
+        let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
+        let rates = self.kin.jacobian_rate_times(&q2, &v2)?;
+        let (a2, _, _) = self.acceleration(&q2, &v2, &i_mean, d, &rates)?;
+        let mid_rates = rates;
+        let (q3, v3) = (q + v2 * (h / 2.0), v + a2 * (h / 2.0));
+        let (a3, _, _) = self.acceleration(&q3, &v3, &i_mean, d, &rates)?;
+        let (q4, v4) = (q + v3 * h, v + a3 * h);
+        let (a4, _, _) = self.acceleration(&q4, &v4, &i_mean, d, &rates)?;
+        self.q = q + (v + v2 * 2.0 + v3 * 2.0 + v4) * (h / 6.0);
+        self.qd = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
+        self.t += h;
+        // Thrusts at the nuts (what a load cell reads) at the new state.
+        let currents: [f64; 6] = core::array::from_fn(|k| self.loops[k].i);
+        // The rates of the step's middle serve its end too (they change little over a step).
+        let rates = mid_rates;
+        let (qdd, s, jd_qd) = self.acceleration(&self.q, &self.qd, &currents, d, &rates)?;
+        self.here = Some((s.clone(), rates));
+        let rhod = s.j * self.qd;
+        let rhodd = s.j * qdd + jd_qd;
+        let sv = &self.cfg.servo;
+        let ks = sv.screw_ratio;
+        for k in 0..6 {
+            let torque = sv.torque_constant * currents[k];
+            self.f_true[k] = (torque
+                - self.cfg.plant.viscous_friction * rhod[k] / ks
+                - sv.rotor_inertia * rhodd[k] / ks)
+                / ks;
+        }
+        let noise: f64 = if self.interference {
+            StandardNormal.sample(&mut self.rng)
+        } else {
+            0.0
+        };
+        self.f6_meas = self.f_true[5] + self.cfg.interference.sensor_sigma * noise;
+        let des = self.traj.at(self.t);
+        let rho_d = self.kin.sliders(&des.q)?;
+        Ok(Sample {
+            t: self.t,
+            f6_ref: self.f6_ref,
+            f6: self.f_true[5],
+            f6_meas: self.f6_meas,
+            rho_d: core::array::from_fn(|k| rho_d[k]),
+            rho: core::array::from_fn(|k| s.rho[k]),
+            internal: dynamics::internal_force(&s, &self.f_true),
+            peak_current: currents.iter().fold(0.0f64, |m, c| m.max(c.abs())),
+            disturbance: d,
+        })
+    }
+
+    /// Runs to the end of the trajectory, recording every sample.
+    pub fn run(mut self) -> Result<Vec<Sample>> {
+        let mut out = Vec::with_capacity(self.steps);
+        for _ in 0..self.steps {
+            out.push(self.step()?);
+        }
+        Ok(out)
+    }
+
+    /// The duration of a run (s).
+    pub fn duration(&self) -> f64 {
+        self.steps as f64 * self.cfg.simulation.step
+    }
+
+    /// The current pose (for tests).
+    pub fn pose(&self) -> Pose {
+        self.q
+    }
+}
+
+fn cfg_err(e: impl std::fmt::Display) -> Error {
+    Error::Config(e.to_string())
+}
+
+fn pose_array(q: &Pose) -> [f64; 5] {
+    [q[0], q[1], q[2], q[3], q[4]]
+}
