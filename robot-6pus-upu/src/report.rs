@@ -337,7 +337,7 @@ fn surface_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
     let names: Vec<&str> = engine.input_names().collect();
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            "Control surface U(E, EC) of the paper's Table 1 (exact centroid); colour = U",
+            "Control surface U(E, EC) of the paper's Table 1 (exact centroid): red U = +6 ... blue U = -6",
             ("sans-serif", 17),
         )
         .margin(12)
