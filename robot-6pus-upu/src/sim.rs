@@ -14,6 +14,9 @@ use fuzzy_pi::{Controller, ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Limits, Pi, 
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
+/// The largest condition number of `J_rho` a trajectory may reach.
+pub const MAX_CONDITION: f64 = 50.0;
+
 /// `(J_rho' q', J_omega' q')`.
 type Rates = (Sliders, nalgebra::Vector3<f64>);
 
@@ -145,6 +148,23 @@ impl Simulation {
                 ForceController::Fuzzy(Box::new(FuzzyPi::new(engine, fc).map_err(cfg_err)?))
             }
         };
+        // Singularity guard: the trajectory must stay well conditioned (robot-model.md: cond(J_rho)
+        // <= 6.3 on the test trajectory), checked every 10 ms before anything runs.
+        let mut t = 0.0;
+        while t <= traj.duration() {
+            let q = traj.at(t).q;
+            let s = kin.state(&q)?;
+            let cond = Kinematics::condition(&s.j);
+            if !(cond < MAX_CONDITION) {
+                return Err(Error::Singular {
+                    pose: pose_array(&q),
+                    reason: format!(
+                        "cond(J_rho) = {cond:.1} at t = {t:.2} s (limit {MAX_CONDITION})"
+                    ),
+                });
+            }
+            t += 0.01;
+        }
         let every = (ts / cfg.simulation.step).round() as usize;
         let steps = (traj.duration() / cfg.simulation.step).round() as usize;
         let q0 = traj.at(0.0).q;
@@ -210,14 +230,15 @@ impl Simulation {
     }
 
     /// The pose state and Jacobian rates at the current state.
-    fn here(&mut self) -> Result<(PoseState, Rates)> {
-        if let Some(h) = &self.here {
-            return Ok(h.clone());
+    fn here(&mut self) -> Result<&(PoseState, Rates)> {
+        if self.here.is_none() {
+            let s = self.kin.state(&self.q)?;
+            let r = self.kin.jacobian_rate_times(&self.q, &self.qd)?;
+            self.here = Some((s, r));
         }
-        let s = self.kin.state(&self.q)?;
-        let r = self.kin.jacobian_rate_times(&self.q, &self.qd)?;
-        self.here = Some((s.clone(), r));
-        Ok((s, r))
+        self.here
+            .as_ref()
+            .ok_or_else(|| Error::Config("no state".into()))
     }
 
     /// The plant's generalised acceleration for motor currents `i` and interference `d`.
@@ -249,16 +270,24 @@ impl Simulation {
         force[5] += d;
         let lhs = mm.m + s.j.transpose() * s.j * ma;
         let rhs = s.j.transpose() * force - mm.n;
-        let qdd = lhs.lu().solve(&rhs).ok_or_else(|| Error::Singular {
-            pose: pose_array(q),
-            reason: "the mass matrix is singular".into(),
-        })?;
+        // The mass matrix is symmetric positive definite: Cholesky, with LU as the fallback.
+        let qdd = match lhs.cholesky() {
+            Some(ch) => ch.solve(&rhs),
+            None => lhs.lu().solve(&rhs).ok_or_else(|| Error::Singular {
+                pose: pose_array(q),
+                reason: "the mass matrix is singular".into(),
+            })?,
+        };
         Ok((qdd, s, jd_qd))
     }
 
     /// The controllers' tick: commands for the next sample period.
     fn control(&mut self) -> Result<()> {
-        let (s, here_rates) = self.here()?;
+        let qd_now = self.qd;
+        let (rho, rhod, here_rates) = {
+            let (s, r) = self.here()?;
+            (s.rho, s.j * qd_now, *r)
+        };
         let c = &self.cfg.control;
         let sv = &self.cfg.servo;
         let (ks, kt) = (sv.screw_ratio, sv.torque_constant);
@@ -267,8 +296,6 @@ impl Simulation {
         let sd = self.kin.state(&des.q)?;
         let rho_d = sd.rho;
         let rhod_d = sd.j * des.qd;
-        let rho = s.rho;
-        let rhod = s.j * self.qd;
         let kpv = sv.rotor_inertia * c.speed_bandwidth / kt;
         let kiv = kpv * c.speed_bandwidth / 4.0;
         for k in 0..5 {
@@ -335,8 +362,11 @@ impl Simulation {
         }
         self.ticks += 1;
         // Currents over the step (mean, for the torque), with the motor speeds held.
-        let (s0, rates0) = self.here()?;
-        let rhod = s0.j * self.qd;
+        let qd = self.qd;
+        let (rhod, rates0) = {
+            let (s0, rates0) = self.here()?;
+            (s0.j * qd, *rates0)
+        };
         let mut i_mean = [0.0; 6];
         for k in 0..6 {
             i_mean[k] = self.loops[k].step(&self.cfg.servo, self.i_ref[k], rhod[k] / self.ks(), h);

@@ -61,6 +61,8 @@ fn static_balance_at_home() {
         assert!((f[i] - 238.7).abs() < 0.05, "thrust {i} = {}", f[i]);
     }
     assert!(dynamics::internal_force(&s, &f) < 1e-9);
+    // Applying these thrusts statically leaves the platform at rest: J^T f - n = 0.
+    assert!((s.j.transpose() * f - mm.n).amax() < 1e-9);
 }
 
 fn pose() -> impl Strategy<Value = Pose> {

@@ -134,6 +134,53 @@ fn full_and_reduced_current_models_agree() {
 }
 
 #[test]
+fn paper_pid_variant_runs_and_lags_without_feedforward() {
+    let mut cfg = short();
+    let e = engine();
+    let pp = scenario::metrics(
+        &Simulation::new(&cfg, ForceLaw::Pi, false, 1, Some(&e))
+            .unwrap()
+            .run()
+            .unwrap(),
+        0.3,
+    );
+    cfg.control.position_law = robot_6pus_upu::config::PositionLaw::PaperPid;
+    let pid = scenario::metrics(
+        &Simulation::new(&cfg, ForceLaw::Pi, false, 1, Some(&e))
+            .unwrap()
+            .run()
+            .unwrap(),
+        0.3,
+    );
+    let worst = |m: &scenario::Metrics| m.position_error_max_mm.iter().copied().fold(0.0, f64::max);
+    println!(
+        "max position error: P/PI/PI with feedforward {:.4} mm, paper PID {:.4} mm",
+        worst(&pp),
+        worst(&pid)
+    );
+    assert!(
+        worst(&pid) > 10.0 * worst(&pp),
+        "the PID without feedforward lags: {} vs {}",
+        worst(&pid),
+        worst(&pp)
+    );
+    assert!(worst(&pid) < 20.0);
+}
+
+#[test]
+fn a_trajectory_through_a_singularity_is_refused() {
+    let mut cfg = short();
+    cfg.trajectory.waypoints_mm = vec![[0.0, 0.0], [400.0, 0.0]];
+    let err = Simulation::new(&cfg, ForceLaw::Pi, false, 1, Some(&engine()))
+        .err()
+        .unwrap();
+    assert!(
+        err.to_string().contains("leg") || err.to_string().contains("cond"),
+        "{err}"
+    );
+}
+
+#[test]
 fn bad_configurations_are_refused() {
     let text =
         robot_6pus_upu::params::DEFAULT_YAML.replace("sample_time: 0.0005", "sample_time: 0.0007");

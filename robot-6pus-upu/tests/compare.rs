@@ -1,0 +1,121 @@
+//! `robot-6pus-upu compare` end to end, on a short trajectory: the summary's fields, the CSVs and
+//! the figures.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::Path;
+use std::process::Command;
+
+#[test]
+fn compare_writes_summary_csv_and_figures() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("compare");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = robot_6pus_upu::params::DEFAULT_YAML
+        .replace(
+            "waypoints_mm: [[0, 0], [-100, -11], [0, 0], [100, 100]]",
+            "waypoints_mm: [[0, 0], [20, 10]]",
+        )
+        .replace("segment_time: 2.0", "segment_time: 0.6")
+        .replace("final_hold: 1.0", "final_hold: 0.2");
+    let config_path = dir.join("short.yaml");
+    std::fs::write(&config_path, config).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
+        .args([
+            "compare",
+            "--seeds",
+            "2",
+            "--config",
+            config_path.to_str().unwrap(),
+            "--out",
+            dir.join("out").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        stdout.contains("The paper's claims") && stdout.contains("real time"),
+        "{stdout}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/summary.json")).unwrap())
+            .unwrap();
+    let scenarios = summary["scenarios"].as_array().unwrap();
+    assert_eq!(scenarios.len(), 6);
+    for s in scenarios {
+        for key in [
+            "name",
+            "controller",
+            "interference",
+            "seeds",
+            "force_error_max_n",
+            "force_error_rms_n",
+            "position_error_max_mm",
+            "internal_force_index",
+            "peak_current_a",
+        ] {
+            assert!(!s[key].is_null(), "{key} missing in {s}");
+        }
+        assert_eq!(s["position_error_max_mm"].as_array().unwrap().len(), 5);
+        let want_seeds = if s["interference"].as_bool().unwrap() {
+            2
+        } else {
+            1
+        };
+        assert_eq!(s["seeds"].as_u64().unwrap(), want_seeds);
+    }
+    let claims = summary["paper_claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 4);
+    for c in claims {
+        assert!(
+            c["claim"].is_string() && c["holds"].is_boolean() && c["numbers"].is_object(),
+            "{c}"
+        );
+    }
+    assert!(summary["realtime_factor"].as_f64().unwrap() > 0.0);
+    for f in [
+        "pi_clean.csv",
+        "fuzzy_pi_interference.csv",
+        "feedforward_clean.csv",
+        "fig04_membership_functions.svg",
+        "fig05_control_surface.svg",
+        "fig07_force_no_interference.svg",
+        "fig08_force_error_no_interference.svg",
+        "fig09_force_interference.svg",
+        "fig10_branch_motion.svg",
+        "fig11_branch_errors.svg",
+    ] {
+        let p = dir.join("out").join(f);
+        assert!(
+            p.metadata().map(|m| m.len() > 100).unwrap_or(false),
+            "{f} missing or empty"
+        );
+    }
+    // Bad configuration: one line, exit code 1.
+    let bad = dir.join("bad.yaml");
+    std::fs::write(&bad, "geometry: 1\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
+        .args([
+            "compare",
+            "--config",
+            bad.to_str().unwrap(),
+            "--out",
+            dir.join("o2").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .trim_end()
+            .lines()
+            .count(),
+        1
+    );
+}
