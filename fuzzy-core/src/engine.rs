@@ -16,6 +16,7 @@ use crate::norm::{SNorm, TNorm};
 use crate::quad;
 use crate::rule::{self, Names, Op};
 use crate::spec::{EngineSpec, OutOfRange};
+use alloc::boxed::Box;
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::sync::Arc;

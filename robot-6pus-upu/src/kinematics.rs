@@ -33,8 +33,7 @@ pub struct Kinematics {
     pub link: f64,
 }
 
-fn rx(t: f64) -> Matrix3<f64> {
-    let (s, c) = t.sin_cos();
+fn rx_sc(s: f64, c: f64) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
@@ -81,10 +80,18 @@ impl Kinematics {
     /// `R(q)` and `J_omega(q)` together, sharing their trigonometry.
     pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
         let (y, z) = (q[1], q[2]);
-        let th1 = (-y).atan2(z);
-        let a = rx(th1);
+        // theta1 = atan2(-y, z) without trigonometry: cos = z / r, sin = -y / r.
+        let rn = (y * y + z * z).sqrt();
+        let (s1, c1) = if rn > 0.0 {
+            (-y / rn, z / rn)
+        } else {
+            (0.0, 1.0)
+        };
+        let (sa, ca) = q[3].sin_cos();
+        let a = rx_sc(s1, c1);
         let ab = a * ry(q[4]);
-        let r = ab * rx(q[3] - th1);
+        // alpha - theta1 by the difference formulas.
+        let r = ab * rx_sc(sa * c1 - ca * s1, ca * c1 + sa * s1);
         let ex = Vector3::x();
         let abx = ab * ex;
         let w1 = ex - abx;
