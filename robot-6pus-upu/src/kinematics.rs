@@ -55,6 +55,8 @@ pub struct PoseState {
     pub j: Jacobian,
     /// `J_omega`, with `omega = J_omega q'` (3 x 5).
     pub jw: AngularJacobian,
+    /// `R b_i`: the S joints relative to O_B, in the world frame.
+    pub rb: [Vector3<f64>; 6],
 }
 
 impl Kinematics {
@@ -158,6 +160,7 @@ impl Kinematics {
         let mut rho = Sliders::zeros();
         let mut u = [Vector3::zeros(); 6];
         let mut j = Jacobian::zeros();
+        let mut rbs = [Vector3::zeros(); 6];
         for i in 0..6 {
             let (rho_i, u_i, rb) = self.leg(i, &p, &r, q)?;
             if u_i.z < MIN_LINK_COSINE {
@@ -172,6 +175,7 @@ impl Kinematics {
             }
             rho[i] = rho_i;
             u[i] = u_i;
+            rbs[i] = rb;
             // rho_i' = [u^T, ((R b) x u)^T] / u_z . [p'; omega]
             let m = rb.cross(&u_i);
             let row_p = u_i / u_i.z;
@@ -184,7 +188,14 @@ impl Kinematics {
                 j[(i, k)] = row[k];
             }
         }
-        Ok(PoseState { r, rho, u, j, jw })
+        Ok(PoseState {
+            r,
+            rho,
+            u,
+            j,
+            jw,
+            rb: rbs,
+        })
     }
 
     /// Forward kinematics from the sliders of legs 1-5 by Newton, starting from `guess`.
@@ -220,6 +231,12 @@ impl Kinematics {
                 reason: "the 5 x 5 slider Jacobian is singular".into(),
             })?;
             q -= dq;
+            if dq.amax() < 1e-10 {
+                // Quadratic convergence: the step just taken leaves a residual below 1e-18 m.
+                // The state at the previous iterate is 1e-10 m off, well within what its
+                // Jacobian is used for.
+                return Ok((q, s));
+            }
         }
         let s = self.state(&q)?;
         residual = residual.min(
@@ -235,6 +252,31 @@ impl Kinematics {
                 residual,
             })
         }
+    }
+
+    /// `(J_rho' q', J_omega' q')` at a pose whose state is `s`: second-order kinematics of each
+    /// leg for the first (from `|d|^2 = L^2`: `rho'' = (d'.d' + d.a_B) / d_z`), a central
+    /// difference of the cheap `J_omega` alone for the second.
+    pub fn rates(&self, s: &PoseState, q: &Pose, qd: &Pose) -> (Sliders, Vector3<f64>) {
+        let eps = 1e-6;
+        let jwd = (Self::angular_jacobian(&(q + qd * eps))
+            - Self::angular_jacobian(&(q - qd * eps)))
+            / (2.0 * eps);
+        let jwd_qd = jwd * qd;
+        let w = s.jw * qd;
+        let pd = Vector3::new(qd[0], qd[1], qd[2]);
+        let rhod = s.j * qd;
+        let mut out = Sliders::zeros();
+        for i in 0..6 {
+            let d = s.u[i] * self.link;
+            let rb = s.rb[i];
+            let vb = pd + w.cross(&rb);
+            let dd = vb - Vector3::z() * rhod[i];
+            // The velocity-product part of a_B: (J_omega' q') x rb + omega x (omega x rb).
+            let ab = jwd_qd.cross(&rb) + w.cross(&w.cross(&rb));
+            out[i] = (dd.dot(&dd) + d.dot(&ab)) / d.z;
+        }
+        (out, jwd_qd)
     }
 
     /// `J_rho(q)' q'` by a central difference along `q'` (robot-model.md section 4).

@@ -13,6 +13,22 @@
 //! - [`scenario`] and [`report`]: the showcase's runs, figures of merit, summary, CSV and SVG.
 //!
 //! The binary's `compare` subcommand is the project's main job.
+//!
+//! ## Where the implementation departs from robot-model.md, and why
+//!
+//! - The Jacobian rates `J_rho' q'`, `J_omega' q'` are taken at the start and the middle of each
+//!   0.5 ms step and shared by its RK4 stages; `J_rho' q'` comes from each leg's second-order
+//!   kinematics (`rho'' = (d'.d' + d.a_B)/d_z`), `J_omega' q'` from a central difference of
+//!   `J_omega` alone. Both are checked against central differences of the Jacobians.
+//! - Over one step the motor torque is the mean current's (the reduced current lag integrated
+//!   exactly, or the full loop sub-stepped at 10 us with the motor speed held).
+//! - The encoders are exact, so the "measured" pose is the forward kinematics of exact slider
+//!   positions; the force sensor adds the configured noise.
+//! - The fuzzy PI's output gain uses the slope of the paper's surface with the exact centroid,
+//!   1.0707 at the origin (the model's 1.094 is MATLAB's 101-sample centroid).
+//! - The internal-force index is `|P_N f|` of the thrusts at the nuts, which include the
+//!   friction each slider overcomes (20 N Coulomb in the default plant): it is not 0 even when
+//!   branch 6 tracks its reference exactly.
 
 #![forbid(unsafe_code)]
 

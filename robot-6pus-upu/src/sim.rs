@@ -233,7 +233,7 @@ impl Simulation {
     fn here(&mut self) -> Result<&(PoseState, Rates)> {
         if self.here.is_none() {
             let s = self.kin.state(&self.q)?;
-            let r = self.kin.jacobian_rate_times(&self.q, &self.qd)?;
+            let r = self.kin.rates(&s, &self.q, &self.qd);
             self.here = Some((s, r));
         }
         self.here
@@ -251,10 +251,23 @@ impl Simulation {
         i: &[f64; 6],
         d: f64,
         rates: &Rates,
-    ) -> Result<(Pose, PoseState, Sliders)> {
+    ) -> Result<Pose> {
         let s = self.kin.state(q)?;
+        self.acceleration_at(&s, q, qd, i, d, rates)
+    }
+
+    /// [`Self::acceleration`] with the pose state already computed.
+    fn acceleration_at(
+        &self,
+        s: &PoseState,
+        q: &Pose,
+        qd: &Pose,
+        i: &[f64; 6],
+        d: f64,
+        rates: &Rates,
+    ) -> Result<Pose> {
         let (jd_qd, jwd_qd) = *rates;
-        let mm = self.plant.model(&s, qd, &jd_qd, &jwd_qd);
+        let mm = self.plant.model(s, qd, &jd_qd, &jwd_qd);
         let sv = &self.cfg.servo;
         let (ks, jm) = (sv.screw_ratio, sv.rotor_inertia);
         let ma = jm / (ks * ks);
@@ -278,7 +291,7 @@ impl Simulation {
                 reason: "the mass matrix is singular".into(),
             })?,
         };
-        Ok((qdd, s, jd_qd))
+        Ok(qdd)
     }
 
     /// The controllers' tick: commands for the next sample period.
@@ -334,7 +347,7 @@ impl Simulation {
         let (jd_qd, jwd_qd) = if (qm - self.q).amax() < 1e-9 && (qdm - self.qd).amax() < 1e-9 {
             here_rates
         } else {
-            self.kin.jacobian_rate_times(&qm, &qdm)?
+            self.kin.rates(&sm, &qm, &qdm)
         };
         let mm = self.nominal.model(&sm, &qdm, &jd_qd, &jwd_qd);
         let fprime: Generalised = mm.m * des.qdd + mm.n;
@@ -383,15 +396,19 @@ impl Simulation {
         };
         // RK4 on (q, q'), the Jacobian rates taken at the middle of the step.
         let (q, v) = (self.q, self.qd);
-        let (a1, _, _) = self.acceleration(&q, &v, &i_mean, d, &rates0)?;
+        let a1 = match &self.here {
+            Some((s0, _)) => self.acceleration_at(s0, &q, &v, &i_mean, d, &rates0)?,
+            None => self.acceleration(&q, &v, &i_mean, d, &rates0)?,
+        };
         let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
-        let rates = self.kin.jacobian_rate_times(&q2, &v2)?;
-        let (a2, _, _) = self.acceleration(&q2, &v2, &i_mean, d, &rates)?;
+        let s2 = self.kin.state(&q2)?;
+        let rates = self.kin.rates(&s2, &q2, &v2);
+        let a2 = self.acceleration_at(&s2, &q2, &v2, &i_mean, d, &rates)?;
         let mid_rates = rates;
         let (q3, v3) = (q + v2 * (h / 2.0), v + a2 * (h / 2.0));
-        let (a3, _, _) = self.acceleration(&q3, &v3, &i_mean, d, &rates)?;
+        let a3 = self.acceleration(&q3, &v3, &i_mean, d, &rates)?;
         let (q4, v4) = (q + v3 * h, v + a3 * h);
-        let (a4, _, _) = self.acceleration(&q4, &v4, &i_mean, d, &rates)?;
+        let a4 = self.acceleration(&q4, &v4, &i_mean, d, &rates)?;
         self.q = q + (v + v2 * 2.0 + v3 * 2.0 + v4) * (h / 6.0);
         self.qd = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
         self.t += h;
@@ -399,8 +416,9 @@ impl Simulation {
         let currents: [f64; 6] = core::array::from_fn(|k| self.loops[k].i);
         // The rates of the step's middle serve its end too (they change little over a step).
         let rates = mid_rates;
-        let (qdd, s, jd_qd) = self.acceleration(&self.q, &self.qd, &currents, d, &rates)?;
-        self.here = Some((s.clone(), rates));
+        let s = self.kin.state(&self.q)?;
+        let qdd = self.acceleration_at(&s, &self.q, &self.qd, &currents, d, &rates)?;
+        let jd_qd = rates.0;
         let rhod = s.j * self.qd;
         let rhodd = s.j * qdd + jd_qd;
         let sv = &self.cfg.servo;
@@ -420,7 +438,7 @@ impl Simulation {
         self.f6_meas = self.f_true[5] + self.cfg.interference.sensor_sigma * noise;
         let des = self.traj.at(self.t);
         let rho_d = self.kin.sliders(&des.q)?;
-        Ok(Sample {
+        let sample = Sample {
             t: self.t,
             f6_ref: self.f6_ref,
             f6: self.f_true[5],
@@ -430,7 +448,10 @@ impl Simulation {
             internal: dynamics::internal_force(&s, &self.f_true),
             peak_current: currents.iter().fold(0.0f64, |m, c| m.max(c.abs())),
             disturbance: d,
-        })
+        };
+        // The state at the end of this step starts the next one.
+        self.here = Some((s, rates));
+        Ok(sample)
     }
 
     /// Runs to the end of the trajectory, recording every sample.

@@ -213,3 +213,19 @@ fn unforced_motion_conserves_energy() {
     );
     assert!((e1 - e0).abs() < 1e-8 * e0, "{e0} -> {e1}");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+
+    /// The analytic Jacobian rates against central differences of the Jacobians.
+    #[test]
+    fn analytic_rates_match_finite_differences(q in pose(), qd in pose()) {
+        let (_, k, _) = model();
+        let qd = qd * 0.5;
+        let s = k.state(&q).unwrap();
+        let (a, aw) = k.rates(&s, &q, &qd);
+        let (f, fw) = k.jacobian_rate_times(&q, &qd).unwrap();
+        prop_assert!((a - f).amax() < 1e-7 * (1.0 + f.amax()), "{a} vs {f}");
+        prop_assert!((aw - fw).amax() < 1e-7 * (1.0 + fw.amax()));
+    }
+}
