@@ -52,6 +52,19 @@ impl Dynamics {
         jd_qd: &Sliders,
         jwd_qd: &Vector3<f64>,
     ) -> MassModel {
+        self.model_with_reflected(s, qd, jd_qd, jwd_qd, 0.0)
+    }
+
+    /// [`Self::model`] with `extra` kg more moving with every slider in `M` (the rotors'
+    /// reflected inertia `J_m / K_s^2` of the plant ODE), its rate term left to the caller.
+    pub fn model_with_reflected(
+        &self,
+        s: &PoseState,
+        qd: &Pose,
+        jd_qd: &Sliders,
+        jwd_qd: &Vector3<f64>,
+        extra: f64,
+    ) -> MassModel {
         let iw = s.r * self.ip * s.r.transpose();
         let mut jv = SMatrix::<f64, 3, 5>::zeros();
         jv[(0, 0)] = 1.0;
@@ -59,7 +72,7 @@ impl Dynamics {
         jv[(2, 2)] = 1.0;
         let m = jv.transpose() * jv * self.mp
             + s.jw.transpose() * iw * s.jw
-            + s.j.transpose() * s.j * self.ms;
+            + s.j.transpose() * s.j * (self.ms + extra);
         let w = s.jw * qd;
         let gravity = Vector3::new(0.0, 0.0, -self.g);
         let n = s.jw.transpose() * (iw * jwd_qd + w.cross(&(iw * w)))
@@ -90,10 +103,14 @@ pub fn min_norm(s: &PoseState, f_prime: &Generalised, weights: &[f64; 6]) -> Res
     let g = s.j.transpose();
     let winv = SMatrix::<f64, 6, 6>::from_diagonal(&Sliders::from_fn(|i, _| 1.0 / weights[i]));
     let gwg = g * winv * g.transpose();
-    let lambda = gwg.lu().solve(f_prime).ok_or_else(|| Error::Singular {
-        pose: [f64::NAN; 5],
-        reason: "G W^-1 G^T is singular".into(),
-    })?;
+    // G W^-1 G^T is symmetric positive definite while G has full row rank.
+    let lambda = gwg
+        .cholesky()
+        .map(|c| c.solve(f_prime))
+        .ok_or_else(|| Error::Singular {
+            pose: [f64::NAN; 5],
+            reason: "G W^-1 G^T is singular".into(),
+        })?;
     Ok(winv * g.transpose() * lambda)
 }
 
@@ -102,8 +119,8 @@ pub fn min_norm(s: &PoseState, f_prime: &Generalised, weights: &[f64; 6]) -> Res
 pub fn internal_force(s: &PoseState, f: &Sliders) -> f64 {
     let g = s.j.transpose();
     let gg = g * g.transpose();
-    match gg.lu().solve(&(g * f)) {
-        Some(l) => (f - g.transpose() * l).norm(),
+    match gg.cholesky() {
+        Some(c) => (f - g.transpose() * c.solve(&(g * f))).norm(),
         None => f64::NAN,
     }
 }

@@ -267,21 +267,24 @@ impl Simulation {
         rates: &Rates,
     ) -> Result<Pose> {
         let (jd_qd, jwd_qd) = *rates;
-        let mm = self.plant.model(s, qd, &jd_qd, &jwd_qd);
         let sv = &self.cfg.servo;
         let (ks, jm) = (sv.screw_ratio, sv.rotor_inertia);
         let ma = jm / (ks * ks);
+        let mm = self.plant.model_with_reflected(s, qd, &jd_qd, &jwd_qd, ma);
         let rhod = s.j * qd;
         let mut force = Sliders::zeros();
         for k in 0..6 {
-            let fric = self.cfg.plant.coulomb_friction * (rhod[k] / 1e-3).tanh();
+            let x = rhod[k] / 1e-3;
+            // tanh is +-1 to the last bit beyond |x| = 19.1.
+            let fric = self.cfg.plant.coulomb_friction
+                * if x.abs() > 20.0 { x.signum() } else { x.tanh() };
             force[k] = sv.torque_constant * i[k] / ks
                 - self.cfg.plant.viscous_friction / (ks * ks) * rhod[k]
                 - ma * jd_qd[k]
                 - fric;
         }
         force[5] += d;
-        let lhs = mm.m + s.j.transpose() * s.j * ma;
+        let lhs = mm.m;
         let rhs = s.j.transpose() * force - mm.n;
         // The mass matrix is symmetric positive definite: Cholesky, with LU as the fallback.
         let qdd = match lhs.cholesky() {
