@@ -192,13 +192,8 @@ impl FuzzyPi {
             #[serde(flatten)]
             config: FuzzyPiConfig,
         }
-        let f: File = serde_yaml::from_str(text).map_err(|e| {
-            let at = e
-                .location()
-                .map(|l| format!("line {}, column {}: ", l.line(), l.column()))
-                .unwrap_or_default();
-            Error::Parse(format!("{at}{e}"))
-        })?;
+        let f: File =
+            fuzzy_core::io::yaml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
         let engine = match (f.engine, f.engine_spec) {
             (Some(p), None) => {
                 let p = base.map(|b| b.join(&p)).unwrap_or_else(|| p.into());

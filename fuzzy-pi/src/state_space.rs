@@ -131,13 +131,7 @@ impl Vector {
 impl PlantFile {
     /// Parses YAML text.
     pub fn parse(text: &str) -> Result<PlantFile> {
-        serde_yaml::from_str(text).map_err(|e| {
-            let at = e
-                .location()
-                .map(|l| format!("line {}, column {}: ", l.line(), l.column()))
-                .unwrap_or_default();
-            Error::Parse(format!("{at}{e}"))
-        })
+        fuzzy_core::io::yaml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
     }
 
     /// The validated model.

@@ -221,13 +221,8 @@ impl Config {
 
     /// Parses and validates a configuration.
     pub fn from_yaml(text: &str) -> Result<Config> {
-        let f: File = serde_yaml::from_str(text).map_err(|e| {
-            let at = e
-                .location()
-                .map(|l| format!("line {}, column {}: ", l.line(), l.column()))
-                .unwrap_or_default();
-            Error::Config(format!("{at}{e}"))
-        })?;
+        let f: File =
+            fuzzy_core::io::yaml::from_str(text).map_err(|e| Error::Config(e.to_string()))?;
         let c = Config {
             robot: RobotParams {
                 geometry: f.geometry,

@@ -11,6 +11,12 @@ pub const MAX_BYTES: usize = 16 << 20;
 /// Parses a YAML rule base. Errors carry the line and column serde_yaml reports, and the path of
 /// the offending field in the message.
 pub fn parse(text: &str) -> Result<EngineSpec> {
+    from_str(text)
+}
+
+/// Parses any YAML document into `T`, with the same size bound and error form as [`parse`]: the
+/// one place YAML is read, for this crate and the crates built on it (controllers, robot models).
+pub fn from_str<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
     if text.len() > MAX_BYTES {
         return Err(Error::Parse {
             line: None,
