@@ -78,14 +78,18 @@ fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String
         indicatif::ProgressBar::hidden()
     };
     let start = std::time::Instant::now();
-    let mut outcomes = Vec::new();
-    for s in scenario::Scenario::ALL {
-        bar.set_message(s.name());
-        outcomes.push(
-            scenario::run(&cfg, s, seeds, &engine, &mut || bar.inc(1))
-                .map_err(|e| format!("{}: {e}", s.name()))?,
-        );
-    }
+    let threads = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
+    let outcomes = scenario::run_all(
+        &cfg,
+        &scenario::Scenario::ALL,
+        seeds,
+        &engine,
+        threads,
+        &|| bar.inc(1),
+    )
+    .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     println!(
@@ -131,8 +135,9 @@ fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String
     }
     let simulated: f64 = outcomes.iter().map(|o| o.simulated).sum();
     println!(
-        "\n{simulated:.1} s simulated in {wall:.2} s: {:.0}x real time. Wrote {}/summary.json, *.csv, fig*.svg",
+        "\n{simulated:.1} s simulated in {wall:.2} s on {threads} threads: {:.0}x real time ({:.0}x per thread). Wrote {}/summary.json, *.csv, fig*.svg",
         simulated / wall,
+        simulated / wall / threads as f64,
         out.display()
     );
     Ok(())

@@ -162,3 +162,80 @@ pub fn run(
         simulated,
     })
 }
+
+/// Runs every scenario of `scenarios` (interference ones over `seeds` seeds) on `threads`
+/// threads; `progress` is called after each run. The outcome does not depend on the number of
+/// threads: every run is seeded, and the means are taken in seed order.
+pub fn run_all(
+    cfg: &Config,
+    scenarios: &[Scenario],
+    seeds: usize,
+    engine: &fuzzy_core::Engine,
+    threads: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<Outcome>> {
+    let jobs: Vec<(usize, u64)> = scenarios
+        .iter()
+        .enumerate()
+        .flat_map(|(i, s)| {
+            (1..=if s.interference { seeds.max(1) } else { 1 } as u64).map(move |seed| (i, seed))
+        })
+        .collect();
+    type Done = (usize, u64, Metrics, Option<Vec<Sample>>, f64);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: std::sync::Mutex<Vec<Result<Done>>> =
+        std::sync::Mutex::new(Vec::with_capacity(jobs.len()));
+    std::thread::scope(|scope| {
+        for _ in 0..threads.clamp(1, jobs.len().max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&(i, seed)) = jobs.get(k) else { break };
+                    let s = scenarios[i];
+                    let done = Simulation::new(cfg, s.law, s.interference, seed, Some(engine))
+                        .and_then(|sim| {
+                            let duration = sim.duration();
+                            let samples = sim.run()?;
+                            let m = metrics(&samples, cfg.simulation.metrics_after);
+                            Ok((
+                                i,
+                                seed,
+                                m,
+                                if seed == 1 { Some(samples) } else { None },
+                                duration,
+                            ))
+                        });
+                    if let Ok(mut r) = results.lock() {
+                        r.push(done);
+                    }
+                    progress();
+                }
+            });
+        }
+    });
+    let mut done: Vec<Done> = results
+        .into_inner()
+        .map_err(|_| crate::error::Error::Config("a simulation thread panicked".into()))?
+        .into_iter()
+        .collect::<Result<_>>()?;
+    done.sort_by_key(|d| (d.0, d.1));
+    let mut out = Vec::with_capacity(scenarios.len());
+    for (i, &scenario) in scenarios.iter().enumerate() {
+        let runs: Vec<&Done> = done.iter().filter(|d| d.0 == i).collect();
+        let ms: Vec<Metrics> = runs.iter().map(|d| d.2.clone()).collect();
+        let simulated = runs.iter().map(|d| d.4).sum();
+        let samples = done
+            .iter_mut()
+            .find(|d| d.0 == i && d.1 == 1)
+            .and_then(|d| d.3.take())
+            .unwrap_or_default();
+        out.push(Outcome {
+            scenario,
+            seeds: ms.len(),
+            metrics: mean(&ms),
+            samples,
+            simulated,
+        });
+    }
+    Ok(out)
+}

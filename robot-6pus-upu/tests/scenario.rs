@@ -197,3 +197,29 @@ fn bad_configurations_are_refused() {
     let cfg = Config::default_config().unwrap();
     assert!(Simulation::new(&cfg, ForceLaw::FuzzyPi, false, 1, None).is_err());
 }
+
+#[test]
+fn threads_do_not_change_the_outcome() {
+    let mut cfg = short();
+    cfg.trajectory.segment_time = 0.3;
+    let e = engine();
+    let scenarios = [
+        scenario::Scenario {
+            law: ForceLaw::FuzzyPi,
+            interference: true,
+        },
+        scenario::Scenario {
+            law: ForceLaw::Pi,
+            interference: false,
+        },
+    ];
+    let one = scenario::run_all(&cfg, &scenarios, 3, &e, 1, &|| ()).unwrap();
+    let two = scenario::run_all(&cfg, &scenarios, 3, &e, 2, &|| ()).unwrap();
+    for (a, b) in one.iter().zip(&two) {
+        assert_eq!(a.metrics, b.metrics);
+        assert_eq!(a.seeds, b.seeds);
+        assert_eq!(a.samples.len(), b.samples.len());
+    }
+    assert_eq!(one[0].seeds, 3);
+    assert_eq!(one[1].seeds, 1);
+}
