@@ -32,9 +32,6 @@ const MAX_TABLE: usize = 20_000_000;
 /// Samples per output range with which the quadrature looks for changes of formula.
 const SAMPLES: usize = 64;
 
-/// Below this many grid-point-term products a straight loop beats walking the envelope.
-const DIRECT_LIMIT: usize = 0;
-
 #[derive(Clone, Debug)]
 struct Input {
     name: Arc<str>,
@@ -941,7 +938,6 @@ impl Engine {
                 let Some(g) = &out.grid else {
                     return self.fallback(o);
                 };
-                let active = cuts.iter().filter(|&&c| c > 0.0).count();
                 let (mut m0, mut m1);
                 let mut sum = GridSum {
                     g,
@@ -951,8 +947,9 @@ impl Engine {
                     m0: 0.0,
                     m1: 0.0,
                 };
-                let walked = g.n * active > DIRECT_LIMIT
-                    && walk(out, env, cuts, lcuts, how, false, &mut sum);
+                // Walk the envelope when the shapes allow it (constant cost in the grid size);
+                // else sum the tabulated grid.
+                let walked = walk(out, env, cuts, lcuts, how, false, &mut sum);
                 if walked {
                     (m0, m1) = (sum.m0, sum.m1);
                 } else {

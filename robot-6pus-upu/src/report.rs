@@ -147,7 +147,7 @@ type Plot = Result<(), Box<dyn std::error::Error>>;
 /// A labelled, coloured line.
 type Series<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
 
-fn line_chart(path: &Path, title: &str, y_desc: &str, series: &[Series]) -> Plot {
+fn line_chart(path: &Path, title: &str, x_desc: &str, y_desc: &str, series: &[Series]) -> Plot {
     let root = SVGBackend::new(path, (960, 520)).into_drawing_area();
     root.fill(&WHITE)?;
     let (mut x0, mut x1, mut y0, mut y1) = (
@@ -173,7 +173,7 @@ fn line_chart(path: &Path, title: &str, y_desc: &str, series: &[Series]) -> Plot
         .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
     chart
         .configure_mesh()
-        .x_desc("time t [s]")
+        .x_desc(x_desc)
         .y_desc(y_desc)
         .draw()?;
     for (label, colour, pts) in series {
@@ -221,6 +221,7 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
     line_chart(
         &dir.join("fig07_force_no_interference.svg"),
         "Branch-6 thrust against its minimum-norm reference, no interference",
+        "time t [s]",
         "thrust f6 [N]",
         &[
             ("reference f6,ref", BLACK, pick(fz, |s| s.f6_ref)),
@@ -231,6 +232,7 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
     line_chart(
         &dir.join("fig08_force_error_no_interference.svg"),
         "Branch-6 force error f6,ref - f6, no interference",
+        "time t [s]",
         "force error [N]",
         &[
             ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6_ref - s.f6)),
@@ -244,6 +246,7 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
     line_chart(
         &dir.join("fig09_force_interference.svg"),
         "Branch-6 thrust with interference (process 20 N at 20 Hz, sensor 5 N), seed 1",
+        "time t [s]",
         "thrust f6 [N]",
         &[
             ("reference f6,ref", BLACK, pick(fzi, |s| s.f6_ref)),
@@ -258,6 +261,7 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
     line_chart(
         &dir.join("fig10_branch_motion.svg"),
         "Slider positions of branches 1-5 (fuzzy PI, no interference)",
+        "time t [s]",
         "slider position rho [mm]",
         &motion,
     )?;
@@ -273,6 +277,7 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
     line_chart(
         &dir.join("fig11_branch_errors.svg"),
         "Position errors rho_d - rho of branches 1-5 (fuzzy PI, no interference)",
+        "time t [s]",
         "position error [um]",
         &errors,
     )?;
@@ -284,45 +289,30 @@ fn membership_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
     let Some(input) = spec.inputs.first() else {
         return Ok(());
     };
-    let root = SVGBackend::new(path, (900, 480)).into_drawing_area();
-    root.fill(&WHITE)?;
     let [lo, hi] = input.range;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "Membership functions of {} (and of every variable of the rule base)",
-                input.name
-            ),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(55)
-        .build_cartesian_2d(lo..hi, 0f64..1.05f64)?;
-    chart
-        .configure_mesh()
-        .x_desc(format!("{} (normalised universe)", input.name))
-        .y_desc("membership degree [-]")
-        .draw()?;
-    for (i, t) in input.terms.iter().enumerate() {
-        let c = Palette99::pick(i).to_rgba();
-        let pts: Vec<(f64, f64)> = (0..=600)
-            .map(|k| lo + (hi - lo) * k as f64 / 600.0)
-            .map(|x| (x, t.function.degree(x)))
-            .collect();
-        chart
-            .draw_series(LineSeries::new(pts, c.stroke_width(2)))?
-            .label(t.name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    root.present()?;
-    Ok(())
+    let series: Vec<Series> = input
+        .terms
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let (r, g, b) = Palette99::COLORS[i % Palette99::COLORS.len()];
+            let pts = (0..=600)
+                .map(|k| lo + (hi - lo) * k as f64 / 600.0)
+                .map(|x| (x, t.function.degree(x)))
+                .collect();
+            (t.name.as_str(), RGBColor(r, g, b), pts)
+        })
+        .collect();
+    line_chart(
+        path,
+        &format!(
+            "Membership functions of {} (and of every variable of the rule base)",
+            input.name
+        ),
+        &format!("{} (normalised universe)", input.name),
+        "membership degree [-]",
+        &series,
+    )
 }
 
 fn surface_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
