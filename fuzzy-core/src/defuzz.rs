@@ -79,6 +79,19 @@ pub enum Method {
     MeanOfMaximum,
     /// The largest point where the set is maximal.
     LargestOfMaximum,
+    /// Takagi-Sugeno: `sum(w z) / sum(w)` over the fired consequent terms, `w` a term's
+    /// activation (the rules into one term aggregated), `z` its value (a constant, a linear
+    /// function of the inputs, a formula, or another shape's degree at `w`).
+    WeightedAverage,
+    /// Takagi-Sugeno: `sum(w z)`.
+    WeightedSum,
+}
+
+impl Method {
+    /// Whether this is a Takagi-Sugeno (weighted) method, which reads no set and needs no grid.
+    pub fn is_weighted(self) -> bool {
+        matches!(self, Method::WeightedAverage | Method::WeightedSum)
+    }
 }
 
 /// A defuzzifier: a [`Method`] and its [`Integration`].
@@ -120,12 +133,19 @@ impl FromStr for Defuzzifier {
             "som" | "smallest_of_maximum" => Method::SmallestOfMaximum,
             "mom" | "mean_of_maximum" => Method::MeanOfMaximum,
             "lom" | "largest_of_maximum" => Method::LargestOfMaximum,
+            "wtaver" | "weighted_average" => Method::WeightedAverage,
+            "wtsum" | "weighted_sum" => Method::WeightedSum,
             other => {
                 return Err(format!(
-                    "unknown defuzzifier `{other}` in `{s}`: expected centroid, bisector, som, mom or lom"
+                    "unknown defuzzifier `{other}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
                 ));
             }
         };
+        if method.is_weighted() && rest.is_some() {
+            return Err(format!(
+                "`{s}`: a weighted defuzzifier integrates nothing, so it takes no integration"
+            ));
+        }
         let integration = match rest {
             None => Integration::Exact,
             Some(r) => {
@@ -190,6 +210,8 @@ impl fmt::Display for Defuzzifier {
             Method::SmallestOfMaximum => "som",
             Method::MeanOfMaximum => "mom",
             Method::LargestOfMaximum => "lom",
+            Method::WeightedAverage => "weighted_average",
+            Method::WeightedSum => "weighted_sum",
         };
         match self.integration {
             Integration::Exact => write!(f, "{m}"),
@@ -215,6 +237,8 @@ mod tests {
             "mom",
             "lom-samples:11",
             "som-trapezoid:5",
+            "weighted_average",
+            "weighted_sum",
         ] {
             let d: Defuzzifier = s.parse().unwrap();
             assert_eq!(d.to_string(), s);

@@ -10,12 +10,13 @@ use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
 use crate::equal_width::EqualWidth;
 use crate::error::{Error, Result};
+use crate::expression::Expression;
 use crate::math::{fmax, fmin};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
 use crate::quad;
-use crate::rule::{self, Names, Op};
-use crate::spec::{EngineSpec, OutOfRange};
+use crate::rule::{self, Names, Offsets, Op};
+use crate::spec::{Activation, EngineSpec, OutOfRange};
 use alloc::boxed::Box;
 use alloc::format;
 use alloc::string::{String, ToString};
@@ -206,6 +207,37 @@ struct Output {
     equal_width: Option<EqualWidth>,
     grid: Option<Grid>,
     threshold: f64,
+    /// A Takagi-Sugeno output: the value of each term at its activation.
+    weighted: Option<Vec<TermValue>>,
+    lock_previous: bool,
+    lock_range: bool,
+}
+
+/// What a Takagi-Sugeno consequent term is worth.
+#[derive(Clone, Debug)]
+enum TermValue {
+    /// The term's degree at the activation (a constant's value).
+    Degree,
+    /// `coefficients . inputs + constant`.
+    Linear {
+        coefficients: Vec<f64>,
+        constant: f64,
+    },
+    /// A formula and where each of its names takes its value from.
+    Function {
+        expression: Expression,
+        slots: Vec<Slot>,
+    },
+}
+
+/// Where a formula's name reads its value.
+#[derive(Clone, Copy, Debug)]
+enum Slot {
+    Input(u32),
+    Output(u32),
+    /// The rule's activation.
+    Activation,
+    Constant(f64),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -288,6 +320,8 @@ pub struct Engine {
     conjunction: TNorm,
     disjunction: SNorm,
     implication: TNorm,
+    activation: Activation,
+    firing_threshold: f64,
     /// Every input is Gaussian and every rule a pair rule: the logs of the cuts come free from
     /// the logs of the memberships, and the envelope walk needs no `ln`.
     log_cuts: bool,
@@ -303,6 +337,9 @@ struct ScratchShape {
     max_grid: usize,
     max_stack: usize,
     n_consequents: usize,
+    n_inputs: usize,
+    n_outputs: usize,
+    n_rules: usize,
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
@@ -323,6 +360,14 @@ pub struct Scratch {
     kinks: Vec<f64>,
     quad: Vec<(f64, f64)>,
     pieces: Vec<Piece>,
+    /// The inputs as evaluated (clamped where the input says so).
+    xs: Vec<f64>,
+    /// The outputs of the last evaluation (NaN before the first), which formulas read.
+    values: Vec<f64>,
+    /// Each output's last finite value, for `lock_previous`.
+    previous: Vec<f64>,
+    /// Rule activations, for the activation methods that look at all rules first.
+    rule_acts: Vec<f64>,
 }
 
 struct NameTable<'a> {
@@ -428,13 +473,27 @@ impl Engine {
             all_names.push(&v.name);
             check_range(&path, v.range)?;
             check_terms(&path, &v.terms)?;
+            if let Some((k, t)) = v.terms.iter().enumerate().find(|(_, t)| {
+                matches!(
+                    t.function,
+                    MembershipFunction::Linear { .. } | MembershipFunction::Function { .. }
+                )
+            }) {
+                return Err(param(
+                    format!("{path}.terms[{k}] ({})", t.name),
+                    format!(
+                        "a `{}` term is a Takagi-Sugeno consequent: inputs need membership functions",
+                        t.function.kind()
+                    ),
+                ));
+            }
             inputs.push(Input {
                 name: Arc::from(v.name.as_str()),
                 lo: v.range[0],
                 hi: v.range[1],
                 clamp: v.out_of_range == OutOfRange::Clamp,
                 offset: n_mu,
-                terms: v.terms.iter().map(|t| t.function).collect(),
+                terms: v.terms.iter().map(|t| t.function.clone()).collect(),
                 partition: None,
                 gaussian: None,
             });
@@ -478,6 +537,7 @@ impl Engine {
             outputs.push(build_output(
                 &path,
                 v,
+                &spec,
                 implication,
                 spec.rules.firing_threshold,
                 n_cuts,
@@ -487,6 +547,36 @@ impl Engine {
         // Rules.
         let names = NameTable { spec: &spec };
         let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();
+        let output_offsets: Vec<usize> = outputs.iter().map(|o| o.cut_offset).collect();
+        let offsets = Offsets {
+            inputs: &input_offsets,
+            outputs: &output_offsets,
+        };
+        if let Activation::First { rules: 0, .. }
+        | Activation::Last { rules: 0, .. }
+        | Activation::Highest { rules: 0 }
+        | Activation::Lowest { rules: 0 } = spec.rules.activation
+        {
+            return Err(param(
+                "rules.activation".into(),
+                "must let at least one rule fire (rules >= 1)",
+            ));
+        }
+        if let Activation::Threshold { value, .. }
+        | Activation::First {
+            threshold: value, ..
+        }
+        | Activation::Last {
+            threshold: value, ..
+        } = spec.rules.activation
+        {
+            if !value.is_finite() {
+                return Err(param(
+                    "rules.activation".into(),
+                    format!("the threshold must be finite, got {value}"),
+                ));
+            }
+        }
         let mut texts: Vec<String> = spec.rules.text.clone();
         for (t, table) in spec.rules.tables.iter().enumerate() {
             let terms_of = |name: &str| -> Option<Vec<String>> {
@@ -508,6 +598,7 @@ impl Engine {
         let mut loads = Vec::new();
         let mut consequents = Vec::new();
         let mut max_stack = 1;
+        let mut compiled = Vec::with_capacity(texts.len());
         for (index, text) in texts.iter().enumerate() {
             let parsed =
                 rule::parse_rule(text).map_err(|(position, message)| Error::RuleSyntax {
@@ -516,14 +607,22 @@ impl Engine {
                     position,
                     message,
                 })?;
-            let (prog, cons) = rule::compile_rule(index, text, &parsed, &names, &input_offsets)?;
+            let (prog, cons) = rule::compile_rule(index, text, &parsed, &names, &offsets)?;
+            compiled.push((parsed.weight, prog, cons));
+        }
+        // Rules that read outputs, and activation methods other than `general`, need the rules
+        // evaluated one by one in their order.
+        let ordered = spec.rules.activation != Activation::General
+            || compiled
+                .iter()
+                .any(|(_, prog, _)| prog.iter().any(|op| matches!(op, Op::LoadCut(_))));
+        for (weight, prog, cons) in compiled {
             // `L L And` into a per-term output: the pair fast path.
-            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)]) =
-                (prog.as_slice(), cons.as_slice())
+            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false) =
+                (prog.as_slice(), cons.as_slice(), ordered)
             {
                 let out = &outputs[*o as usize];
-                if parsed.weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum
-                {
+                if weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum {
                     pair_rules.push(PairRule {
                         a: *a,
                         b: *b,
@@ -559,7 +658,7 @@ impl Engine {
             consequents.extend_from_slice(&cons);
             rules.push(CompiledRule {
                 body,
-                weight: parsed.weight,
+                weight,
                 cons_start,
                 cons_len: cons.len() as u32,
             });
@@ -594,9 +693,14 @@ impl Engine {
                 .unwrap_or(0),
             max_stack,
             n_consequents: consequents.len(),
+            n_inputs: inputs.len(),
+            n_outputs: outputs.len(),
+            n_rules: rules.len(),
         };
         Ok(Engine {
             log_cuts,
+            activation: spec.rules.activation,
+            firing_threshold: spec.rules.firing_threshold,
             conjunction: spec.rules.conjunction,
             disjunction: spec.rules.disjunction,
             implication,
@@ -705,6 +809,9 @@ impl Engine {
             max_grid,
             max_stack,
             n_consequents,
+            n_inputs,
+            n_outputs,
+            n_rules,
         } = self.shape;
         Scratch {
             shape: self.shape,
@@ -719,6 +826,10 @@ impl Engine {
             kinks: Vec::with_capacity(2 * (4 * max_terms + SAMPLES + 2)),
             quad: Vec::with_capacity(128),
             pieces: Vec::with_capacity(8 * max_terms * max_terms + 16),
+            xs: vec![0.0; n_inputs],
+            values: vec![f64::NAN; n_outputs],
+            previous: vec![f64::NAN; n_outputs],
+            rule_acts: vec![0.0; n_rules],
         }
     }
 
@@ -733,6 +844,11 @@ impl Engine {
     /// Allocates nothing when `scratch` came from [`Engine::scratch`] (any other scratch is
     /// resized first). Errors: wrong lengths, a NaN or infinite input, or an output for which no
     /// rule fired and which has no default.
+    ///
+    /// The scratch also keeps what fuzzylite engines remember between evaluations: each output's
+    /// last value (read by Takagi-Sugeno formulas that name an output computed later) and its
+    /// last finite value (for `lock_previous`). Engines without those features evaluate the
+    /// same whatever the scratch saw before.
     pub fn evaluate(
         &self,
         inputs: &[f64],
@@ -757,7 +873,7 @@ impl Engine {
             *scratch = self.scratch();
         }
         let s = scratch;
-        for (v, &x0) in self.inputs.iter().zip(inputs) {
+        for (i, (v, &x0)) in self.inputs.iter().zip(inputs).enumerate() {
             if !x0.is_finite() {
                 return Err(Error::NonFiniteInput {
                     variable: v.name.clone(),
@@ -769,6 +885,7 @@ impl Engine {
             } else {
                 x0
             };
+            s.xs[i] = x;
             if self.log_cuts {
                 // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
                 // work on them, and only the cuts are exponentiated.
@@ -791,7 +908,33 @@ impl Engine {
         }
         self.activate(s);
         for (o, y) in outputs.iter_mut().enumerate() {
-            *y = self.defuzzify(o, s)?;
+            let out = &self.outputs[o];
+            let mut v = match self.defuzzify(o, s) {
+                Some(v) => v,
+                None => {
+                    let prev = s.previous[o];
+                    if out.lock_previous && !prev.is_nan() {
+                        prev
+                    } else {
+                        match out.default {
+                            Some(d) => d,
+                            None => {
+                                return Err(Error::NoRuleFired {
+                                    variable: out.name.clone(),
+                                });
+                            }
+                        }
+                    }
+                }
+            };
+            if out.lock_range && !v.is_nan() {
+                v = fmin(fmax(v, out.lo), out.hi);
+            }
+            s.values[o] = v;
+            if v.is_finite() {
+                s.previous[o] = v;
+            }
+            *y = v;
         }
         Ok(())
     }
@@ -837,62 +980,189 @@ impl Engine {
             cuts[g.cut as usize] = best;
             lcuts[g.cut as usize] = lbest;
         }
-        for r in &self.rules {
-            let a = match r.body {
-                Body::Conjunction { start, len } => {
-                    let idx = &self.loads[start as usize..(start + len) as usize];
-                    let mut acc = mu[idx[0] as usize];
-                    match self.conjunction {
-                        TNorm::Minimum => {
-                            for &i in &idx[1..] {
-                                acc = fmin(acc, mu[i as usize]);
-                            }
+        match self.activation {
+            Activation::General => {
+                for r in &self.rules {
+                    let a = self.rule_activation(r, s);
+                    self.trigger(r, a, s);
+                }
+            }
+            Activation::Proportional => {
+                let mut sum = 0.0;
+                for (i, r) in self.rules.iter().enumerate() {
+                    let a = self.rule_activation(r, s);
+                    s.rule_acts[i] = a;
+                    sum += a;
+                }
+                if sum > 0.0 {
+                    for (i, r) in self.rules.iter().enumerate() {
+                        self.trigger(r, s.rule_acts[i] / sum, s);
+                    }
+                }
+            }
+            Activation::Threshold { comparison, value } => {
+                for r in &self.rules {
+                    let a = self.rule_activation(r, s);
+                    if comparison.holds(a, value) {
+                        self.trigger(r, a, s);
+                    }
+                }
+            }
+            Activation::First { rules, threshold } | Activation::Last { rules, threshold } => {
+                let mut fired = 0;
+                let first = matches!(self.activation, Activation::First { .. });
+                let n = self.rules.len();
+                for k in 0..n {
+                    let r = &self.rules[if first { k } else { n - 1 - k }];
+                    let a = self.rule_activation(r, s);
+                    if fired < rules && self.fires(a) && a >= threshold {
+                        self.trigger(r, a, s);
+                        fired += 1;
+                    }
+                }
+            }
+            Activation::Highest { rules } | Activation::Lowest { rules } => {
+                let highest = matches!(self.activation, Activation::Highest { .. });
+                for (i, r) in self.rules.iter().enumerate() {
+                    s.rule_acts[i] = self.rule_activation(r, s);
+                }
+                for _ in 0..rules {
+                    let mut pick: Option<usize> = None;
+                    for (i, &a) in s.rule_acts.iter().enumerate() {
+                        if !self.fires(a) {
+                            continue;
                         }
-                        t => {
-                            for &i in &idx[1..] {
-                                acc = t.apply(acc, mu[i as usize]);
-                            }
+                        let better = match pick {
+                            None => true,
+                            Some(p) if highest => a > s.rule_acts[p],
+                            Some(p) => a < s.rule_acts[p],
+                        };
+                        if better {
+                            pick = Some(i);
                         }
                     }
-                    acc
+                    let Some(p) = pick else { break };
+                    let a = s.rule_acts[p];
+                    s.rule_acts[p] = f64::NAN;
+                    self.trigger(&self.rules[p], a, s);
                 }
-                Body::Program { start, len } => run_program(
-                    &self.ops[start as usize..(start + len) as usize],
-                    mu,
-                    &mut s.stack,
-                    self.conjunction,
-                    self.disjunction,
-                ),
-            } * r.weight;
-            if !(a > 0.0) {
+            }
+        }
+    }
+
+    /// Whether an activation is enough for a rule to fire.
+    #[inline]
+    fn fires(&self, a: f64) -> bool {
+        a > 0.0 && a >= self.firing_threshold
+    }
+
+    /// A rule's activation: its antecedent times its weight.
+    #[inline]
+    fn rule_activation(&self, r: &CompiledRule, s: &mut Scratch) -> f64 {
+        let mu: &[f64] = &s.mu;
+        (match r.body {
+            Body::Conjunction { start, len } => {
+                let idx = &self.loads[start as usize..(start + len) as usize];
+                let mut acc = mu[idx[0] as usize];
+                match self.conjunction {
+                    TNorm::Minimum => {
+                        for &i in &idx[1..] {
+                            acc = fmin(acc, mu[i as usize]);
+                        }
+                    }
+                    t => {
+                        for &i in &idx[1..] {
+                            acc = t.apply(acc, mu[i as usize]);
+                        }
+                    }
+                }
+                acc
+            }
+            Body::Program { start, len } => run_program(
+                &self.ops[start as usize..(start + len) as usize],
+                mu,
+                &s.cuts,
+                &mut s.stack,
+                self.conjunction,
+                self.disjunction,
+            ),
+        }) * r.weight
+    }
+
+    /// Fires a rule with activation `a` into its consequents' cuts (and, for aggregations other
+    /// than max, into the list of activated terms).
+    #[inline]
+    fn trigger(&self, r: &CompiledRule, a: f64, s: &mut Scratch) {
+        if !(a > 0.0) {
+            return;
+        }
+        for &(o, t) in
+            &self.consequents[r.cons_start as usize..(r.cons_start + r.cons_len) as usize]
+        {
+            let out = &self.outputs[o as usize];
+            if a < out.threshold {
                 continue;
             }
-            for &(o, t) in
-                &self.consequents[r.cons_start as usize..(r.cons_start + r.cons_len) as usize]
-            {
-                let out = &self.outputs[o as usize];
-                if a < out.threshold {
-                    continue;
-                }
-                if out.per_term {
-                    let c = &mut s.cuts[out.cut_offset + t as usize];
-                    *c = fmax(*c, a);
-                } else if s.acts.len() < s.acts.capacity() {
+            let c = &mut s.cuts[out.cut_offset + t as usize];
+            if out.per_term {
+                *c = fmax(*c, a);
+            } else {
+                *c = out.aggregation.apply(*c, a);
+                if out.weighted.is_none() && s.acts.len() < s.acts.capacity() {
                     s.acts.push((o, t, a));
                 }
             }
         }
     }
 
-    fn fallback(&self, o: usize) -> Result<f64> {
+    /// A Takagi-Sugeno output: `sum(w z) / sum(w)` (or `sum(w z)`) over the fired terms.
+    fn weighted(&self, o: usize, values: &[TermValue], s: &Scratch) -> Option<f64> {
         let out = &self.outputs[o];
-        out.default.ok_or_else(|| Error::NoRuleFired {
-            variable: out.name.clone(),
+        let cuts = &s.cuts[out.cut_offset..out.cut_offset + out.terms.len()];
+        let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
+        for (k, &w) in cuts.iter().enumerate() {
+            if !(w > 0.0) {
+                continue;
+            }
+            any = true;
+            let z = match &values[k] {
+                TermValue::Degree => out.terms[k].degree(w),
+                TermValue::Linear {
+                    coefficients,
+                    constant,
+                } => {
+                    coefficients
+                        .iter()
+                        .zip(&s.xs)
+                        .map(|(c, x)| c * x)
+                        .sum::<f64>()
+                        + constant
+                }
+                TermValue::Function { expression, slots } => expression.eval(&|i| match slots[i] {
+                    Slot::Input(j) => s.xs[j as usize],
+                    Slot::Output(j) => s.values[j as usize],
+                    Slot::Activation => w,
+                    Slot::Constant(c) => c,
+                }),
+            };
+            sw += w;
+            swz += w * z;
+        }
+        if !any {
+            return None;
+        }
+        Some(match out.defuzzifier.method {
+            Method::WeightedSum => swz,
+            _ => swz / sw,
         })
     }
 
-    fn defuzzify(&self, o: usize, s: &mut Scratch) -> Result<f64> {
+    /// The output's value, `None` when no rule fired or the set has no value (an empty set).
+    fn defuzzify(&self, o: usize, s: &mut Scratch) -> Option<f64> {
         let out = &self.outputs[o];
+        if let Some(values) = &out.weighted {
+            return self.weighted(o, values, s).filter(|v| !v.is_infinite());
+        }
         let nt = out.terms.len();
         let Scratch {
             cuts,
@@ -917,7 +1187,7 @@ impl Engine {
             acts.iter().any(|a| a.0 as usize == o)
         };
         if !fired {
-            return self.fallback(o);
+            return None;
         }
         let how = match self.implication {
             TNorm::Product => Implication::Scale,
@@ -936,7 +1206,7 @@ impl Engine {
             }
             (Method::Centroid, integration) => {
                 let Some(g) = &out.grid else {
-                    return self.fallback(o);
+                    return None;
                 };
                 let (mut m0, mut m1);
                 let mut sum = GridSum {
@@ -975,23 +1245,20 @@ impl Engine {
             (method, Integration::Exact) => {
                 pieces.clear();
                 if !walk(out, env, cuts, lcuts, how, true, pieces) {
-                    return self.fallback(o);
+                    return None;
                 }
                 exact_non_centroid(method, pieces)
             }
-            (method, integration) => {
+            (method, _) => {
                 let Some(g) = &out.grid else {
-                    return self.fallback(o);
+                    return None;
                 };
                 let e = &mut buf[..g.n];
                 self.fill_grid(o, g, cuts, acts, e);
-                grid_non_centroid(method, integration, e, &g.xs, out.lo, out.hi)
+                grid_non_centroid(method, e, &g.xs, out.lo, out.hi)
             }
         };
-        match value {
-            Some(v) if v.is_finite() => Ok(v),
-            _ => self.fallback(o),
-        }
+        value.filter(|v| v.is_finite())
     }
 
     /// The aggregated set at grid point `i`.
@@ -1262,7 +1529,7 @@ fn stack_depth(prog: &[Op]) -> usize {
     let mut max = 0;
     for op in prog {
         match op {
-            Op::Load(_) => d += 1,
+            Op::Load(_) | Op::LoadCut(_) => d += 1,
             Op::And | Op::Or => d = d.saturating_sub(1),
             Op::Hedge(_) | Op::Not => {}
         }
@@ -1271,11 +1538,19 @@ fn stack_depth(prog: &[Op]) -> usize {
     max
 }
 
-fn run_program(ops: &[Op], mu: &[f64], stack: &mut Vec<f64>, and: TNorm, or: SNorm) -> f64 {
+fn run_program(
+    ops: &[Op],
+    mu: &[f64],
+    cuts: &[f64],
+    stack: &mut Vec<f64>,
+    and: TNorm,
+    or: SNorm,
+) -> f64 {
     stack.clear();
     for op in ops {
         match *op {
             Op::Load(i) => stack.push(mu[i as usize]),
+            Op::LoadCut(i) => stack.push(cuts[i as usize]),
             Op::Hedge(h) => {
                 if let Some(t) = stack.last_mut() {
                     *t = h.apply(*t);
@@ -1301,15 +1576,114 @@ fn run_program(ops: &[Op], mu: &[f64], stack: &mut Vec<f64>, and: TNorm, or: SNo
     stack.last().copied().unwrap_or(0.0)
 }
 
+/// The value a Takagi-Sugeno output's term contributes, its names resolved.
+fn term_value(path: &str, f: &MembershipFunction, spec: &EngineSpec) -> Result<TermValue> {
+    let n = spec.inputs.len();
+    Ok(match f {
+        MembershipFunction::Linear { coefficients } => {
+            if coefficients.len() != n && coefficients.len() != n + 1 {
+                return Err(param(
+                    path.into(),
+                    format!(
+                        "a linear term needs one coefficient per input ({n}), optionally then a constant, got {}",
+                        coefficients.len()
+                    ),
+                ));
+            }
+            TermValue::Linear {
+                coefficients: coefficients[..n].to_vec(),
+                constant: coefficients.get(n).copied().unwrap_or(0.0),
+            }
+        }
+        MembershipFunction::Function { expression } => {
+            let e = Expression::parse(expression)
+                .map_err(|(at, m)| param(path.into(), format!("column {}: {m}", at + 1)))?;
+            let slots = e
+                .variables()
+                .iter()
+                .map(|name| {
+                    if let Some(i) = spec.inputs.iter().position(|v| &v.name == name) {
+                        Ok(Slot::Input(i as u32))
+                    } else if let Some(i) = spec.outputs.iter().position(|v| &v.name == name) {
+                        Ok(Slot::Output(i as u32))
+                    } else {
+                        match name.as_str() {
+                            "x" => Ok(Slot::Activation),
+                            "pi" => Ok(Slot::Constant(core::f64::consts::PI)),
+                            "e" => Ok(Slot::Constant(core::f64::consts::E)),
+                            _ => Err(param(
+                                path.into(),
+                                format!("`{name}` in `{expression}` names no variable"),
+                            )),
+                        }
+                    }
+                })
+                .collect::<Result<Vec<Slot>>>()?;
+            TermValue::Function {
+                expression: e,
+                slots,
+            }
+        }
+        _ => TermValue::Degree,
+    })
+}
+
 fn build_output(
     path: &str,
     v: &crate::spec::OutputSpec,
+    spec: &EngineSpec,
     implication: TNorm,
     threshold: f64,
     cut_offset: usize,
 ) -> Result<Output> {
-    let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function).collect();
+    let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
     let per_term = v.aggregation == SNorm::Maximum;
+    if v.defuzzifier.method.is_weighted() {
+        let values = v
+            .terms
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                term_value(
+                    &format!("{path}.terms[{k}] ({})", t.name),
+                    &t.function,
+                    spec,
+                )
+            })
+            .collect::<Result<Vec<TermValue>>>()?;
+        return Ok(Output {
+            equal_width: None,
+            name: Arc::from(v.name.as_str()),
+            lo: v.range[0],
+            hi: v.range[1],
+            default: v.default,
+            aggregation: v.aggregation,
+            defuzzifier: v.defuzzifier,
+            terms,
+            cut_offset,
+            per_term,
+            segments: None,
+            grid: None,
+            threshold,
+            weighted: Some(values),
+            lock_previous: v.lock_previous,
+            lock_range: v.lock_range,
+        });
+    }
+    if let Some((k, t)) = v.terms.iter().enumerate().find(|(_, t)| {
+        matches!(
+            t.function,
+            MembershipFunction::Linear { .. } | MembershipFunction::Function { .. }
+        )
+    }) {
+        return Err(param(
+            format!("{path}.terms[{k}] ({})", t.name),
+            format!(
+                "a `{}` term is a Takagi-Sugeno consequent: use `defuzzifier: weighted_average` (or weighted_sum)",
+                t.function.kind()
+            ),
+        ));
+    }
     let mut segments = None;
     if per_term && matches!(implication, TNorm::Minimum | TNorm::Product) {
         let mut segs = Vec::with_capacity(terms.len());
@@ -1378,6 +1752,9 @@ fn build_output(
         segments,
         grid,
         threshold,
+        weighted: None,
+        lock_previous: v.lock_previous,
+        lock_range: v.lock_range,
     })
 }
 
@@ -1517,15 +1894,8 @@ fn exact_non_centroid(method: Method, pieces: &[Piece]) -> Option<f64> {
 }
 
 /// Bisector and the maxima on a grid. The bisector walks in from both ends as fuzzylite does;
-/// the maxima use fuzzylite's 1e-6 tolerance with the midpoint rule and exact ties otherwise.
-fn grid_non_centroid(
-    method: Method,
-    integration: Integration,
-    e: &[f64],
-    xs: &[f64],
-    lo: f64,
-    hi: f64,
-) -> Option<f64> {
+/// the maxima are exact ties, as in fuzzylite 7.
+fn grid_non_centroid(method: Method, e: &[f64], xs: &[f64], lo: f64, hi: f64) -> Option<f64> {
     let n = e.len();
     if n == 0 {
         return None;
@@ -1555,16 +1925,12 @@ fn grid_non_centroid(
             }
         }
         _ => {
-            let tol = if let Integration::Midpoint { .. } = integration {
-                1e-6
-            } else {
-                0.0
-            };
+            // fuzzylite 7: exact ties (fuzzylite 6 took the first plateau to within 1e-6).
             let h = e.iter().copied().fold(0.0, fmax);
             if !(h > 0.0) {
                 return None;
             }
-            let at_max = |v: f64| v >= h - tol;
+            let at_max = |v: f64| v >= h;
             let first = e.iter().position(|&v| at_max(v))?;
             let last = e.iter().rposition(|&v| at_max(v))?;
             match method {
@@ -1652,7 +2018,7 @@ mod tests {
             .enumerate()
             .map(|(i, f)| TermSpec {
                 name: format!("t{i}"),
-                function: *f,
+                function: f.clone(),
             })
             .collect();
         let ins: Vec<TermSpec> = (0..outs.len())
@@ -1682,6 +2048,8 @@ mod tests {
                 aggregation: SNorm::Maximum,
                 defuzzifier: Defuzzifier::EXACT_CENTROID,
                 default: None,
+                lock_previous: false,
+                lock_range: false,
                 terms,
             }],
             rules: RuleBaseSpec {
@@ -1689,6 +2057,7 @@ mod tests {
                 disjunction: SNorm::Maximum,
                 implication,
                 firing_threshold: 0.0,
+                activation: Default::default(),
                 text,
                 tables: vec![],
             },

@@ -36,6 +36,7 @@ mod envelope;
 mod equal_width;
 mod erf;
 pub mod error;
+pub mod expression;
 #[cfg(feature = "std")]
 pub mod io;
 mod math;
@@ -53,7 +54,8 @@ pub use membership::MembershipFunction;
 pub use norm::{SNorm, TNorm};
 pub use rule::Hedge;
 pub use spec::{
-    EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec, TermSpec,
+    Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec,
+    RuleTableSpec, TermSpec,
 };
 pub use surface::Surface;
 

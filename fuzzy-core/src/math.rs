@@ -19,6 +19,10 @@ mod imp {
     pub fn powf(x: f64, y: f64) -> f64 {
         x.powf(y)
     }
+    #[inline]
+    pub fn cos(x: f64) -> f64 {
+        x.cos()
+    }
 }
 
 #[cfg(not(feature = "std"))]
@@ -39,9 +43,13 @@ mod imp {
     pub fn powf(x: f64, y: f64) -> f64 {
         libm::pow(x, y)
     }
+    #[inline]
+    pub fn cos(x: f64) -> f64 {
+        libm::cos(x)
+    }
 }
 
-pub use imp::{exp, ln, powf, sqrt};
+pub use imp::{cos, exp, ln, powf, sqrt};
 
 /// The error function (no platform version exists in `std`).
 #[inline]

@@ -5,9 +5,10 @@
 //! [`MembershipFunction::validate`], and written in YAML as `{ type: gaussian, mean: 0, sigma: 1 }`.
 
 use crate::envelope::{Segment, Segments, Shape};
-use crate::math::{exp, powf};
+use crate::math::{cos, exp, powf};
 use alloc::format;
 use alloc::string::String;
+use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
 /// A membership function `mu(x)` with values in `[0, 1]` (a `constant` may be any finite value).
@@ -18,7 +19,7 @@ use serde::{Deserialize, Serialize};
 /// assert_eq!(z.degree(0.0), 1.0);
 /// assert!((z.degree(1.0) - (-0.5f64).exp()).abs() < 1e-15);
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MembershipFunction {
     /// `exp(-(x - mean)^2 / (2 sigma^2))` (MATLAB `gaussmf [sigma mean]`). `sigma > 0`.
@@ -130,11 +131,87 @@ pub enum MembershipFunction {
         /// Right edge.
         end: f64,
     },
-    /// The same value everywhere.
+    /// The same value everywhere (also a Takagi-Sugeno consequent).
     Constant {
         /// The value.
         value: f64,
     },
+    /// fuzzylite `Ramp`: 0 up to `start`, 1 from `end` on, linear between; it falls when
+    /// `end < start`. `start != end`.
+    Ramp {
+        /// Where the ramp leaves 0.
+        start: f64,
+        /// Where it reaches 1.
+        end: f64,
+    },
+    /// fuzzylite `Concave`: rises (`inflection <= end`) as `(end - inflection) / (2 end -
+    /// inflection - x)` to 1 at `end` and stays 1; mirrored when `inflection > end`.
+    Concave {
+        /// Where the degree is 0.5.
+        inflection: f64,
+        /// Where it reaches 1.
+        end: f64,
+    },
+    /// fuzzylite `Cosine`: `(1 + cos(2 pi (x - center) / width)) / 2` on `center +- width/2`, 0
+    /// outside. `width > 0`.
+    Cosine {
+        /// Peak.
+        center: f64,
+        /// Support width, `> 0`.
+        width: f64,
+    },
+    /// fuzzylite `Spike`: `exp(-|10 (x - center) / width|)`. `width > 0`.
+    Spike {
+        /// Peak.
+        center: f64,
+        /// Width, `> 0`.
+        width: f64,
+    },
+    /// fuzzylite `Discrete`: straight lines through the points `[x, y]` (x not decreasing), the
+    /// first point's `y` to the left of it and the last one's to the right.
+    Discrete {
+        /// The points `[x, y]`.
+        points: Vec<[f64; 2]>,
+    },
+    /// A Takagi-Sugeno consequent `c_1 v_1 + ... + c_n v_n (+ c_0)` over the engine's inputs
+    /// `v_i` in order, with an optional constant last (fuzzylite `Linear`, MATLAB `linear`).
+    /// Only in the outputs of a weighted defuzzifier.
+    Linear {
+        /// One coefficient per input, then optionally the constant.
+        coefficients: Vec<f64>,
+    },
+    /// A Takagi-Sugeno consequent given as a formula of the variables' values (fuzzylite
+    /// `Function`), e.g. `sin(inputX) / inputX`: `+ - * / % ^`, comparisons, `pi`, `e`, and the C
+    /// maths functions. `x` is the rule's activation. Only in the outputs of a weighted
+    /// defuzzifier.
+    Function {
+        /// The formula.
+        expression: String,
+    },
+}
+
+/// Linear interpolation through sorted points, flat beyond the ends (fuzzylite `Discrete`).
+fn discrete(points: &[[f64; 2]], x: f64) -> f64 {
+    let (Some(first), Some(last)) = (points.first(), points.last()) else {
+        return f64::NAN;
+    };
+    if x.is_nan() {
+        return x;
+    }
+    if x <= first[0] {
+        return first[1];
+    }
+    if x >= last[0] {
+        return last[1];
+    }
+    // The first point with x_i >= x: it exists and is not the first one.
+    let i = points.partition_point(|p| p[0] < x);
+    let ([x0, y0], [x1, y1]) = (points[i - 1], points[i]);
+    if x == x1 {
+        // On a point: its own degree (the first of equal abscissas, as fuzzylite).
+        return y1;
+    }
+    y0 + (y1 - y0) * (x - x0) / (x1 - x0)
 }
 
 #[inline]
@@ -162,6 +239,50 @@ impl MembershipFunction {
     #[inline]
     pub fn degree(&self, x: f64) -> f64 {
         match *self {
+            Self::Ramp { start, end } => {
+                if start < end {
+                    if x <= start {
+                        0.0
+                    } else if x >= end {
+                        1.0
+                    } else {
+                        (x - start) / (end - start)
+                    }
+                } else if start > end {
+                    if x >= start {
+                        0.0
+                    } else if x <= end {
+                        1.0
+                    } else {
+                        (start - x) / (start - end)
+                    }
+                } else {
+                    0.0
+                }
+            }
+            Self::Concave { inflection, end } => {
+                if inflection <= end {
+                    if x < end {
+                        (end - inflection) / (2.0 * end - inflection - x)
+                    } else {
+                        1.0
+                    }
+                } else if x > end {
+                    (inflection - end) / (inflection - 2.0 * end + x)
+                } else {
+                    1.0
+                }
+            }
+            Self::Cosine { center, width } => {
+                if x < center - 0.5 * width || x > center + 0.5 * width {
+                    0.0
+                } else {
+                    0.5 * (1.0 + cos(2.0 / width * core::f64::consts::PI * (x - center)))
+                }
+            }
+            Self::Spike { center, width } => exp(-(10.0 / width * (x - center)).abs()),
+            Self::Discrete { ref points } => discrete(points, x),
+            Self::Linear { .. } | Self::Function { .. } => f64::NAN,
             Self::Gaussian { mean, sigma } => {
                 let t = (x - mean) / sigma;
                 exp(-0.5 * t * t)
@@ -241,6 +362,7 @@ impl MembershipFunction {
     pub fn degree_bound(&self) -> f64 {
         match *self {
             Self::Constant { value } => value.abs().max(1.0),
+            Self::Discrete { ref points } => points.iter().fold(1.0, |m, p| p[1].abs().max(m)),
             _ => 1.0,
         }
     }
@@ -261,6 +383,13 @@ impl MembershipFunction {
             Self::PiShape { .. } => "pi_shape",
             Self::Rectangle { .. } => "rectangle",
             Self::Constant { .. } => "constant",
+            Self::Ramp { .. } => "ramp",
+            Self::Concave { .. } => "concave",
+            Self::Cosine { .. } => "cosine",
+            Self::Spike { .. } => "spike",
+            Self::Discrete { .. } => "discrete",
+            Self::Linear { .. } => "linear",
+            Self::Function { .. } => "function",
         }
     }
 
@@ -373,6 +502,55 @@ impl MembershipFunction {
             }
             Self::Rectangle { start, end } => ordered(&["start", "end"], &[start, end]),
             Self::Constant { value } => finite("value", value),
+            Self::Ramp { start, end } => {
+                finite("start", start)?;
+                finite("end", end)?;
+                if start == end {
+                    Err(format!("zero width (start = end = {start})"))
+                } else {
+                    Ok(())
+                }
+            }
+            Self::Concave { inflection, end } => {
+                finite("inflection", inflection)?;
+                finite("end", end)?;
+                if inflection == end {
+                    Err(format!("inflection = end = {end} leaves no shape"))
+                } else {
+                    Ok(())
+                }
+            }
+            Self::Cosine { center, width } | Self::Spike { center, width } => {
+                finite("center", center)?;
+                positive("width", width)
+            }
+            Self::Discrete { ref points } => {
+                if points.is_empty() {
+                    return Err("needs at least one point".into());
+                }
+                for (i, p) in points.iter().enumerate() {
+                    finite(&format!("points[{i}].x"), p[0])?;
+                    finite(&format!("points[{i}].y"), p[1])?;
+                    if i > 0 && points[i - 1][0] > p[0] {
+                        return Err(format!(
+                            "points must be sorted by x, but points[{}].x = {} > points[{i}].x = {}",
+                            i - 1,
+                            points[i - 1][0],
+                            p[0]
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            Self::Linear { ref coefficients } => {
+                for (i, c) in coefficients.iter().enumerate() {
+                    finite(&format!("coefficients[{i}]"), *c)?;
+                }
+                Ok(())
+            }
+            Self::Function { ref expression } => crate::expression::Expression::parse(expression)
+                .map(|_| ())
+                .map_err(|(at, m)| format!("expression `{expression}`, column {}: {m}", at + 1)),
         }
     }
 
@@ -390,7 +568,22 @@ impl MembershipFunction {
                 return 3;
             }
             Self::Rectangle { start, end } => &[*start, *end],
-            Self::Bell { center, .. } => &[*center],
+            Self::Bell { center, .. } | Self::Spike { center, .. } => &[*center],
+            Self::Ramp { start, end } => &[*start, *end],
+            Self::Concave { end, .. } => &[*end],
+            Self::Cosine { center, width } => {
+                out[0] = center - 0.5 * width;
+                out[1] = *center;
+                out[2] = center + 0.5 * width;
+                return 3;
+            }
+            Self::Discrete { points } => {
+                let n = points.len().min(4);
+                for (o, p) in out.iter_mut().zip(points) {
+                    *o = p[0];
+                }
+                return n;
+            }
             Self::DiffSigmoid { .. } => {
                 // |s1 - s2| has a kink where the two sigmoids cross; no closed form in general.
                 return 0;
@@ -579,6 +772,61 @@ impl MembershipFunction {
                     hi: INF,
                     shape: Shape::Const(value),
                 });
+            }
+            Self::Ramp { start, end } => {
+                let (a, b) = if start < end {
+                    (start, end)
+                } else {
+                    (end, start)
+                };
+                let (ya, yb) = if start < end { (0.0, 1.0) } else { (1.0, 0.0) };
+                out.push(Segment {
+                    lo: ninf,
+                    hi: a,
+                    shape: Shape::Const(ya),
+                });
+                out.push(Segment {
+                    lo: a,
+                    hi: b,
+                    shape: lin(a, ya, b, yb),
+                });
+                out.push(Segment {
+                    lo: b,
+                    hi: INF,
+                    shape: Shape::Const(yb),
+                });
+            }
+            Self::Discrete { ref points } => {
+                let (Some(first), Some(last)) = (points.first(), points.last()) else {
+                    return false;
+                };
+                out.push(Segment {
+                    lo: ninf,
+                    hi: first[0],
+                    shape: Shape::Const(first[1]),
+                });
+                for w in points.windows(2) {
+                    let ([x0, y0], [x1, y1]) = (w[0], w[1]);
+                    if x1 > x0 {
+                        out.push(Segment {
+                            lo: x0,
+                            hi: x1,
+                            shape: if y0 == y1 {
+                                Shape::Const(y0)
+                            } else {
+                                lin(x0, y0, x1, y1)
+                            },
+                        });
+                    }
+                }
+                out.push(Segment {
+                    lo: last[0],
+                    hi: INF,
+                    shape: Shape::Const(last[1]),
+                });
+                if out.overflowed() {
+                    return false;
+                }
             }
             _ => return false,
         }

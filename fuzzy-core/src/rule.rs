@@ -463,6 +463,9 @@ pub(crate) trait Names {
 pub(crate) enum Op {
     /// Push the membership degree with this flat index.
     Load(u32),
+    /// Push the activation so far of the output term with this flat cut index (a proposition
+    /// about an output, as fuzzylite chains rule blocks).
+    LoadCut(u32),
     /// Apply a hedge to the top.
     Hedge(Hedge),
     /// Conjunction of the top two.
@@ -473,10 +476,18 @@ pub(crate) enum Op {
     Not,
 }
 
+/// Where the flat indices of each variable's terms start.
+pub(crate) struct Offsets<'a> {
+    /// Into the memberships, per input.
+    pub inputs: &'a [usize],
+    /// Into the cuts, per output.
+    pub outputs: &'a [usize],
+}
+
 fn compile_expr(
     a: &Antecedent,
     names: &dyn Names,
-    offsets: &[usize],
+    offsets: &Offsets<'_>,
     out: &mut Vec<Op>,
 ) -> core::result::Result<(), (String, Option<String>)> {
     match a {
@@ -485,13 +496,20 @@ fn compile_expr(
             hedges,
             term,
         } => {
-            let v = names
-                .input(variable)
-                .ok_or_else(|| (variable.clone(), None))?;
-            let t = names
-                .input_term(v, term)
-                .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
-            out.push(Op::Load((offsets[v] + t) as u32));
+            if let Some(v) = names.input(variable) {
+                let t = names
+                    .input_term(v, term)
+                    .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                out.push(Op::Load((offsets.inputs[v] + t) as u32));
+            } else {
+                let v = names
+                    .output(variable)
+                    .ok_or_else(|| (variable.clone(), None))?;
+                let t = names
+                    .output_term(v, term)
+                    .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                out.push(Op::LoadCut((offsets.outputs[v] + t) as u32));
+            }
             for h in hedges.iter().rev() {
                 out.push(Op::Hedge(*h));
             }
@@ -523,10 +541,10 @@ pub(crate) fn compile_rule(
     text: &str,
     rule: &Rule,
     names: &dyn Names,
-    input_offsets: &[usize],
+    offsets: &Offsets<'_>,
 ) -> Result<CompiledRule> {
     let mut ops = Vec::new();
-    compile_expr(&rule.antecedent, names, input_offsets, &mut ops).map_err(|(v, t)| match t {
+    compile_expr(&rule.antecedent, names, offsets, &mut ops).map_err(|(v, t)| match t {
         None => Error::UnknownVariable {
             index,
             rule: text.into(),

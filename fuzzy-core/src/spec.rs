@@ -82,11 +82,23 @@ pub struct OutputSpec {
     /// How a number is read off the set (default `centroid`, exact).
     #[serde(default)]
     pub defuzzifier: Defuzzifier,
-    /// The value returned when no rule fires; without one, that case is an error.
+    /// The value returned when no rule fires (NaN allowed); without one, that case is an error.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub default: Option<f64>,
+    /// When no rule fires, keep the last finite value this output had in an earlier evaluation
+    /// with the same scratch, if any, before falling back to `default` (fuzzylite's
+    /// `lock-previous`).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub lock_previous: bool,
+    /// Clamp the defuzzified value to the range (fuzzylite's `lock-range` on an output).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub lock_range: bool,
     /// The terms.
     pub terms: Vec<TermSpec>,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// The rules and their operators.
@@ -106,6 +118,10 @@ pub struct RuleBaseSpec {
     /// positive activation fires). fuzzylite uses 1e-6: set it to reproduce fuzzylite.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub firing_threshold: f64,
+    /// Which rules fire and how strongly (fuzzylite's activation methods; default `general`:
+    /// every rule, with its own activation).
+    #[serde(default, skip_serializing_if = "Activation::is_general")]
+    pub activation: Activation,
     /// Text rules: `if E is NB and EC is NB then U is PB`, with `or`, `not`, parentheses, hedges
     /// (`very`, `somewhat`, `extremely`, `seldom`, `any`) and `with WEIGHT`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -117,6 +133,123 @@ pub struct RuleBaseSpec {
 
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
+}
+
+/// How the rules' activations are turned into firings (fuzzylite's activation methods). A
+/// rule fires only if its (possibly changed) activation reaches the firing threshold.
+///
+/// In YAML: `activation: proportional`, `activation: { highest: { rules: 2 } }`,
+/// `activation: { threshold: { comparison: ">=", value: 0.5 } }`.
+#[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Activation {
+    /// Every rule, with its own activation.
+    #[default]
+    General,
+    /// Every rule, its activation divided by the sum of all activations.
+    Proportional,
+    /// Only the rules whose activation compares true with `value`.
+    Threshold {
+        /// The comparison: `<`, `<=`, `==`, `!=`, `>=`, `>`.
+        comparison: Comparison,
+        /// The value compared with.
+        value: f64,
+    },
+    /// The first `rules` rules, in order, whose activation is at least `threshold`.
+    First {
+        /// How many rules fire at most.
+        rules: usize,
+        /// The least activation that counts.
+        #[serde(default)]
+        threshold: f64,
+    },
+    /// The last `rules` rules, in order, whose activation is at least `threshold`.
+    Last {
+        /// How many rules fire at most.
+        rules: usize,
+        /// The least activation that counts.
+        #[serde(default)]
+        threshold: f64,
+    },
+    /// The `rules` most activated rules (ties: the earlier rule first).
+    Highest {
+        /// How many rules fire at most.
+        rules: usize,
+    },
+    /// The `rules` least activated rules among those that fire at all (ties: the earlier first).
+    Lowest {
+        /// How many rules fire at most.
+        rules: usize,
+    },
+}
+
+impl Activation {
+    fn is_general(&self) -> bool {
+        *self == Activation::General
+    }
+}
+
+/// A comparison of an activation with a value, for [`Activation::Threshold`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Comparison {
+    /// `<`
+    #[serde(rename = "<")]
+    Less,
+    /// `<=`
+    #[serde(rename = "<=")]
+    LessOrEqual,
+    /// `==`
+    #[serde(rename = "==")]
+    Equal,
+    /// `!=`
+    #[serde(rename = "!=")]
+    NotEqual,
+    /// `>=`
+    #[serde(rename = ">=")]
+    GreaterOrEqual,
+    /// `>`
+    #[serde(rename = ">")]
+    Greater,
+}
+
+impl Comparison {
+    /// `a OP b`.
+    pub fn holds(self, a: f64, b: f64) -> bool {
+        match self {
+            Comparison::Less => a < b,
+            Comparison::LessOrEqual => a <= b,
+            Comparison::Equal => a == b,
+            Comparison::NotEqual => a != b,
+            Comparison::GreaterOrEqual => a >= b,
+            Comparison::Greater => a > b,
+        }
+    }
+
+    /// The operator as written.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Comparison::Less => "<",
+            Comparison::LessOrEqual => "<=",
+            Comparison::Equal => "==",
+            Comparison::NotEqual => "!=",
+            Comparison::GreaterOrEqual => ">=",
+            Comparison::Greater => ">",
+        }
+    }
+
+    /// Parses an operator.
+    pub fn from_symbol(s: &str) -> Option<Comparison> {
+        [
+            Comparison::Less,
+            Comparison::LessOrEqual,
+            Comparison::Equal,
+            Comparison::NotEqual,
+            Comparison::GreaterOrEqual,
+            Comparison::Greater,
+        ]
+        .into_iter()
+        .find(|c| c.symbol() == s)
+    }
 }
 
 /// A two-input rule table like the paper's Table 1: cell `(r, c)` is the output term of the rule

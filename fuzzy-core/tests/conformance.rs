@@ -113,7 +113,11 @@ fn matlab_samples_convention() {
     // Direct formula at one point.
     let engine = paper_engine("centroid");
     let spec = engine.spec();
-    let mf: Vec<_> = spec.outputs[0].terms.iter().map(|t| t.function).collect();
+    let mf: Vec<_> = spec.outputs[0]
+        .terms
+        .iter()
+        .map(|t| t.function.clone())
+        .collect();
     let (e, ec) = (1.3, -2.7);
     let mu_e: Vec<f64> = spec.inputs[0]
         .terms

@@ -274,7 +274,7 @@ fn build_spec(
             .enumerate()
             .map(|(i, f)| TermSpec {
                 name: format!("t{i}"),
-                function: *f,
+                function: f.clone(),
             })
             .collect()
     };
@@ -301,6 +301,8 @@ fn build_spec(
             aggregation: *agg,
             defuzzifier: d.parse().unwrap(),
             default: *default,
+            lock_previous: false,
+            lock_range: i % 2 == 1,
             terms: terms(fs),
         })
         .collect();
@@ -371,6 +373,7 @@ fn build_spec(
             disjunction,
             implication,
             firing_threshold: if table { 1e-6 } else { 0.0 },
+            activation: Default::default(),
             text,
             tables,
         },

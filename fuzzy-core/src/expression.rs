@@ -1,0 +1,611 @@
+//! Formulas of the variables' values, for Takagi-Sugeno consequents written as functions
+//! (fuzzylite's `Function` term): `sin(inputX) / inputX`, `fabs(outputFx - trueFx)`.
+//!
+//! ```text
+//! expr    := or
+//! or      := and ("or" and)*
+//! and     := compare ("and" compare)*
+//! compare := sum (("==" | "!=" | "<" | "<=" | ">" | ">=") sum)?
+//! sum     := product (("+" | "-") product)*
+//! product := unary (("*" | "/" | "%") unary)*
+//! unary   := ("-" | "+" | "!") unary | power
+//! power   := primary ("^" unary)?            (right-associative, binds tighter than unary minus)
+//! primary := number | name | name "(" expr ("," expr)? ")" | "(" expr ")"
+//! ```
+//! Logical operators and comparisons give 1 or 0; `%` is C's `fmod`. Names are the engine's
+//! variables (an output's value, `x` for the rule's activation); `pi` and `e` are constants when no
+//! variable has that name. Parsing is linear in the text and nests at most [`MAX_DEPTH`] deep, so no
+//! input can exhaust the stack; evaluation allocates nothing.
+
+use alloc::boxed::Box;
+use alloc::string::{String, ToString};
+use alloc::vec::Vec;
+
+/// The deepest nesting a formula may have.
+pub const MAX_DEPTH: usize = 64;
+
+/// The most operations and operands a formula may have (evaluation recurses over the tree).
+pub const MAX_NODES: usize = 1000;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Fn1 {
+    Abs,
+    Acos,
+    Asin,
+    Atan,
+    Ceil,
+    Cos,
+    Cosh,
+    Exp,
+    Floor,
+    Log,
+    Log10,
+    Log1p,
+    Expm1,
+    Round,
+    Sin,
+    Sinh,
+    Sqrt,
+    Tan,
+    Tanh,
+    Acosh,
+    Asinh,
+    Atanh,
+}
+
+impl Fn1 {
+    fn from_name(n: &str) -> Option<Fn1> {
+        Some(match n {
+            "abs" | "fabs" => Fn1::Abs,
+            "acos" => Fn1::Acos,
+            "asin" => Fn1::Asin,
+            "atan" => Fn1::Atan,
+            "ceil" => Fn1::Ceil,
+            "cos" => Fn1::Cos,
+            "cosh" => Fn1::Cosh,
+            "exp" => Fn1::Exp,
+            "floor" => Fn1::Floor,
+            "log" => Fn1::Log,
+            "log10" => Fn1::Log10,
+            "log1p" => Fn1::Log1p,
+            "expm1" => Fn1::Expm1,
+            "round" => Fn1::Round,
+            "sin" => Fn1::Sin,
+            "sinh" => Fn1::Sinh,
+            "sqrt" => Fn1::Sqrt,
+            "tan" => Fn1::Tan,
+            "tanh" => Fn1::Tanh,
+            "acosh" => Fn1::Acosh,
+            "asinh" => Fn1::Asinh,
+            "atanh" => Fn1::Atanh,
+            _ => return None,
+        })
+    }
+
+    fn apply(self, x: f64) -> f64 {
+        match self {
+            Fn1::Abs => libm::fabs(x),
+            Fn1::Acos => libm::acos(x),
+            Fn1::Asin => libm::asin(x),
+            Fn1::Atan => libm::atan(x),
+            Fn1::Ceil => libm::ceil(x),
+            Fn1::Cos => libm::cos(x),
+            Fn1::Cosh => libm::cosh(x),
+            Fn1::Exp => libm::exp(x),
+            Fn1::Floor => libm::floor(x),
+            Fn1::Log => libm::log(x),
+            Fn1::Log10 => libm::log10(x),
+            Fn1::Log1p => libm::log1p(x),
+            Fn1::Expm1 => libm::expm1(x),
+            Fn1::Round => libm::round(x),
+            Fn1::Sin => libm::sin(x),
+            Fn1::Sinh => libm::sinh(x),
+            Fn1::Sqrt => libm::sqrt(x),
+            Fn1::Tan => libm::tan(x),
+            Fn1::Tanh => libm::tanh(x),
+            Fn1::Acosh => libm::acosh(x),
+            Fn1::Asinh => libm::asinh(x),
+            Fn1::Atanh => libm::atanh(x),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Fn2 {
+    Pow,
+    Atan2,
+    Fmod,
+    Min,
+    Max,
+    Hypot,
+}
+
+impl Fn2 {
+    fn from_name(n: &str) -> Option<Fn2> {
+        Some(match n {
+            "pow" => Fn2::Pow,
+            "atan2" => Fn2::Atan2,
+            "fmod" => Fn2::Fmod,
+            "min" => Fn2::Min,
+            "max" => Fn2::Max,
+            "hypot" => Fn2::Hypot,
+            _ => return None,
+        })
+    }
+
+    fn apply(self, a: f64, b: f64) -> f64 {
+        match self {
+            Fn2::Pow => libm::pow(a, b),
+            Fn2::Atan2 => libm::atan2(a, b),
+            Fn2::Fmod => libm::fmod(a, b),
+            Fn2::Min => libm::fmin(a, b),
+            Fn2::Max => libm::fmax(a, b),
+            Fn2::Hypot => libm::hypot(a, b),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Rem,
+    Pow,
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    And,
+    Or,
+}
+
+impl BinOp {
+    fn apply(self, a: f64, b: f64) -> f64 {
+        let t = |c: bool| if c { 1.0 } else { 0.0 };
+        match self {
+            BinOp::Add => a + b,
+            BinOp::Sub => a - b,
+            BinOp::Mul => a * b,
+            BinOp::Div => a / b,
+            BinOp::Rem => libm::fmod(a, b),
+            BinOp::Pow => libm::pow(a, b),
+            BinOp::Eq => t(a == b),
+            BinOp::Ne => t(a != b),
+            BinOp::Lt => t(a < b),
+            BinOp::Le => t(a <= b),
+            BinOp::Gt => t(a > b),
+            BinOp::Ge => t(a >= b),
+            BinOp::And => t(a != 0.0 && b != 0.0),
+            BinOp::Or => t(a != 0.0 || b != 0.0),
+        }
+    }
+
+    fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::Rem => "%",
+            BinOp::Pow => "^",
+            BinOp::Eq => "==",
+            BinOp::Ne => "!=",
+            BinOp::Lt => "<",
+            BinOp::Le => "<=",
+            BinOp::Gt => ">",
+            BinOp::Ge => ">=",
+            BinOp::And => "and",
+            BinOp::Or => "or",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Node {
+    Num(f64),
+    /// Index into [`Expression::variables`].
+    Var(u32),
+    Neg(Box<Node>),
+    Not(Box<Node>),
+    Bin(BinOp, Box<Node>, Box<Node>),
+    Call1(Fn1, Box<Node>),
+    Call2(Fn2, Box<Node>, Box<Node>),
+}
+
+/// A parsed formula; its free names are [`Expression::variables`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expression {
+    root: Node,
+    variables: Vec<String>,
+}
+
+type PResult<T> = core::result::Result<T, (usize, String)>;
+
+struct Parser<'a> {
+    text: &'a str,
+    pos: usize,
+    variables: Vec<String>,
+    nodes: usize,
+}
+
+impl Parser<'_> {
+    fn count(&mut self) -> PResult<()> {
+        self.nodes += 1;
+        if self.nodes > MAX_NODES {
+            Err((self.pos, alloc::format!("more than {MAX_NODES} operations")))
+        } else {
+            Ok(())
+        }
+    }
+
+    fn skip_ws(&mut self) {
+        while let Some(c) = self.text[self.pos..].chars().next() {
+            if c.is_whitespace() {
+                self.pos += c.len_utf8();
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn peek(&mut self) -> Option<char> {
+        self.skip_ws();
+        self.text[self.pos..].chars().next()
+    }
+
+    fn eat(&mut self, s: &str) -> bool {
+        self.skip_ws();
+        if self.text[self.pos..].starts_with(s) {
+            // A word operator must not run into a name: `android` is not `and`.
+            if s.chars().all(|c| c.is_ascii_alphabetic()) {
+                let next = self.text[self.pos + s.len()..].chars().next();
+                if next.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == '.') {
+                    return false;
+                }
+            }
+            self.pos += s.len();
+            true
+        } else {
+            false
+        }
+    }
+
+    fn binary(
+        &mut self,
+        depth: usize,
+        ops: &[(&str, BinOp)],
+        next: fn(&mut Self, usize) -> PResult<Node>,
+        once: bool,
+    ) -> PResult<Node> {
+        let mut left = next(self, depth)?;
+        'outer: loop {
+            for &(s, op) in ops {
+                // The lists put `<=` before `<`, so that `<` never takes half of `<=`.
+                if self.eat(s) {
+                    let right = next(self, depth)?;
+                    self.count()?;
+                    left = Node::Bin(op, Box::new(left), Box::new(right));
+                    if once {
+                        break 'outer;
+                    }
+                    continue 'outer;
+                }
+            }
+            break;
+        }
+        Ok(left)
+    }
+
+    fn expr(&mut self, depth: usize) -> PResult<Node> {
+        if depth > MAX_DEPTH {
+            return Err((self.pos, "nested too deeply".into()));
+        }
+        self.binary(depth + 1, &[("or", BinOp::Or)], Self::and, false)
+    }
+
+    fn and(&mut self, depth: usize) -> PResult<Node> {
+        self.binary(depth, &[("and", BinOp::And)], Self::compare, false)
+    }
+
+    fn compare(&mut self, depth: usize) -> PResult<Node> {
+        self.binary(
+            depth,
+            &[
+                ("==", BinOp::Eq),
+                ("!=", BinOp::Ne),
+                ("<=", BinOp::Le),
+                (">=", BinOp::Ge),
+                ("<", BinOp::Lt),
+                (">", BinOp::Gt),
+            ],
+            Self::sum,
+            true,
+        )
+    }
+
+    fn sum(&mut self, depth: usize) -> PResult<Node> {
+        self.binary(
+            depth,
+            &[("+", BinOp::Add), ("-", BinOp::Sub)],
+            Self::product,
+            false,
+        )
+    }
+
+    fn product(&mut self, depth: usize) -> PResult<Node> {
+        self.binary(
+            depth,
+            &[("*", BinOp::Mul), ("/", BinOp::Div), ("%", BinOp::Rem)],
+            Self::unary,
+            false,
+        )
+    }
+
+    fn unary(&mut self, depth: usize) -> PResult<Node> {
+        if depth > MAX_DEPTH {
+            return Err((self.pos, "nested too deeply".into()));
+        }
+        if self.eat("-") {
+            self.count()?;
+            return Ok(Node::Neg(Box::new(self.unary(depth + 1)?)));
+        }
+        if self.eat("+") {
+            return self.unary(depth + 1);
+        }
+        if self.peek() == Some('!') && !self.text[self.pos..].starts_with("!=") {
+            self.pos += 1;
+            return Ok(Node::Not(Box::new(self.unary(depth + 1)?)));
+        }
+        let base = self.primary(depth + 1)?;
+        if self.eat("^") {
+            let exp = self.unary(depth + 1)?;
+            return Ok(Node::Bin(BinOp::Pow, Box::new(base), Box::new(exp)));
+        }
+        Ok(base)
+    }
+
+    fn primary(&mut self, depth: usize) -> PResult<Node> {
+        let start = {
+            self.skip_ws();
+            self.pos
+        };
+        self.count()?;
+        let rest = &self.text[start..];
+        let Some(c) = rest.chars().next() else {
+            return Err((
+                start,
+                "expected a number, a name or `(`, found the end".into(),
+            ));
+        };
+        if c == '(' {
+            self.pos += 1;
+            let e = self.expr(depth + 1)?;
+            if !self.eat(")") {
+                return Err((self.pos, "expected `)`".into()));
+            }
+            return Ok(e);
+        }
+        if c.is_ascii_digit() || c == '.' {
+            let bytes = rest.as_bytes();
+            let mut n = 0;
+            while n < bytes.len() && (bytes[n].is_ascii_digit() || bytes[n] == b'.') {
+                n += 1;
+            }
+            if n < bytes.len() && (bytes[n] == b'e' || bytes[n] == b'E') {
+                let mut m = n + 1;
+                if m < bytes.len() && (bytes[m] == b'+' || bytes[m] == b'-') {
+                    m += 1;
+                }
+                if m < bytes.len() && bytes[m].is_ascii_digit() {
+                    while m < bytes.len() && bytes[m].is_ascii_digit() {
+                        m += 1;
+                    }
+                    n = m;
+                }
+            }
+            let v: f64 = rest[..n]
+                .parse()
+                .map_err(|_| (start, alloc::format!("`{}` is not a number", &rest[..n])))?;
+            self.pos += n;
+            return Ok(Node::Num(v));
+        }
+        if c.is_alphabetic() || c == '_' {
+            let n = rest
+                .char_indices()
+                .find(|&(_, c)| !(c.is_alphanumeric() || c == '_' || c == '.'))
+                .map_or(rest.len(), |(i, _)| i);
+            let name = &rest[..n];
+            self.pos += n;
+            if self.peek() == Some('(') {
+                self.pos += 1;
+                let a = self.expr(depth + 1)?;
+                let node = if self.eat(",") {
+                    let b = self.expr(depth + 1)?;
+                    let f = Fn2::from_name(name).ok_or_else(|| {
+                        (
+                            start,
+                            alloc::format!("`{name}` is not a function of two arguments"),
+                        )
+                    })?;
+                    Node::Call2(f, Box::new(a), Box::new(b))
+                } else {
+                    let f = Fn1::from_name(name).ok_or_else(|| {
+                        (
+                            start,
+                            alloc::format!("`{name}` is not a function of one argument"),
+                        )
+                    })?;
+                    Node::Call1(f, Box::new(a))
+                };
+                if !self.eat(")") {
+                    return Err((self.pos, "expected `)`".into()));
+                }
+                return Ok(node);
+            }
+            let i = match self.variables.iter().position(|v| v == name) {
+                Some(i) => i,
+                None => {
+                    self.variables.push(name.to_string());
+                    self.variables.len() - 1
+                }
+            };
+            return Ok(Node::Var(i as u32));
+        }
+        Err((start, alloc::format!("unexpected `{c}`")))
+    }
+}
+
+impl Expression {
+    /// Parses a formula; the error is `(byte offset, message)`.
+    pub fn parse(text: &str) -> PResult<Expression> {
+        let mut p = Parser {
+            text,
+            pos: 0,
+            variables: Vec::new(),
+            nodes: 0,
+        };
+        let root = p.expr(0)?;
+        p.skip_ws();
+        if p.pos < text.len() {
+            return Err((p.pos, alloc::format!("unexpected `{}`", &text[p.pos..])));
+        }
+        Ok(Expression {
+            root,
+            variables: p.variables,
+        })
+    }
+
+    /// The free names, in order of first appearance; [`Expression::eval`] asks for their values
+    /// by index.
+    pub fn variables(&self) -> &[String] {
+        &self.variables
+    }
+
+    /// The value, with `value(i)` the value of `variables()[i]`.
+    pub fn eval(&self, value: &dyn Fn(usize) -> f64) -> f64 {
+        eval(&self.root, value)
+    }
+}
+
+fn eval(n: &Node, value: &dyn Fn(usize) -> f64) -> f64 {
+    match n {
+        Node::Num(v) => *v,
+        Node::Var(i) => value(*i as usize),
+        Node::Neg(a) => -eval(a, value),
+        Node::Not(a) => {
+            if eval(a, value) == 0.0 {
+                1.0
+            } else {
+                0.0
+            }
+        }
+        Node::Bin(op, a, b) => op.apply(eval(a, value), eval(b, value)),
+        Node::Call1(f, a) => f.apply(eval(a, value)),
+        Node::Call2(f, a, b) => f.apply(eval(a, value), eval(b, value)),
+    }
+}
+
+impl core::fmt::Display for Expression {
+    /// Fully parenthesised, so that it parses back to the same tree.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        fmt_node(&self.root, &self.variables, f)
+    }
+}
+
+fn fmt_node(n: &Node, vars: &[String], f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+    match n {
+        Node::Num(v) => write!(f, "{v:?}"),
+        Node::Var(i) => f.write_str(&vars[*i as usize]),
+        Node::Neg(a) => {
+            f.write_str("(-")?;
+            fmt_node(a, vars, f)?;
+            f.write_str(")")
+        }
+        Node::Not(a) => {
+            f.write_str("(!")?;
+            fmt_node(a, vars, f)?;
+            f.write_str(")")
+        }
+        Node::Bin(op, a, b) => {
+            f.write_str("(")?;
+            fmt_node(a, vars, f)?;
+            write!(f, " {} ", op.symbol())?;
+            fmt_node(b, vars, f)?;
+            f.write_str(")")
+        }
+        Node::Call1(func, a) => {
+            write!(f, "{}(", alloc::format!("{func:?}").to_ascii_lowercase())?;
+            fmt_node(a, vars, f)?;
+            f.write_str(")")
+        }
+        Node::Call2(func, a, b) => {
+            write!(f, "{}(", alloc::format!("{func:?}").to_ascii_lowercase())?;
+            fmt_node(a, vars, f)?;
+            f.write_str(", ")?;
+            fmt_node(b, vars, f)?;
+            f.write_str(")")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::format;
+
+    fn ev(text: &str, vars: &[(&str, f64)]) -> f64 {
+        let e = Expression::parse(text).unwrap();
+        let vals: Vec<f64> = e
+            .variables()
+            .iter()
+            .map(|n| vars.iter().find(|v| v.0 == n).unwrap().1)
+            .collect();
+        e.eval(&|i| vals[i])
+    }
+
+    #[test]
+    fn precedence_and_functions() {
+        assert_eq!(ev("1 + 2 * 3", &[]), 7.0);
+        assert_eq!(ev("-2 ^ 2", &[]), -4.0);
+        assert_eq!(ev("2 ^ 3 ^ 2", &[]), 512.0);
+        assert_eq!(ev("(1 + 2) * 3", &[]), 9.0);
+        assert_eq!(ev("7 % 4", &[]), 3.0);
+        assert_eq!(ev("1 < 2 and 3 >= 3", &[]), 1.0);
+        assert_eq!(ev("1 == 2 or !0", &[]), 1.0);
+        assert_eq!(ev("pow(2, 10) + fabs(-1.5e1)", &[]), 1039.0);
+        let x = 0.3;
+        assert_eq!(ev("sin(x)/x", &[("x", x)]), libm::sin(x) / x);
+        assert_eq!(
+            ev(
+                "fabs(outputFx-trueFx)",
+                &[("outputFx", 0.25), ("trueFx", 1.0)]
+            ),
+            0.75
+        );
+    }
+
+    #[test]
+    fn errors_say_where() {
+        assert_eq!(Expression::parse("1 +").unwrap_err().0, 3);
+        assert_eq!(Expression::parse("foo(1)").unwrap_err().0, 0);
+        assert!(Expression::parse("(1").is_err());
+        assert!(Expression::parse("1 2").is_err());
+        assert!(Expression::parse(&"(".repeat(10_000)).is_err());
+        assert!(Expression::parse(&"-".repeat(10_000)).is_err());
+        assert!(Expression::parse(&"1+".repeat(5_000)).is_err());
+        assert!(Expression::parse(&format!("{}1", "1+".repeat(300))).is_ok());
+    }
+
+    #[test]
+    fn display_parses_back() {
+        for t in ["sin(x)/x", "-a^2 + b % 3", "max(a, b) <= 2 and !c"] {
+            let e = Expression::parse(t).unwrap();
+            let back = Expression::parse(&e.to_string()).unwrap();
+            assert_eq!(e, back, "{t}");
+        }
+    }
+}
