@@ -577,18 +577,7 @@ impl Engine {
                 ));
             }
         }
-        let mut texts: Vec<String> = spec.rules.text.clone();
-        for (t, table) in spec.rules.tables.iter().enumerate() {
-            let terms_of = |name: &str| -> Option<Vec<String>> {
-                spec.inputs
-                    .iter()
-                    .map(|v| (&v.name, &v.terms))
-                    .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
-                    .find(|(n, _)| n.as_str() == name)
-                    .map(|(_, terms)| terms.iter().map(|t| t.name.clone()).collect())
-            };
-            texts.extend(rule::expand_table(table, t, &terms_of)?);
-        }
+        let texts = expanded_rules(&spec)?;
         if texts.is_empty() {
             return Err(param("rules".into(), "the rule base has no rules"));
         }
@@ -1574,6 +1563,23 @@ fn run_program(
         }
     }
     stack.last().copied().unwrap_or(0.0)
+}
+
+/// The rule base as text rules: the text rules, then every table's cells row by row.
+pub(crate) fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
+    let mut texts: Vec<String> = spec.rules.text.clone();
+    for (t, table) in spec.rules.tables.iter().enumerate() {
+        let terms_of = |name: &str| -> Option<Vec<String>> {
+            spec.inputs
+                .iter()
+                .map(|v| (&v.name, &v.terms))
+                .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
+                .find(|(n, _)| n.as_str() == name)
+                .map(|(_, terms)| terms.iter().map(|t| t.name.clone()).collect())
+        };
+        texts.extend(rule::expand_table(table, t, &terms_of)?);
+    }
+    Ok(texts)
 }
 
 /// The value a Takagi-Sugeno output's term contributes, its names resolved.

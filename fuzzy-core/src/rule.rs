@@ -319,7 +319,16 @@ impl<'a> Parser<'a> {
                 return Err((self.at(), "too many hedges".into()));
             }
         }
-        let term = self.name("a term")?;
+        // `X is any` needs no term (fuzzylite): the proposition is always true.
+        let no_term = match self.peek() {
+            Tok::Word(w, _) => KEYWORDS.iter().any(|k| is_kw(w, k)),
+            _ => true,
+        };
+        let term = if hedges.last() == Some(&Hedge::Any) && no_term {
+            String::new()
+        } else {
+            self.name("a term")?
+        };
         Ok(Antecedent::Is {
             variable,
             hedges,
@@ -400,11 +409,14 @@ impl core::fmt::Display for Antecedent {
                 hedges,
                 term,
             } => {
-                write!(f, "{variable} is ")?;
+                write!(f, "{variable} is")?;
                 for h in hedges {
-                    write!(f, "{} ", h.word())?;
+                    write!(f, " {}", h.word())?;
                 }
-                write!(f, "{term}")
+                if !term.is_empty() {
+                    write!(f, " {term}")?;
+                }
+                Ok(())
             }
             Antecedent::And(a, b) => {
                 fmt_operand(f, a, false)?;
@@ -496,18 +508,26 @@ fn compile_expr(
             hedges,
             term,
         } => {
+            // `X is any` (no term) loads any term: the `any` hedge ignores it.
+            let any = term.is_empty();
             if let Some(v) = names.input(variable) {
-                let t = names
-                    .input_term(v, term)
-                    .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                let t = if any {
+                    Some(0)
+                } else {
+                    names.input_term(v, term)
+                }
+                .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
                 out.push(Op::Load((offsets.inputs[v] + t) as u32));
             } else {
                 let v = names
                     .output(variable)
                     .ok_or_else(|| (variable.clone(), None))?;
-                let t = names
-                    .output_term(v, term)
-                    .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                let t = if any {
+                    Some(0)
+                } else {
+                    names.output_term(v, term)
+                }
+                .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
                 out.push(Op::LoadCut((offsets.outputs[v] + t) as u32));
             }
             for h in hedges.iter().rev() {
@@ -701,6 +721,13 @@ mod tests {
         assert_eq!(Hedge::Very.apply(0.5), 0.25);
         assert_eq!(Hedge::Not.apply(0.25), 0.75);
         assert_eq!(Hedge::Any.apply(0.0), 1.0);
+        let r = parse_rule("if x is any then y is b").unwrap();
+        assert_eq!(r.to_string(), "if x is any then y is b");
+        let r = parse_rule("if x is not any and z is very any then y is b").unwrap();
+        assert_eq!(
+            r.to_string(),
+            "if x is not any and z is very any then y is b"
+        );
         assert!((Hedge::Extremely.apply(0.25) - 0.125).abs() < 1e-15);
         assert!((Hedge::Seldom.apply(0.5) - 0.5).abs() < 1e-15);
     }

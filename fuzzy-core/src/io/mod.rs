@@ -1,4 +1,116 @@
 //! Reading and writing rule bases. YAML (serde_yaml) is our own format; all YAML code lives in
-//! [`yaml`], so the backend can change in one place.
+//! [`yaml`], so the backend could change in one place. [`fll`] reads and writes the fuzzylite
+//! language, [`fis`] MATLAB's and Octave's `.fis`; [`Format`] picks one by file extension.
 
+pub mod fis;
+pub mod fll;
 pub mod yaml;
+
+use crate::error::{Error, Result};
+use crate::spec::EngineSpec;
+use alloc::string::String;
+
+/// A rule-base file format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Our YAML schema.
+    Yaml,
+    /// fuzzylite's `.fll`.
+    Fll,
+    /// MATLAB's and Octave's `.fis`.
+    Fis,
+}
+
+impl Format {
+    /// The format a file name's extension says (`.yaml`/`.yml`, `.fll`, `.fis`).
+    pub fn from_path(path: &std::path::Path) -> Option<Format> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "yaml" | "yml" => Some(Format::Yaml),
+            "fll" => Some(Format::Fll),
+            "fis" => Some(Format::Fis),
+            _ => None,
+        }
+    }
+
+    /// Parses a format name: `yaml`, `fll`, `fis`.
+    pub fn from_name(name: &str) -> Option<Format> {
+        match name.to_ascii_lowercase().as_str() {
+            "yaml" | "yml" => Some(Format::Yaml),
+            "fll" => Some(Format::Fll),
+            "fis" => Some(Format::Fis),
+            _ => None,
+        }
+    }
+
+    /// Parses a document in this format.
+    pub fn parse(self, text: &str) -> Result<EngineSpec> {
+        match self {
+            Format::Yaml => yaml::parse(text),
+            Format::Fll => fll::parse(text),
+            Format::Fis => fis::parse(text),
+        }
+    }
+
+    /// Writes a specification in this format (an error for what the format cannot express).
+    pub fn write(self, spec: &EngineSpec) -> Result<String> {
+        match self {
+            Format::Yaml => yaml::write(spec),
+            Format::Fll => fll::write(spec),
+            Format::Fis => fis::write(spec),
+        }
+    }
+}
+
+impl Format {
+    /// What writing `spec` in this format says differently from the engine, one sentence each
+    /// (settings the format leaves to the tool that reads it). Empty for YAML.
+    pub fn notes(self, spec: &EngineSpec) -> alloc::vec::Vec<String> {
+        match self {
+            Format::Yaml => alloc::vec::Vec::new(),
+            Format::Fll => fll::notes(spec),
+            Format::Fis => fis::notes(spec),
+        }
+    }
+}
+
+/// Reads a rule base in the format its extension names, or `format` when given.
+pub fn read_file(path: impl AsRef<std::path::Path>, format: Option<Format>) -> Result<EngineSpec> {
+    let path = path.as_ref();
+    let format = match format.or_else(|| Format::from_path(path)) {
+        Some(f) => f,
+        None => {
+            return Err(Error::Parse {
+                line: None,
+                column: None,
+                message: alloc::format!(
+                    "{}: unknown extension (expected .yaml, .fll or .fis, or give the format)",
+                    path.display()
+                ),
+            });
+        }
+    };
+    format.parse(&read_text(path)?)
+}
+
+/// A parse error at a place.
+pub(crate) fn located(line: usize, column: usize, message: impl Into<String>) -> Error {
+    Error::Parse {
+        line: Some(line),
+        column: Some(column),
+        message: message.into(),
+    }
+}
+
+/// A file's text, bounded in size.
+pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
+    let err = |m: String| Error::Parse {
+        line: None,
+        column: None,
+        message: alloc::format!("{}: {m}", path.display()),
+    };
+    let meta = std::fs::metadata(path).map_err(|e| err(alloc::format!("{e}")))?;
+    if meta.len() > yaml::MAX_BYTES as u64 {
+        return Err(err(alloc::format!("larger than {} bytes", yaml::MAX_BYTES)));
+    }
+    std::fs::read_to_string(path).map_err(|e| err(alloc::format!("{e}")))
+}

@@ -45,11 +45,5 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
 
 /// Reads a YAML rule base from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
-    let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
-        line: None,
-        column: None,
-        message: alloc::format!("{}: {e}", path.display()),
-    })?;
-    parse(&text)
+    parse(&super::read_text(path.as_ref())?)
 }

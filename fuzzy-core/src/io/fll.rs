@@ -1,0 +1,906 @@
+//! The fuzzylite language (`.fll`): [`parse`] an engine into an [`EngineSpec`], [`write`] one
+//! back.
+//!
+//! Read: `Engine`, `InputVariable` and `OutputVariable` with every option (`enabled`, `range`,
+//! `lock-range`, `aggregation`, `defuzzifier` with its resolution or Takagi-Sugeno type,
+//! `default`, `lock-previous`, `description`), every term type of fuzzylite but `Binary`, and
+//! `RuleBlock`s with `conjunction`, `disjunction`, `implication`, `activation` and text rules
+//! with hedges and weights. An engine read from `.fll` fires a rule only above 1e-6, as
+//! fuzzylite does (`firing_threshold`), and a defuzzifier without resolution takes fuzzylite's
+//! default, 100.
+//!
+//! Not expressible, and so an error rather than a silent change: disabled variables or rule
+//! blocks, term heights, `Binary` terms, Tsukamoto defuzzification, `NormalizedSum`, several rule
+//! blocks with different operators. Written: an exact, trapezoid or sampled integration (fuzzylite
+//! integrates only by the midpoint rule). Written with a change of meaning, and so documented
+//! here: an output without a default is written with `default: nan` (fuzzylite has no "error
+//! when nothing fires"), and the firing threshold is fuzzylite's own whatever the engine's.
+
+use super::located;
+use crate::defuzz::{Defuzzifier, Integration, Method};
+use crate::error::{Error, Result};
+use crate::membership::MembershipFunction as M;
+use crate::norm::{SNorm, TNorm};
+use crate::spec::{
+    Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
+};
+use alloc::format;
+use alloc::string::{String, ToString};
+use alloc::vec::Vec;
+use core::fmt::Write as _;
+
+/// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
+pub const DEFAULT_RESOLUTION: usize = 100;
+
+/// The largest document accepted.
+pub const MAX_BYTES: usize = super::yaml::MAX_BYTES;
+
+#[derive(PartialEq)]
+enum Section {
+    None,
+    Engine,
+    Input,
+    Output,
+    Rules,
+}
+
+/// The operators of the rule blocks read so far, to merge several blocks into one rule base.
+#[derive(Default)]
+struct Block {
+    conjunction: Option<TNorm>,
+    disjunction: Option<SNorm>,
+    implication: Option<TNorm>,
+    activation: Option<Activation>,
+}
+
+fn tnorm(name: &str) -> Option<Option<TNorm>> {
+    Some(Some(match name {
+        "none" | "" => return Some(None),
+        "Minimum" => TNorm::Minimum,
+        "AlgebraicProduct" => TNorm::Product,
+        "BoundedDifference" => TNorm::BoundedDifference,
+        "DrasticProduct" => TNorm::DrasticProduct,
+        "EinsteinProduct" => TNorm::EinsteinProduct,
+        "HamacherProduct" => TNorm::HamacherProduct,
+        "NilpotentMinimum" => TNorm::NilpotentMinimum,
+        _ => return None,
+    }))
+}
+
+fn snorm(name: &str) -> Option<Option<SNorm>> {
+    Some(Some(match name {
+        "none" | "" => return Some(None),
+        "Maximum" => SNorm::Maximum,
+        "AlgebraicSum" => SNorm::ProbabilisticSum,
+        "BoundedSum" => SNorm::BoundedSum,
+        "DrasticSum" => SNorm::DrasticSum,
+        "EinsteinSum" => SNorm::EinsteinSum,
+        "HamacherSum" => SNorm::HamacherSum,
+        "NilpotentMaximum" => SNorm::NilpotentMaximum,
+        "UnboundedSum" => SNorm::Sum,
+        _ => return None,
+    }))
+}
+
+/// fuzzylite's name of a t-norm.
+pub fn tnorm_name(t: TNorm) -> &'static str {
+    match t {
+        TNorm::Minimum => "Minimum",
+        TNorm::Product => "AlgebraicProduct",
+        TNorm::BoundedDifference => "BoundedDifference",
+        TNorm::DrasticProduct => "DrasticProduct",
+        TNorm::EinsteinProduct => "EinsteinProduct",
+        TNorm::HamacherProduct => "HamacherProduct",
+        TNorm::NilpotentMinimum => "NilpotentMinimum",
+    }
+}
+
+/// fuzzylite's name of an s-norm.
+pub fn snorm_name(s: SNorm) -> &'static str {
+    match s {
+        SNorm::Maximum => "Maximum",
+        SNorm::ProbabilisticSum => "AlgebraicSum",
+        SNorm::BoundedSum => "BoundedSum",
+        SNorm::DrasticSum => "DrasticSum",
+        SNorm::EinsteinSum => "EinsteinSum",
+        SNorm::HamacherSum => "HamacherSum",
+        SNorm::NilpotentMaximum => "NilpotentMaximum",
+        SNorm::Sum => "UnboundedSum",
+    }
+}
+
+fn number(s: &str, line: usize, col: usize) -> Result<f64> {
+    s.parse::<f64>()
+        .map_err(|_| located(line, col, format!("`{s}` is not a number")))
+}
+
+fn boolean(s: &str, line: usize, col: usize) -> Result<bool> {
+    match s {
+        "true" => Ok(true),
+        "false" => Ok(false),
+        _ => Err(located(
+            line,
+            col,
+            format!("expected true or false, got `{s}`"),
+        )),
+    }
+}
+
+/// A term line's value: `NAME TYPE PARAMETERS...`.
+fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
+    let mut words = value.split_whitespace();
+    let (Some(name), Some(kind)) = (words.next(), words.next()) else {
+        return Err(located(line, col, "a term needs a name and a type"));
+    };
+    if kind == "Function" {
+        let at = value.find("Function").map_or(0, |i| i + "Function".len());
+        let expression = value[at..].trim().to_string();
+        if expression.is_empty() {
+            return Err(located(line, col, "a Function term needs a formula"));
+        }
+        return Ok(TermSpec {
+            name: name.into(),
+            function: M::Function { expression },
+        });
+    }
+    let mut p = Vec::new();
+    for w in words {
+        p.push(number(w, line, col)?);
+    }
+    let need = |n: usize| -> Result<()> {
+        if p.len() == n {
+            Ok(())
+        } else if p.len() == n + 1 {
+            Err(located(
+                line,
+                col,
+                format!("term `{name}`: term heights are not supported"),
+            ))
+        } else {
+            Err(located(
+                line,
+                col,
+                format!(
+                    "term `{name}`: {kind} takes {n} parameters, got {}",
+                    p.len()
+                ),
+            ))
+        }
+    };
+    let function = match kind {
+        "Triangle" => {
+            need(3)?;
+            M::Triangle {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+            }
+        }
+        "Trapezoid" => {
+            need(4)?;
+            M::Trapezoid {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            }
+        }
+        "Rectangle" => {
+            need(2)?;
+            M::Rectangle {
+                start: p[0],
+                end: p[1],
+            }
+        }
+        "Gaussian" => {
+            need(2)?;
+            M::Gaussian {
+                mean: p[0],
+                sigma: p[1],
+            }
+        }
+        "GaussianProduct" => {
+            need(4)?;
+            M::Gaussian2 {
+                mean1: p[0],
+                sigma1: p[1],
+                mean2: p[2],
+                sigma2: p[3],
+            }
+        }
+        "Bell" => {
+            need(3)?;
+            M::Bell {
+                center: p[0],
+                width: p[1],
+                slope: p[2],
+            }
+        }
+        "Sigmoid" => {
+            need(2)?;
+            M::Sigmoid {
+                center: p[0],
+                slope: p[1],
+            }
+        }
+        "SigmoidDifference" | "SigmoidProduct" => {
+            need(4)?;
+            let (center1, slope1, slope2, center2) = (p[0], p[1], p[2], p[3]);
+            if kind == "SigmoidDifference" {
+                M::DiffSigmoid {
+                    slope1,
+                    center1,
+                    slope2,
+                    center2,
+                }
+            } else {
+                M::ProdSigmoid {
+                    slope1,
+                    center1,
+                    slope2,
+                    center2,
+                }
+            }
+        }
+        "SShape" | "ZShape" | "Ramp" | "Concave" | "Cosine" | "Spike" => {
+            need(2)?;
+            let (a, b) = (p[0], p[1]);
+            match kind {
+                "SShape" => M::SShape { start: a, end: b },
+                "ZShape" => M::ZShape { start: a, end: b },
+                "Ramp" => M::Ramp { start: a, end: b },
+                "Concave" => M::Concave {
+                    inflection: a,
+                    end: b,
+                },
+                "Cosine" => M::Cosine {
+                    center: a,
+                    width: b,
+                },
+                _ => M::Spike {
+                    center: a,
+                    width: b,
+                },
+            }
+        }
+        "PiShape" => {
+            need(4)?;
+            M::PiShape {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            }
+        }
+        "Constant" => {
+            need(1)?;
+            M::Constant { value: p[0] }
+        }
+        "Discrete" => {
+            if p.len() % 2 == 1 {
+                return Err(located(
+                    line,
+                    col,
+                    format!(
+                        "term `{name}`: a Discrete term takes x y pairs (an odd count is a height, which is not supported)"
+                    ),
+                ));
+            }
+            M::Discrete {
+                points: p.chunks(2).map(|c| [c[0], c[1]]).collect(),
+            }
+        }
+        "Linear" => M::Linear { coefficients: p },
+        other => {
+            return Err(located(
+                line,
+                col,
+                format!("term `{name}`: unknown or unsupported term type `{other}`"),
+            ));
+        }
+    };
+    Ok(TermSpec {
+        name: name.into(),
+        function,
+    })
+}
+
+fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifier>> {
+    let mut w = value.split_whitespace();
+    let Some(name) = w.next() else {
+        return Ok(None);
+    };
+    let arg = w.next();
+    let method = match name {
+        "none" => return Ok(None),
+        "Centroid" => Method::Centroid,
+        "Bisector" => Method::Bisector,
+        "SmallestOfMaximum" => Method::SmallestOfMaximum,
+        "MeanOfMaximum" => Method::MeanOfMaximum,
+        "LargestOfMaximum" => Method::LargestOfMaximum,
+        "WeightedAverage" | "WeightedSum" => {
+            match arg {
+                None | Some("TakagiSugeno") | Some("Automatic") => {}
+                Some("Tsukamoto") => {
+                    return Err(located(
+                        line,
+                        col,
+                        "Tsukamoto defuzzification is not supported",
+                    ));
+                }
+                Some(other) => {
+                    return Err(located(
+                        line,
+                        col,
+                        format!("unknown weighted defuzzifier type `{other}`"),
+                    ));
+                }
+            }
+            return Ok(Some(Defuzzifier {
+                method: if name == "WeightedAverage" {
+                    Method::WeightedAverage
+                } else {
+                    Method::WeightedSum
+                },
+                integration: Integration::Exact,
+            }));
+        }
+        other => {
+            return Err(located(
+                line,
+                col,
+                format!("unknown or unsupported defuzzifier `{other}`"),
+            ));
+        }
+    };
+    let cells = match arg {
+        None => DEFAULT_RESOLUTION,
+        Some(r) => match r.parse::<usize>() {
+            Ok(n) if n >= 1 => n,
+            _ => {
+                return Err(located(
+                    line,
+                    col,
+                    format!("resolution `{r}` is not a positive whole number"),
+                ));
+            }
+        },
+    };
+    Ok(Some(Defuzzifier {
+        method,
+        integration: Integration::Midpoint { cells },
+    }))
+}
+
+fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
+    let w: Vec<&str> = value.split_whitespace().collect();
+    let count = |i: usize, default: usize| -> Result<usize> {
+        match w.get(i) {
+            None => Ok(default),
+            Some(s) => s
+                .parse::<usize>()
+                .map_err(|_| located(line, col, format!("`{s}` is not a whole number of rules"))),
+        }
+    };
+    let real = |i: usize, default: f64| -> Result<f64> {
+        match w.get(i) {
+            None => Ok(default),
+            Some(s) => number(s, line, col),
+        }
+    };
+    Ok(match w.first().copied().unwrap_or("General") {
+        "General" | "none" => Activation::General,
+        "Proportional" => Activation::Proportional,
+        "Threshold" => {
+            let comparison = match w.get(1) {
+                None => Comparison::GreaterOrEqual,
+                Some(s) => Comparison::from_symbol(s)
+                    .ok_or_else(|| located(line, col, format!("`{s}` is not a comparison")))?,
+            };
+            Activation::Threshold {
+                comparison,
+                value: real(2, 0.0)?,
+            }
+        }
+        "First" => Activation::First {
+            rules: count(1, 1)?,
+            threshold: real(2, 0.0)?,
+        },
+        "Last" => Activation::Last {
+            rules: count(1, 1)?,
+            threshold: real(2, 0.0)?,
+        },
+        "Highest" => Activation::Highest {
+            rules: count(1, 1)?,
+        },
+        "Lowest" => Activation::Lowest {
+            rules: count(1, 1)?,
+        },
+        other => {
+            return Err(located(
+                line,
+                col,
+                format!("unknown activation method `{other}`"),
+            ));
+        }
+    })
+}
+
+/// Parses a `.fll` engine. Errors carry the line and column.
+pub fn parse(text: &str) -> Result<EngineSpec> {
+    if text.len() > MAX_BYTES {
+        return Err(Error::Parse {
+            line: None,
+            column: None,
+            message: format!("document is larger than {MAX_BYTES} bytes"),
+        });
+    }
+    let mut spec = EngineSpec {
+        name: String::new(),
+        description: String::new(),
+        inputs: Vec::new(),
+        outputs: Vec::new(),
+        rules: RuleBaseSpec {
+            conjunction: TNorm::Minimum,
+            disjunction: SNorm::Maximum,
+            implication: TNorm::Minimum,
+            firing_threshold: crate::engine::FUZZYLITE_THRESHOLD,
+            activation: Activation::General,
+            text: Vec::new(),
+            tables: Vec::new(),
+        },
+    };
+    let mut section = Section::None;
+    let mut merged = Block::default();
+    let mut block = Block::default();
+    let mut seen_engine = false;
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let content = raw.split('#').next().unwrap_or("");
+        let indent = content.len() - content.trim_start().len();
+        let content = content.trim();
+        if content.is_empty() {
+            continue;
+        }
+        let col = indent + 1;
+        let Some(colon) = content.find(':') else {
+            return Err(located(
+                line,
+                col,
+                format!("expected `key: value`, got `{content}`"),
+            ));
+        };
+        let key = content[..colon].trim();
+        let value = content[colon + 1..].trim();
+        let vcol = col
+            + colon
+            + 1
+            + (content[colon + 1..].len() - content[colon + 1..].trim_start().len());
+        match key {
+            "Engine" => {
+                if seen_engine {
+                    return Err(located(
+                        line,
+                        col,
+                        "a second `Engine:`: one engine per file",
+                    ));
+                }
+                seen_engine = true;
+                spec.name = value.to_string();
+                section = Section::Engine;
+                continue;
+            }
+            "InputVariable" | "OutputVariable" => {
+                if value.is_empty() {
+                    return Err(located(line, vcol, format!("{key} needs a name")));
+                }
+                if key == "InputVariable" {
+                    section = Section::Input;
+                    spec.inputs.push(InputSpec {
+                        name: value.into(),
+                        range: [f64::NAN, f64::NAN],
+                        out_of_range: OutOfRange::AsGiven,
+                        terms: Vec::new(),
+                    });
+                } else {
+                    section = Section::Output;
+                    spec.outputs.push(OutputSpec {
+                        name: value.into(),
+                        range: [f64::NAN, f64::NAN],
+                        aggregation: SNorm::Maximum,
+                        defuzzifier: Defuzzifier {
+                            method: Method::Centroid,
+                            integration: Integration::Midpoint {
+                                cells: DEFAULT_RESOLUTION,
+                            },
+                        },
+                        default: Some(f64::NAN),
+                        lock_previous: false,
+                        lock_range: false,
+                        terms: Vec::new(),
+                    });
+                }
+                continue;
+            }
+            "RuleBlock" => {
+                if section == Section::Rules {
+                    merge(&mut merged, &block, line, col)?;
+                }
+                block = Block::default();
+                section = Section::Rules;
+                continue;
+            }
+            _ => {}
+        }
+        match (&section, key) {
+            (Section::None, _) => {
+                return Err(located(line, col, "expected `Engine:` first"));
+            }
+            (_, "description") => {
+                if section == Section::Engine {
+                    spec.description = value.into();
+                }
+            }
+            (_, "enabled") => {
+                if !boolean(value, line, vcol)? {
+                    return Err(located(
+                        line,
+                        vcol,
+                        "disabled variables and rule blocks are not supported",
+                    ));
+                }
+            }
+            (Section::Input | Section::Output, "range") => {
+                let w: Vec<&str> = value.split_whitespace().collect();
+                if w.len() != 2 {
+                    return Err(located(line, vcol, "a range is two numbers"));
+                }
+                let r = [number(w[0], line, vcol)?, number(w[1], line, vcol)?];
+                match section {
+                    Section::Input => {
+                        if let Some(v) = spec.inputs.last_mut() {
+                            v.range = r;
+                        }
+                    }
+                    _ => {
+                        if let Some(v) = spec.outputs.last_mut() {
+                            v.range = r;
+                        }
+                    }
+                }
+            }
+            (Section::Input, "lock-range") => {
+                let b = boolean(value, line, vcol)?;
+                if let Some(v) = spec.inputs.last_mut() {
+                    v.out_of_range = if b {
+                        OutOfRange::Clamp
+                    } else {
+                        OutOfRange::AsGiven
+                    };
+                }
+            }
+            (Section::Input | Section::Output, "term") => {
+                let t = term(value, line, vcol)?;
+                if section == Section::Input {
+                    if let Some(v) = spec.inputs.last_mut() {
+                        v.terms.push(t);
+                    }
+                } else if let Some(v) = spec.outputs.last_mut() {
+                    v.terms.push(t);
+                }
+            }
+            (Section::Output, _) => {
+                let Some(v) = spec.outputs.last_mut() else {
+                    continue;
+                };
+                match key {
+                    "lock-range" => v.lock_range = boolean(value, line, vcol)?,
+                    "lock-previous" | "lock-valid" => v.lock_previous = boolean(value, line, vcol)?,
+                    "default" => v.default = Some(number(value, line, vcol)?),
+                    "aggregation" => match snorm(value) {
+                        Some(Some(s)) => v.aggregation = s,
+                        // No aggregation: Takagi-Sugeno sums the activations of a term.
+                        Some(None) => v.aggregation = SNorm::Sum,
+                        None => {
+                            return Err(located(
+                                line,
+                                vcol,
+                                format!("unknown or unsupported s-norm `{value}`"),
+                            ));
+                        }
+                    },
+                    "defuzzifier" => match defuzzifier(value, line, vcol)? {
+                        Some(d) => v.defuzzifier = d,
+                        None => {
+                            return Err(located(
+                                line,
+                                vcol,
+                                format!("output `{}` needs a defuzzifier", v.name),
+                            ));
+                        }
+                    },
+                    _ => {
+                        return Err(located(
+                            line,
+                            col,
+                            format!("unknown key `{key}` in an OutputVariable"),
+                        ));
+                    }
+                }
+            }
+            (Section::Rules, "conjunction" | "implication") => {
+                let t = tnorm(value).ok_or_else(|| {
+                    located(
+                        line,
+                        vcol,
+                        format!("unknown or unsupported t-norm `{value}`"),
+                    )
+                })?;
+                if key == "conjunction" {
+                    block.conjunction = t;
+                } else {
+                    block.implication = t;
+                }
+            }
+            (Section::Rules, "disjunction") => {
+                block.disjunction = snorm(value).ok_or_else(|| {
+                    located(
+                        line,
+                        vcol,
+                        format!("unknown or unsupported s-norm `{value}`"),
+                    )
+                })?;
+            }
+            (Section::Rules, "activation") => {
+                block.activation = Some(activation(value, line, vcol)?);
+            }
+            (Section::Rules, "rule") => spec.rules.text.push(value.to_string()),
+            _ => {
+                return Err(located(line, col, format!("unknown key `{key}` here")));
+            }
+        }
+    }
+    if section == Section::Rules {
+        merge(&mut merged, &block, text.lines().count(), 1)?;
+    }
+    if let Some(t) = merged.conjunction {
+        spec.rules.conjunction = t;
+    }
+    if let Some(s) = merged.disjunction {
+        spec.rules.disjunction = s;
+    }
+    if let Some(t) = merged.implication {
+        spec.rules.implication = t;
+    }
+    if let Some(a) = merged.activation {
+        spec.rules.activation = a;
+    }
+    for (what, name, range) in spec
+        .inputs
+        .iter()
+        .map(|v| ("input", &v.name, v.range))
+        .chain(spec.outputs.iter().map(|v| ("output", &v.name, v.range)))
+    {
+        if range.iter().any(|x| x.is_nan()) {
+            return Err(Error::Parse {
+                line: None,
+                column: None,
+                message: format!("{what} `{name}` has no range"),
+            });
+        }
+    }
+    Ok(spec)
+}
+
+/// Folds a rule block's operators into the rule base's: blocks may leave an operator unset
+/// (`none`), but two blocks may not disagree.
+fn merge(into: &mut Block, b: &Block, line: usize, col: usize) -> Result<()> {
+    fn one<T: PartialEq + Copy>(a: &mut Option<T>, b: Option<T>) -> bool {
+        match (*a, b) {
+            (_, None) => true,
+            (None, Some(v)) => {
+                *a = Some(v);
+                true
+            }
+            (Some(x), Some(y)) => x == y,
+        }
+    }
+    let ok = one(&mut into.conjunction, b.conjunction)
+        & one(&mut into.disjunction, b.disjunction)
+        & one(&mut into.implication, b.implication)
+        & one(&mut into.activation, b.activation);
+    if ok {
+        Ok(())
+    } else {
+        Err(located(
+            line,
+            col,
+            "rule blocks with different operators are not supported (one rule base per engine)",
+        ))
+    }
+}
+
+/// A number as fuzzylite reads it back exactly: shortest round-trip digits, `nan`, `inf`.
+pub(crate) fn num(x: f64) -> String {
+    if x.is_nan() {
+        "nan".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{x}")
+    }
+}
+
+fn term_line(t: &TermSpec) -> String {
+    let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
+    let body = match &t.function {
+        M::Triangle { a, b, c } => format!("Triangle {}", p(&[*a, *b, *c])),
+        M::Trapezoid { a, b, c, d } => format!("Trapezoid {}", p(&[*a, *b, *c, *d])),
+        M::Rectangle { start, end } => format!("Rectangle {}", p(&[*start, *end])),
+        M::Gaussian { mean, sigma } => format!("Gaussian {}", p(&[*mean, *sigma])),
+        M::Gaussian2 {
+            mean1,
+            sigma1,
+            mean2,
+            sigma2,
+        } => format!("GaussianProduct {}", p(&[*mean1, *sigma1, *mean2, *sigma2])),
+        M::Bell {
+            width,
+            slope,
+            center,
+        } => format!("Bell {}", p(&[*center, *width, *slope])),
+        M::Sigmoid { slope, center } => format!("Sigmoid {}", p(&[*center, *slope])),
+        M::DiffSigmoid {
+            slope1,
+            center1,
+            slope2,
+            center2,
+        } => format!(
+            "SigmoidDifference {}",
+            p(&[*center1, *slope1, *slope2, *center2])
+        ),
+        M::ProdSigmoid {
+            slope1,
+            center1,
+            slope2,
+            center2,
+        } => format!(
+            "SigmoidProduct {}",
+            p(&[*center1, *slope1, *slope2, *center2])
+        ),
+        M::SShape { start, end } => format!("SShape {}", p(&[*start, *end])),
+        M::ZShape { start, end } => format!("ZShape {}", p(&[*start, *end])),
+        M::PiShape { a, b, c, d } => format!("PiShape {}", p(&[*a, *b, *c, *d])),
+        M::Constant { value } => format!("Constant {}", num(*value)),
+        M::Ramp { start, end } => format!("Ramp {}", p(&[*start, *end])),
+        M::Concave { inflection, end } => format!("Concave {}", p(&[*inflection, *end])),
+        M::Cosine { center, width } => format!("Cosine {}", p(&[*center, *width])),
+        M::Spike { center, width } => format!("Spike {}", p(&[*center, *width])),
+        M::Discrete { points } => {
+            let flat: Vec<f64> = points.iter().flatten().copied().collect();
+            format!("Discrete {}", p(&flat))
+        }
+        M::Linear { coefficients } => format!("Linear {}", p(coefficients)),
+        M::Function { expression } => format!("Function {expression}"),
+    };
+    format!("  term: {} {body}\n", t.name)
+}
+
+fn activation_text(a: Activation) -> String {
+    match a {
+        Activation::General => "General".into(),
+        Activation::Proportional => "Proportional".into(),
+        Activation::Threshold { comparison, value } => {
+            format!("Threshold {} {}", comparison.symbol(), num(value))
+        }
+        Activation::First { rules, threshold } => format!("First {rules} {}", num(threshold)),
+        Activation::Last { rules, threshold } => format!("Last {rules} {}", num(threshold)),
+        Activation::Highest { rules } => format!("Highest {rules}"),
+        Activation::Lowest { rules } => format!("Lowest {rules}"),
+    }
+}
+
+/// Writes an engine as `.fll`. Rule tables are written as the text rules they stand for.
+/// Errors for what fuzzylite cannot express (see the module documentation).
+pub fn write(spec: &EngineSpec) -> Result<String> {
+    let rules = crate::engine::expanded_rules(spec)?;
+    let mut s = String::new();
+    let _ = writeln!(s, "Engine: {}", spec.name);
+    if !spec.description.is_empty() {
+        let _ = writeln!(s, "description: {}", spec.description.replace('\n', " "));
+    }
+    for v in &spec.inputs {
+        let _ = writeln!(s, "InputVariable: {}", v.name);
+        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
+        let _ = writeln!(s, "  lock-range: {}", v.out_of_range == OutOfRange::Clamp);
+        for t in &v.terms {
+            s.push_str(&term_line(t));
+        }
+    }
+    for v in &spec.outputs {
+        let d = v.defuzzifier;
+        let defuzz = if d.method.is_weighted() {
+            format!(
+                "{} TakagiSugeno",
+                if d.method == Method::WeightedAverage {
+                    "WeightedAverage"
+                } else {
+                    "WeightedSum"
+                }
+            )
+        } else {
+            let Integration::Midpoint { cells } = d.integration else {
+                return Err(Error::Unsupported(format!(
+                    "output `{}`: fuzzylite integrates by the midpoint rule only, `{d}` cannot be written as .fll (convert with a `-midpoint:N` defuzzifier)",
+                    v.name
+                )));
+            };
+            let name = match d.method {
+                Method::Centroid => "Centroid",
+                Method::Bisector => "Bisector",
+                Method::SmallestOfMaximum => "SmallestOfMaximum",
+                Method::MeanOfMaximum => "MeanOfMaximum",
+                _ => "LargestOfMaximum",
+            };
+            format!("{name} {cells}")
+        };
+        let aggregation = if d.method.is_weighted() && v.aggregation == SNorm::Sum {
+            "none"
+        } else {
+            snorm_name(v.aggregation)
+        };
+        let _ = writeln!(s, "OutputVariable: {}", v.name);
+        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
+        let _ = writeln!(s, "  lock-range: {}", v.lock_range);
+        let _ = writeln!(s, "  aggregation: {aggregation}");
+        let _ = writeln!(s, "  defuzzifier: {defuzz}");
+        let _ = writeln!(s, "  default: {}", num(v.default.unwrap_or(f64::NAN)));
+        let _ = writeln!(s, "  lock-previous: {}", v.lock_previous);
+        for t in &v.terms {
+            s.push_str(&term_line(t));
+        }
+    }
+    let r = &spec.rules;
+    let _ = writeln!(s, "RuleBlock: rules");
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  conjunction: {}", tnorm_name(r.conjunction));
+    let _ = writeln!(s, "  disjunction: {}", snorm_name(r.disjunction));
+    let _ = writeln!(s, "  implication: {}", tnorm_name(r.implication));
+    let _ = writeln!(s, "  activation: {}", activation_text(r.activation));
+    for rule in rules {
+        if rule.contains('\n') || rule.contains('#') {
+            return Err(Error::Unsupported(format!(
+                "rule `{rule}` holds a line break or `#`, which .fll cannot carry"
+            )));
+        }
+        let _ = writeln!(s, "  rule: {rule}");
+    }
+    Ok(s)
+}
+
+/// Reads a `.fll` engine from a file.
+pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
+    parse(&super::read_text(path.as_ref())?)
+}
+
+/// What writing `spec` as `.fll` says differently from the engine (each a sentence).
+pub fn notes(spec: &EngineSpec) -> Vec<String> {
+    let mut n = Vec::new();
+    if spec.rules.firing_threshold != crate::engine::FUZZYLITE_THRESHOLD {
+        n.push(format!(
+            "the firing threshold {} is not written: fuzzylite fires a rule only above 1e-6",
+            spec.rules.firing_threshold
+        ));
+    }
+    for o in &spec.outputs {
+        if o.default.is_none() {
+            n.push(format!(
+                "output `{}` has no default (an error when no rule fires): written as `default: nan`",
+                o.name
+            ));
+        }
+    }
+    n
+}
