@@ -1,51 +1,105 @@
-//! The `fuzzy` command: evaluate fuzzy rule bases.
+//! The `fuzzy` command: evaluate, convert, check and plot fuzzy rule bases in our YAML,
+//! fuzzylite's `.fll` and MATLAB's/Octave's `.fis`, and analyse fuzzy PI loops.
 //!
-//! `fuzzy eval ENGINE.yaml --input POINTS.csv [--defuzzifier SPEC]` reads a CSV whose header
-//! names the input variables and writes to stdout a CSV of the inputs and every output, with
-//! numbers that read back to the same bits.
+//! - `fuzzy eval ENGINE --input POINTS [--defuzzifier SPEC]`: evaluate at every point (CSV or
+//!   FLD, `-` for stdin) and write the inputs and every output (CSV or FLD) to stdout, numbers
+//!   that read back to the same bits.
+//! - `fuzzy convert IN OUT`: between `.yaml`, `.fll` and `.fis`; what the target cannot express
+//!   is an error, what it says differently a note on stderr.
+//! - `fuzzy check ENGINE`: validate and describe (variables, terms, rules, unused terms, rules
+//!   that can never fire).
+//! - `fuzzy surface ENGINE --out FILE.svg|FILE.csv [--resolution N] [--terms]`.
+//! - `fuzzy bench ENGINE --input POINTS [--runs N]`: one JSON line with `ns_per_eval`.
+//! - `fuzzy stability PLANT.yaml --k1 X --k2 Y [--ts T] [--form paper|pi]`: the linearised
+//!   loop's stability report as JSON, or with `--map` the stable region as CSV.
 //!
-//! `fuzzy stability PLANT.yaml --k1 X --k2 Y [--ts T] [--form paper|pi]` prints the linearised
-//! loop's stability report as JSON; with `--map K1MIN:K1MAX:N,K2MIN:K2MAX:N` the stable region
-//! as CSV.
+//! Exit codes: 0 success, 1 bad input (one line on stderr), 2 bad usage.
 
 #![forbid(unsafe_code)]
 
+mod bench;
+mod check;
 mod number;
+mod points;
 mod stability;
+mod surface;
 
 use clap::{Parser, Subcommand};
+use fuzzy_core::io::Format;
 use fuzzy_core::{Defuzzifier, Engine, Integration};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(
     name = "fuzzy",
     version,
-    about = "Evaluate and inspect fuzzy rule bases"
+    about = "Evaluate, convert, check and plot fuzzy rule bases (.yaml, .fll, .fis)"
 )]
 struct Cli {
     #[command(subcommand)]
     command: Command,
 }
 
+/// How an engine file is read: its format, and an optional defuzzifier override.
+#[derive(clap::Args)]
+pub struct Load {
+    /// The engine's format (default: by extension: .yaml/.yml, .fll, .fis).
+    #[arg(long, value_parser = ["yaml", "fll", "fis"])]
+    format: Option<String>,
+    /// Override every output's defuzzifier: `centroid` (exact), `centroid-midpoint:N`
+    /// (fuzzylite: midpoint rule on N cells, and activations below 1e-6 do not fire, as in
+    /// fuzzylite), `centroid-trapezoid:N` (Octave), `centroid-samples:N` (MATLAB); also
+    /// bisector-, som-, mom-, lom- with the same integrations, weighted_average, weighted_sum.
+    #[arg(long)]
+    defuzzifier: Option<String>,
+}
+
 #[derive(Subcommand)]
 enum Command {
-    /// Evaluate an engine at every point of a CSV file and write the results as CSV to stdout.
+    /// Evaluate an engine at every point of a CSV or FLD file and write the results to stdout.
     Eval {
-        /// The rule base (YAML).
+        /// The rule base (.yaml, .fll or .fis).
         engine: PathBuf,
-        /// CSV with a header naming the input variables (any order; extra columns are an error).
+        /// The points: a header naming the inputs (any order; columns naming outputs are
+        /// skipped), one point per line; `-` reads stdin.
         #[arg(long)]
         input: PathBuf,
-        /// Override every output's defuzzifier: `centroid` (exact), `centroid-midpoint:N`
-        /// (fuzzylite: midpoint rule on N cells, and activations below 1e-6 do not fire, as in
-        /// fuzzylite), `centroid-trapezoid:N` (Octave), `centroid-samples:N` (MATLAB); also
-        /// bisector-, som-, mom-, lom- with the same integrations.
-        #[arg(long)]
-        defuzzifier: Option<String>,
+        /// The points' format (default: by extension, CSV for stdin).
+        #[arg(long, value_enum)]
+        input_format: Option<points::Table>,
+        /// The results' format (default: the points' format).
+        #[arg(long, value_enum)]
+        output_format: Option<points::Table>,
+        #[command(flatten)]
+        load: Load,
     },
+    /// Convert a rule base between .yaml, .fll and .fis.
+    Convert {
+        /// The rule base to read.
+        input: PathBuf,
+        /// The file to write (its extension names the format, unless --to).
+        output: PathBuf,
+        /// The output's format (default: by extension).
+        #[arg(long, value_parser = ["yaml", "fll", "fis"])]
+        to: Option<String>,
+        #[command(flatten)]
+        load: Load,
+    },
+    /// Validate an engine and describe it: variables, terms, rules, unused terms, rules that
+    /// can never fire.
+    Check {
+        /// The rule base (.yaml, .fll or .fis).
+        engine: PathBuf,
+        #[command(flatten)]
+        load: Load,
+    },
+    /// Write a two-input control surface (or, with --terms, the membership functions) as SVG or
+    /// CSV.
+    Surface(surface::Args),
+    /// Time the evaluation of every point, several runs; print one JSON line.
+    Bench(bench::Args),
     /// Linearised closed-loop stability of a plant under u = K1 e + K2 ec (JSON report), or
     /// the stable region over a grid of gains (CSV).
     Stability(stability::Args),
@@ -57,8 +111,19 @@ fn main() -> ExitCode {
         Command::Eval {
             engine,
             input,
-            defuzzifier,
-        } => eval(&engine, &input, defuzzifier.as_deref()),
+            input_format,
+            output_format,
+            load,
+        } => eval(&engine, &input, input_format, output_format, &load),
+        Command::Convert {
+            input,
+            output,
+            to,
+            load,
+        } => convert(&input, &output, to.as_deref(), &load),
+        Command::Check { engine, load } => check(&engine, &load),
+        Command::Surface(args) => surface::run(&args),
+        Command::Bench(args) => bench::run(&args),
         Command::Stability(args) => stability::run(&args),
     };
     match result {
@@ -70,96 +135,97 @@ fn main() -> ExitCode {
     }
 }
 
-fn load_engine(path: &std::path::Path, defuzzifier: Option<&str>) -> Result<Engine, String> {
-    let engine = Engine::from_yaml_file(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    match defuzzifier {
-        None => Ok(engine),
-        Some(spec) => {
-            let d: Defuzzifier = spec.parse().map_err(|e| format!("--defuzzifier: {e}"))?;
-            let err = |e: fuzzy_core::Error| format!("--defuzzifier {spec}: {e}");
-            let engine = engine.with_defuzzifier(d).map_err(err)?;
-            match d.integration {
-                // fuzzylite's midpoint rule comes with its firing rule.
-                Integration::Midpoint { .. } => engine
-                    .with_firing_threshold(fuzzy_core::engine::FUZZYLITE_THRESHOLD)
-                    .map_err(err),
-                _ => Ok(engine),
-            }
-        }
+fn format_of(path: &Path, name: Option<&str>) -> Result<Format, String> {
+    match name {
+        Some(n) => Format::from_name(n).ok_or_else(|| format!("unknown format `{n}`")),
+        None => Format::from_path(path).ok_or_else(|| {
+            format!(
+                "{}: unknown extension (use .yaml, .fll or .fis, or --format)",
+                path.display()
+            )
+        }),
     }
 }
 
-fn eval(
-    engine_path: &std::path::Path,
-    input: &std::path::Path,
-    defuzzifier: Option<&str>,
-) -> Result<(), String> {
-    let engine = load_engine(engine_path, defuzzifier)?;
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(input)
-        .map_err(|e| format!("{}: {e}", input.display()))?;
-    let header = reader
-        .headers()
-        .map_err(|e| format!("{}: {e}", input.display()))?
-        .clone();
-    let mut column_of = vec![usize::MAX; engine.input_count()];
-    for (c, name) in header.iter().enumerate() {
-        match engine.input_index(name) {
-            Some(i) if column_of[i] == usize::MAX => column_of[i] = c,
-            Some(_) => {
-                return Err(format!(
-                    "{}: column `{name}` appears twice",
-                    input.display()
-                ));
-            }
-            None => {
-                let names: Vec<&str> = engine.input_names().collect();
-                return Err(format!(
-                    "{}: column `{name}` is not an input of the engine (inputs: {})",
-                    input.display(),
-                    names.join(", ")
-                ));
-            }
+/// Reads a rule base's specification, the defuzzifier override applied.
+fn load_spec(path: &Path, load: &Load) -> Result<fuzzy_core::EngineSpec, String> {
+    let format = format_of(path, load.format.as_deref())?;
+    let mut spec = fuzzy_core::io::read_file(path, Some(format))
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    if let Some(text) = &load.defuzzifier {
+        let d: Defuzzifier = text.parse().map_err(|e| format!("--defuzzifier: {e}"))?;
+        for o in &mut spec.outputs {
+            o.defuzzifier = d;
+        }
+        // fuzzylite's midpoint rule comes with its firing rule.
+        if let Integration::Midpoint { .. } = d.integration {
+            spec.rules.firing_threshold = fuzzy_core::engine::FUZZYLITE_THRESHOLD;
         }
     }
-    if let Some(i) = column_of.iter().position(|&c| c == usize::MAX) {
-        let name = engine.input_names().nth(i).unwrap_or("?");
-        return Err(format!("{}: no column for input `{name}`", input.display()));
-    }
+    Ok(spec)
+}
+
+/// Reads and builds an engine.
+fn load_engine(path: &Path, load: &Load) -> Result<Engine, String> {
+    let spec = load_spec(path, load)?;
+    Engine::new(spec).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn eval(
+    engine_path: &Path,
+    input: &Path,
+    input_format: Option<points::Table>,
+    output_format: Option<points::Table>,
+    load: &Load,
+) -> Result<(), String> {
+    let engine = load_engine(engine_path, load)?;
+    let pts = points::read(&engine, input, input_format)?;
+    let format = output_format
+        .or(input_format)
+        .unwrap_or(if input == Path::new("-") {
+            points::Table::Csv
+        } else {
+            points::Table::of(input)
+        });
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    let names: Vec<&str> = engine.input_names().chain(engine.output_names()).collect();
     let io_err = |e: std::io::Error| format!("writing output: {e}");
-    writeln!(out, "{}", names.join(",")).map_err(io_err)?;
+    let names = engine
+        .input_names()
+        .chain(engine.output_names())
+        .map(String::from);
+    writeln!(out, "{}", points::line(format, names)).map_err(io_err)?;
     let mut scratch = engine.scratch();
-    let mut xs = vec![0.0; engine.input_count()];
-    let mut ys = vec![0.0; engine.output_count()];
-    let mut line = String::new();
-    for (row, record) in reader.records().enumerate() {
-        let line_no = row + 2;
-        let record = record.map_err(|e| format!("{}: {e}", input.display()))?;
-        for (i, &c) in column_of.iter().enumerate() {
-            let field = record.get(c).unwrap_or("");
-            xs[i] = field.parse::<f64>().map_err(|_| {
-                format!(
-                    "{} line {line_no}: `{field}` is not a number",
-                    input.display()
-                )
-            })?;
-        }
+    let mut row = vec![0.0; engine.input_count() + engine.output_count()];
+    let ni = engine.input_count();
+    for (xs, line) in pts.rows.iter().zip(&pts.lines) {
+        row[..ni].copy_from_slice(xs);
+        let (ins, outs) = row.split_at_mut(ni);
         engine
-            .evaluate(&xs, &mut ys, &mut scratch)
-            .map_err(|e| format!("{} line {line_no}: {e}", input.display()))?;
-        line.clear();
-        for (k, v) in xs.iter().chain(ys.iter()).enumerate() {
-            if k > 0 {
-                line.push(',');
-            }
-            line.push_str(&number::g17(*v));
-        }
-        writeln!(out, "{line}").map_err(io_err)?;
+            .evaluate(ins, outs, &mut scratch)
+            .map_err(|e| format!("{} line {line}: {e}", pts.source))?;
+        writeln!(out, "{}", points::numbers(format, &row)).map_err(io_err)?;
     }
     out.flush().map_err(io_err)?;
+    Ok(())
+}
+
+fn convert(input: &Path, output: &Path, to: Option<&str>, load: &Load) -> Result<(), String> {
+    let spec = load_spec(input, load)?;
+    // Validate before writing: a converted file is always one the engine accepts.
+    Engine::new(spec.clone()).map_err(|e| format!("{}: {e}", input.display()))?;
+    let format = format_of(output, to)?;
+    let text = format
+        .write(&spec)
+        .map_err(|e| format!("{}: {e}", output.display()))?;
+    for note in format.notes(&spec) {
+        eprintln!("fuzzy: note: {note}");
+    }
+    std::fs::write(output, text).map_err(|e| format!("{}: {e}", output.display()))
+}
+
+fn check(path: &Path, load: &Load) -> Result<(), String> {
+    let engine = load_engine(path, load)?;
+    print!("{}", check::report(&engine)?);
     Ok(())
 }

@@ -150,7 +150,7 @@ fn bad_input_is_one_line_and_exit_code_1() {
         (
             "bad_column.csv",
             "E,ECC\n1,2\n",
-            "column `ECC` is not an input",
+            "column `ECC` is not a variable of the engine",
         ),
         ("missing_column.csv", "E\n1\n", "no column for input `EC`"),
         ("nan.csv", "E,EC\nnan,0\n", "input `E` is NaN"),

@@ -1566,7 +1566,7 @@ fn run_program(
 }
 
 /// The rule base as text rules: the text rules, then every table's cells row by row.
-pub(crate) fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
+pub fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
     let mut texts: Vec<String> = spec.rules.text.clone();
     for (t, table) in spec.rules.tables.iter().enumerate() {
         let terms_of = |name: &str| -> Option<Vec<String>> {

@@ -42,6 +42,8 @@ pub mod io;
 mod math;
 pub mod membership;
 pub mod norm;
+#[cfg(feature = "plot")]
+pub mod plot;
 mod quad;
 pub mod rule;
 pub mod spec;

@@ -142,56 +142,7 @@ pub fn write_csv(dir: &Path, outcomes: &[Outcome]) -> std::io::Result<()> {
     Ok(())
 }
 
-type Plot = Result<(), Box<dyn std::error::Error>>;
-
-/// A labelled, coloured line.
-type Series<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
-
-fn line_chart(path: &Path, title: &str, x_desc: &str, y_desc: &str, series: &[Series]) -> Plot {
-    let root = SVGBackend::new(path, (960, 520)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for (_, _, pts) in series {
-        for &(x, y) in pts {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
-        }
-    }
-    let pad = ((y1 - y0) * 0.08).max(1e-9);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))?;
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .draw()?;
-    for (label, colour, pts) in series {
-        let c = *colour;
-        chart
-            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    root.present()?;
-    Ok(())
-}
+use fuzzy_core::plot::{Plot, Series, line_chart};
 
 fn pick(o: Option<&Outcome>, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
     o.map(|o| o.samples.iter().step_by(4).map(|s| (s.t, f(s))).collect())
@@ -285,83 +236,23 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
 }
 
 fn membership_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
-    let spec = engine.spec();
-    let Some(input) = spec.inputs.first() else {
-        return Ok(());
-    };
-    let [lo, hi] = input.range;
-    let series: Vec<Series> = input
-        .terms
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let (r, g, b) = Palette99::COLORS[i % Palette99::COLORS.len()];
-            let pts = (0..=600)
-                .map(|k| lo + (hi - lo) * k as f64 / 600.0)
-                .map(|x| (x, t.function.degree(x)))
-                .collect();
-            (t.name.as_str(), RGBColor(r, g, b), pts)
-        })
-        .collect();
-    line_chart(
-        path,
-        &format!(
-            "Membership functions of {} (and of every variable of the rule base)",
-            input.name
-        ),
-        &format!("{} (normalised universe)", input.name),
-        "membership degree [-]",
-        &series,
-    )
+    // Every variable of the paper's rule base has the same seven terms: one panel says it all.
+    let first: Vec<&str> = engine.input_names().take(1).collect();
+    fuzzy_core::plot::membership_svg(path, engine, &first)
 }
 
 fn surface_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
-    let n = 61;
-    let s = engine.surface(0, 1, 0, n, n, &[0.0, 0.0])?;
-    let root = SVGBackend::new(path, (760, 660)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (ex, ey) = (
-        engine.input_range(0).unwrap_or([-1.0, 1.0]),
-        engine.input_range(1).unwrap_or([-1.0, 1.0]),
-    );
+    let s = engine.surface(0, 1, 0, 61, 61, &[0.0, 0.0])?;
     let names: Vec<&str> = engine.input_names().collect();
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Control surface U(E, EC) of the paper's Table 1 (exact centroid): red U = +6 ... blue U = -6",
-            ("sans-serif", 17),
-        )
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(55)
-        .build_cartesian_2d(ex[0]..ex[1], ey[0]..ey[1])?;
-    chart
-        .configure_mesh()
-        .x_desc(names.first().copied().unwrap_or("E"))
-        .y_desc(names.get(1).copied().unwrap_or("EC"))
-        .draw()?;
-    let (dx, dy) = (
-        (ex[1] - ex[0]) / (n - 1) as f64,
-        (ey[1] - ey[0]) / (n - 1) as f64,
-    );
-    let [ulo, uhi] = engine.output_range(0).unwrap_or([-1.0, 1.0]);
-    chart.draw_series(
-        (0..n)
-            .flat_map(|j| (0..n).map(move |i| (i, j)))
-            .map(|(i, j)| {
-                let u = s.at(i, j).unwrap_or(0.0);
-                let t = ((u - ulo) / (uhi - ulo)).clamp(0.0, 1.0);
-                let c = RGBColor(
-                    (255.0 * t) as u8,
-                    (80.0 + 100.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
-                    (255.0 * (1.0 - t)) as u8,
-                );
-                let (x, y) = (s.xs[i], s.ys[j]);
-                Rectangle::new(
-                    [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
-                    c.filled(),
-                )
-            }),
-    )?;
-    root.present()?;
-    Ok(())
+    fuzzy_core::plot::surface_svg(
+        path,
+        engine,
+        &s,
+        [
+            names.first().copied().unwrap_or("E"),
+            names.get(1).copied().unwrap_or("EC"),
+        ],
+        0,
+        "Control surface U(E, EC) of the paper's Table 1 (exact centroid): red U = +6 ... blue U = -6",
+    )
 }

@@ -1,0 +1,66 @@
+//! `fuzzy bench`: the cost of one evaluation, as fuzzylite's own benchmark reports it.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `fuzzy bench`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The rule base (.yaml, .fll or .fis).
+    engine: PathBuf,
+    /// The points: CSV or FLD, `-` for stdin.
+    #[arg(long)]
+    input: PathBuf,
+    /// The points' format (default: by extension, CSV for stdin).
+    #[arg(long, value_enum)]
+    input_format: Option<crate::points::Table>,
+    /// How many runs; each evaluates every point once. The median run is reported.
+    #[arg(long, default_value_t = 10)]
+    runs: usize,
+    #[command(flatten)]
+    load: crate::Load,
+}
+
+/// Runs the command: prints one JSON line.
+pub fn run(args: &Args) -> Result<(), String> {
+    let engine = crate::load_engine(&args.engine, &args.load)?;
+    let points = crate::points::read(&engine, &args.input, args.input_format)?;
+    if points.rows.is_empty() {
+        return Err(format!("{}: no points", points.source));
+    }
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    let mut scratch = engine.scratch();
+    let mut out = vec![0.0; engine.output_count()];
+    // Any point the engine refuses is a bad input, found before timing.
+    for (row, line) in points.rows.iter().zip(&points.lines) {
+        engine
+            .evaluate(row, &mut out, &mut scratch)
+            .map_err(|e| format!("{} line {line}: {e}", points.source))?;
+    }
+    let mut sink = 0.0;
+    let mut per_run = Vec::with_capacity(args.runs);
+    for _ in 0..args.runs {
+        let start = Instant::now();
+        for row in &points.rows {
+            let _ = engine.evaluate(row, &mut out, &mut scratch);
+            sink += out.first().copied().unwrap_or(0.0);
+        }
+        per_run.push(start.elapsed().as_nanos() as f64 / points.rows.len() as f64);
+    }
+    std::hint::black_box(sink);
+    per_run.sort_by(f64::total_cmp);
+    let median = per_run[per_run.len() / 2];
+    let line = serde_json::json!({
+        "engine": engine.name(),
+        "ns_per_eval": median,
+        "evaluations": points.rows.len() * args.runs,
+        "points": points.rows.len(),
+        "runs": args.runs,
+        "ns_per_eval_min": per_run[0],
+        "ns_per_eval_max": per_run[per_run.len() - 1],
+    });
+    println!("{line}");
+    Ok(())
+}

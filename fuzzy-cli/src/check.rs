@@ -1,0 +1,195 @@
+//! `fuzzy check`: validate an engine and describe it, with the terms no rule uses and the rules
+//! that can never fire.
+
+use fuzzy_core::rule::{Antecedent, Hedge, parse_rule};
+use fuzzy_core::{Engine, EngineSpec, MembershipFunction};
+use std::fmt::Write as _;
+
+/// How many points per variable the never-fires analysis samples (plus each term's knots).
+const SAMPLES: usize = 2001;
+
+/// The lowest and highest degree of a term over a range, sampled finely (knots included).
+fn degree_bounds(f: &MembershipFunction, lo: f64, hi: f64) -> (f64, f64) {
+    let mut xs: Vec<f64> = (0..SAMPLES)
+        .map(|k| lo + (hi - lo) * k as f64 / (SAMPLES - 1) as f64)
+        .collect();
+    let knots: Vec<f64> = match f {
+        MembershipFunction::Triangle { a, b, c } => vec![*a, *b, *c],
+        MembershipFunction::Trapezoid { a, b, c, d }
+        | MembershipFunction::PiShape { a, b, c, d } => {
+            vec![*a, *b, *c, *d]
+        }
+        MembershipFunction::Gaussian { mean, .. } => vec![*mean],
+        MembershipFunction::Gaussian2 { mean1, mean2, .. } => vec![*mean1, *mean2],
+        MembershipFunction::Bell { center, .. }
+        | MembershipFunction::Spike { center, .. }
+        | MembershipFunction::Cosine { center, .. } => vec![*center],
+        MembershipFunction::Rectangle { start, end } => vec![*start, *end],
+        MembershipFunction::Discrete { points } => points.iter().map(|p| p[0]).collect(),
+        _ => vec![],
+    };
+    xs.extend(knots.into_iter().filter(|x| *x >= lo && *x <= hi));
+    xs.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            let d = f.degree(x);
+            (a.min(d), b.max(d))
+        })
+}
+
+/// Whether an antecedent can never reach `threshold` (sound: `true` only when it cannot).
+/// Each proposition is bounded by its term's lowest and highest degree over the range; hedges
+/// and operators are monotone, so the bounds carry through (`not` swaps them).
+fn bounds(a: &Antecedent, spec: &EngineSpec) -> (f64, f64) {
+    match a {
+        Antecedent::Is {
+            variable,
+            hedges,
+            term,
+        } => {
+            let (lo, hi) = if term.is_empty() {
+                (1.0, 1.0)
+            } else {
+                let var = spec
+                    .inputs
+                    .iter()
+                    .map(|v| (&v.name, v.range, &v.terms))
+                    .chain(spec.outputs.iter().map(|v| (&v.name, v.range, &v.terms)))
+                    .find(|(n, ..)| *n == variable);
+                match var {
+                    // An output's activation can be anything in [0, 1].
+                    Some((_, _, _)) if spec.outputs.iter().any(|o| &o.name == variable) => {
+                        (0.0, 1.0)
+                    }
+                    Some((_, range, terms)) => terms
+                        .iter()
+                        .find(|t| &t.name == term)
+                        .map_or((0.0, 1.0), |t| {
+                            degree_bounds(&t.function, range[0], range[1])
+                        }),
+                    None => (0.0, 1.0),
+                }
+            };
+            hedges
+                .iter()
+                .rev()
+                .fold((lo, hi), |(l, h), hedge| match hedge {
+                    Hedge::Not => (1.0 - h, 1.0 - l),
+                    _ => (hedge.apply(l), hedge.apply(h)),
+                })
+        }
+        // min <= any t-norm <= min, and max <= any s-norm: the min/max bounds are sound for
+        // "never fires" (upper bound of a conjunction <= the smaller upper bound).
+        Antecedent::And(x, y) => {
+            let (a, b) = (bounds(x, spec), bounds(y, spec));
+            (0.0, a.1.min(b.1))
+        }
+        Antecedent::Or(x, y) => {
+            let (a, b) = (bounds(x, spec), bounds(y, spec));
+            (a.0.max(b.0), 1.0)
+        }
+        Antecedent::Not(x) => {
+            let (l, h) = bounds(x, spec);
+            (1.0 - h, 1.0 - l)
+        }
+    }
+}
+
+fn used_terms(a: &Antecedent, out: &mut Vec<(String, String)>) {
+    match a {
+        Antecedent::Is { variable, term, .. } => out.push((variable.clone(), term.clone())),
+        Antecedent::And(x, y) | Antecedent::Or(x, y) => {
+            used_terms(x, out);
+            used_terms(y, out);
+        }
+        Antecedent::Not(x) => used_terms(x, out),
+    }
+}
+
+/// The report, or the validation error.
+pub fn report(engine: &Engine) -> Result<String, String> {
+    let spec = engine.spec();
+    let mut s = String::new();
+    let _ = writeln!(s, "engine `{}`: valid", spec.name);
+    if !spec.description.is_empty() {
+        let _ = writeln!(s, "  {}", spec.description);
+    }
+    let r = &spec.rules;
+    let _ = writeln!(
+        s,
+        "operators: and {:?}, or {:?}, implication {:?}, activation {:?}, firing threshold {}",
+        r.conjunction, r.disjunction, r.implication, r.activation, r.firing_threshold
+    );
+    for v in &spec.inputs {
+        let names: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
+        let _ = writeln!(
+            s,
+            "input  {} [{}, {}], {:?}: {} terms: {}",
+            v.name,
+            v.range[0],
+            v.range[1],
+            v.out_of_range,
+            v.terms.len(),
+            names.join(" ")
+        );
+    }
+    for v in &spec.outputs {
+        let names: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
+        let default = v
+            .default
+            .map_or("none (an error)".to_string(), |d| d.to_string());
+        let _ = writeln!(
+            s,
+            "output {} [{}, {}], {}, aggregation {:?}, default {default}: {} terms: {}",
+            v.name,
+            v.range[0],
+            v.range[1],
+            v.defuzzifier,
+            v.aggregation,
+            v.terms.len(),
+            names.join(" ")
+        );
+    }
+    let texts = fuzzy_core::engine::expanded_rules(spec).map_err(|e| e.to_string())?;
+    let _ = writeln!(s, "rules: {}", texts.len());
+    let mut used: Vec<(String, String)> = Vec::new();
+    let mut never = Vec::new();
+    for (i, t) in texts.iter().enumerate() {
+        let rule = parse_rule(t).map_err(|(p, m)| format!("rule {i} `{t}` at {p}: {m}"))?;
+        used_terms(&rule.antecedent, &mut used);
+        used.extend(rule.consequents.iter().cloned());
+        let (_, hi) = bounds(&rule.antecedent, spec);
+        let a = hi * rule.weight;
+        if !(a > 0.0) || a < r.firing_threshold {
+            never.push(format!(
+                "  rule {i}: `{t}` (its activation is at most {a:.3e} over the ranges)"
+            ));
+        }
+    }
+    let mut unused = Vec::new();
+    for (name, terms) in spec
+        .inputs
+        .iter()
+        .map(|v| (&v.name, &v.terms))
+        .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
+    {
+        for t in terms {
+            if !used.iter().any(|(v, u)| v == name && u == &t.name) {
+                unused.push(format!("{name}.{}", t.name));
+            }
+        }
+    }
+    if unused.is_empty() {
+        let _ = writeln!(s, "unused terms: none");
+    } else {
+        let _ = writeln!(s, "unused terms ({}): {}", unused.len(), unused.join(" "));
+    }
+    if never.is_empty() {
+        let _ = writeln!(s, "rules that can never fire: none");
+    } else {
+        let _ = writeln!(s, "rules that can never fire ({}):", never.len());
+        for n in never {
+            let _ = writeln!(s, "{n}");
+        }
+    }
+    Ok(s)
+}
