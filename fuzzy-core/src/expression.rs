@@ -510,46 +510,82 @@ fn eval(n: &Node, value: &dyn Fn(usize) -> f64) -> f64 {
 }
 
 impl core::fmt::Display for Expression {
-    /// Fully parenthesised, so that it parses back to the same tree.
+    /// With the parentheses precedence needs and no more, so that it parses back to the same
+    /// tree (and no deeper than the text it came from).
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        fmt_node(&self.root, &self.variables, f)
+        fmt_node(&self.root, &self.variables, 0, f)
     }
 }
 
-fn fmt_node(n: &Node, vars: &[String], f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+/// Binding strength: or 1, and 2, comparisons 3, sums 4, products 5, unary 6, `^` 7, atoms 8.
+fn precedence(n: &Node) -> u8 {
     match n {
-        Node::Num(v) => write!(f, "{v:?}"),
-        Node::Var(i) => f.write_str(&vars[*i as usize]),
+        Node::Bin(op, ..) => match op {
+            BinOp::Or => 1,
+            BinOp::And => 2,
+            BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => 3,
+            BinOp::Add | BinOp::Sub => 4,
+            BinOp::Mul | BinOp::Div | BinOp::Rem => 5,
+            BinOp::Pow => 7,
+        },
+        Node::Neg(_) | Node::Not(_) => 6,
+        _ => 8,
+    }
+}
+
+/// Prints `n`, in parentheses when it binds less strongly than `min`.
+fn fmt_node(
+    n: &Node,
+    vars: &[String],
+    min: u8,
+    f: &mut core::fmt::Formatter<'_>,
+) -> core::fmt::Result {
+    let p = precedence(n);
+    if p < min {
+        f.write_str("(")?;
+    }
+    match n {
+        Node::Num(v) => write!(f, "{v:?}")?,
+        Node::Var(i) => f.write_str(&vars[*i as usize])?,
         Node::Neg(a) => {
-            f.write_str("(-")?;
-            fmt_node(a, vars, f)?;
-            f.write_str(")")
+            f.write_str("-")?;
+            fmt_node(a, vars, 6, f)?;
         }
         Node::Not(a) => {
-            f.write_str("(!")?;
-            fmt_node(a, vars, f)?;
-            f.write_str(")")
+            f.write_str("!")?;
+            fmt_node(a, vars, 6, f)?;
         }
         Node::Bin(op, a, b) => {
-            f.write_str("(")?;
-            fmt_node(a, vars, f)?;
+            // Left-associative: the right operand must bind more strongly. `^` is right-
+            // associative with a unary exponent; comparisons do not chain.
+            let (l, r) = match op {
+                BinOp::Pow => (8, 6),
+                BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
+                    (p + 1, p + 1)
+                }
+                _ => (p, p + 1),
+            };
+            fmt_node(a, vars, l, f)?;
             write!(f, " {} ", op.symbol())?;
-            fmt_node(b, vars, f)?;
-            f.write_str(")")
+            fmt_node(b, vars, r, f)?;
         }
         Node::Call1(func, a) => {
             write!(f, "{}(", alloc::format!("{func:?}").to_ascii_lowercase())?;
-            fmt_node(a, vars, f)?;
-            f.write_str(")")
+            fmt_node(a, vars, 0, f)?;
+            f.write_str(")")?;
         }
         Node::Call2(func, a, b) => {
             write!(f, "{}(", alloc::format!("{func:?}").to_ascii_lowercase())?;
-            fmt_node(a, vars, f)?;
+            fmt_node(a, vars, 0, f)?;
             f.write_str(", ")?;
-            fmt_node(b, vars, f)?;
-            f.write_str(")")
+            fmt_node(b, vars, 0, f)?;
+            f.write_str(")")?;
         }
     }
+    if p < min {
+        f.write_str(")")?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -597,15 +633,25 @@ mod tests {
         assert!(Expression::parse(&"(".repeat(10_000)).is_err());
         assert!(Expression::parse(&"-".repeat(10_000)).is_err());
         assert!(Expression::parse(&"1+".repeat(5_000)).is_err());
-        assert!(Expression::parse(&format!("{}1", "1+".repeat(300))).is_ok());
+        let long = Expression::parse(&format!("{}1", "1+".repeat(300))).unwrap();
+        assert_eq!(Expression::parse(&long.to_string()).unwrap(), long);
     }
 
     #[test]
     fn display_parses_back() {
-        for t in ["sin(x)/x", "-a^2 + b % 3", "max(a, b) <= 2 and !c"] {
+        for t in [
+            "sin(x)/x",
+            "-a^2 + b % 3",
+            "max(a, b) <= 2 and !c",
+            "(-2) ^ 2 - (1 - 2) - -3",
+            "2 ^ -3 ^ 2",
+            "(1 < 2) == (a or b and c)",
+            "-----------------7",
+            "-(-(-(-(-(-(-(-(-(-7)))))))))",
+        ] {
             let e = Expression::parse(t).unwrap();
             let back = Expression::parse(&e.to_string()).unwrap();
-            assert_eq!(e, back, "{t}");
+            assert_eq!(e, back, "{t} printed as {e}");
         }
     }
 }

@@ -300,34 +300,35 @@ impl<'a> Parser<'a> {
         let variable = self.name("an input variable")?;
         self.expect_kw("is")?;
         let mut hedges = Vec::new();
-        loop {
-            let (w, next_is_word) = match (self.peek(), self.toks.get(self.pos + 1)) {
-                (Tok::Word(w, _), Some(Tok::Word(..))) => (*w, true),
-                _ => ("", false),
+        let mut term = None;
+        // Hedges are the words before the term. `any` with no term after it (a keyword, `)` or
+        // the end follows) is fuzzylite's always-true proposition `X is any`.
+        while let Tok::Word(w, _) = self.peek() {
+            let Some(h) = Hedge::from_word(&w.to_ascii_lowercase()) else {
+                break;
             };
-            if !next_is_word {
+            let next_is_name = match self.toks.get(self.pos + 1) {
+                Some(Tok::Word(n, _)) => !KEYWORDS.iter().any(|k| is_kw(n, k)),
+                _ => false,
+            };
+            if h == Hedge::Any && !next_is_name {
+                self.bump();
+                hedges.push(h);
+                term = Some(String::new());
                 break;
             }
-            match Hedge::from_word(&w.to_ascii_lowercase()) {
-                Some(h) => {
-                    hedges.push(h);
-                    self.bump();
-                }
-                None => break,
+            if !next_is_name {
+                break; // the word is the term itself (a term may be called `very`)
             }
+            hedges.push(h);
+            self.bump();
             if hedges.len() > 16 {
                 return Err((self.at(), "too many hedges".into()));
             }
         }
-        // `X is any` needs no term (fuzzylite): the proposition is always true.
-        let no_term = match self.peek() {
-            Tok::Word(w, _) => KEYWORDS.iter().any(|k| is_kw(w, k)),
-            _ => true,
-        };
-        let term = if hedges.last() == Some(&Hedge::Any) && no_term {
-            String::new()
-        } else {
-            self.name("a term")?
+        let term = match term {
+            Some(t) => t,
+            None => self.name("a term")?,
         };
         Ok(Antecedent::Is {
             variable,
@@ -418,15 +419,21 @@ impl core::fmt::Display for Antecedent {
                 }
                 Ok(())
             }
+            // Operators group to the left: a right operand of the same operator keeps its
+            // parentheses, so that the text parses back to the same tree.
             Antecedent::And(a, b) => {
-                fmt_operand(f, a, false)?;
+                fmt_operand(f, a, matches!(**a, Antecedent::Or(..)))?;
                 write!(f, " and ")?;
-                fmt_operand(f, b, false)
+                fmt_operand(
+                    f,
+                    b,
+                    matches!(**b, Antecedent::Or(..) | Antecedent::And(..)),
+                )
             }
             Antecedent::Or(a, b) => {
-                fmt_operand(f, a, true)?;
+                fmt_operand(f, a, false)?;
                 write!(f, " or ")?;
-                fmt_operand(f, b, true)
+                fmt_operand(f, b, matches!(**b, Antecedent::Or(..)))
             }
             Antecedent::Not(a) => {
                 write!(f, "not ")?;
@@ -439,10 +446,11 @@ impl core::fmt::Display for Antecedent {
     }
 }
 
-fn fmt_operand(f: &mut core::fmt::Formatter<'_>, a: &Antecedent, in_or: bool) -> core::fmt::Result {
-    match a {
-        Antecedent::Or(..) if !in_or => write!(f, "({a})"),
-        _ => write!(f, "{a}"),
+fn fmt_operand(f: &mut core::fmt::Formatter<'_>, a: &Antecedent, paren: bool) -> core::fmt::Result {
+    if paren {
+        write!(f, "({a})")
+    } else {
+        write!(f, "{a}")
     }
 }
 

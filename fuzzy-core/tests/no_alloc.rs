@@ -24,11 +24,12 @@ fn allocations_during(engine: &fuzzy_core::Engine, points: &[Vec<f64>]) -> usize
     change.allocations + change.reallocations
 }
 
-/// One test only: the counter is global, so tests running in parallel would count each other.
-#[test]
-fn evaluation_allocates_nothing() {
+/// No test harness (`harness = false`): the counter is global, and libtest's own threads (which
+/// print each test's name while it starts) would be counted too.
+fn main() {
     paper_engine_in_every_mode();
     other_shapes_and_operators();
+    println!("evaluation_allocates_nothing ... ok");
 }
 
 fn paper_engine_in_every_mode() {

@@ -9,7 +9,6 @@ use std::alloc::System;
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-#[test]
 fn updates_allocate_nothing() {
     let engine = fuzzy_core::Engine::from_yaml_file(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -65,4 +64,11 @@ fn updates_allocate_nothing() {
     }
     let change = region.change();
     assert_eq!(change.allocations + change.reallocations, 0);
+}
+
+/// No test harness (`harness = false`): the counter is global, and libtest's own threads (which
+/// print each test's name while it starts) would be counted too.
+fn main() {
+    updates_allocate_nothing();
+    println!("updates_allocate_nothing ... ok");
 }
