@@ -22,7 +22,15 @@
 #                   s_shape, z_shape   start < end
 #                   pi_shape     a < b <= c < d
 #                   rectangle    start <= end
-#                   constant     value
+#                   constant     value (also a Takagi-Sugeno consequent)
+#                   ramp         start != end (fuzzylite Ramp; falls when end < start)
+#                   concave      inflection != end (fuzzylite Concave)
+#                   cosine, spike   center, width (> 0) (fuzzylite Cosine, Spike)
+#                   discrete     points: [[x, y], ...], x not decreasing (fuzzylite Discrete)
+#                 and, in Takagi-Sugeno outputs only:
+#                   linear       coefficients: [c_1 .. c_n] or [c_1 .. c_n, c_0] over the inputs
+#                   function     expression: a formula of the variables (`sin(x1) / x1`; `x` is
+#                                the rule's activation), as fuzzylite's Function
 #   out_of_range: (inputs only) `as_given` (default: memberships evaluated where the value lies,
 #                 as fuzzylite, MATLAB and Octave do) or `clamp` (clamp to the range first)
 #   aggregation:  (outputs only) s-norm combining the activated terms; default `maximum`
@@ -32,15 +40,24 @@
 #                 METHOD: centroid, bisector, som, mom, lom
 #                 INTEGRATION: exact | midpoint:N (fuzzylite, N cells; activations below 1e-6 do
 #                 not fire) | trapezoid:N (Octave, N points) | samples:N (MATLAB, N points)
+#                 or, for a Takagi-Sugeno output, weighted_average | weighted_sum (the activations
+#                 of one term are combined by the aggregation: `sum` as fuzzylite and MATLAB do)
 #   default:      (outputs only) value when no rule fires (may be .nan); without it that is an error
+#   lock_previous: (outputs only) when no rule fires keep the last finite value (default false)
+#   lock_range:   (outputs only) clamp the value to the range (default false)
 #
 # rules
 #   conjunction:  t-norm of `and`: minimum (default), product, bounded_difference,
 #                 drastic_product, einstein_product, hamacher_product, nilpotent_minimum
 #   disjunction:  s-norm of `or` (default maximum)
 #   implication:  t-norm that shapes a consequent by its rule's activation (default minimum)
+#   activation:   which rules fire (fuzzylite's methods): general (default), proportional,
+#                 `threshold >= 0.5`, `first N MIN`, `last N MIN`, `highest N`, `lowest N`
+#   firing_threshold: a rule whose activation is below it does not fire (default 0; 1e-6 is
+#                 fuzzylite's)
 #   text:         list of rules: `if E is NB and (EC is Z or EC is not PS) then U is PB with 0.5`
-#                 (hedges: very, somewhat, extremely, seldom, any, not)
+#                 (hedges: very, somewhat, extremely, seldom, any, not; `X is any` is always
+#                 true; a condition may name an output: its activation so far, as fuzzylite)
 #   tables:       list of two-input tables; cell (r, c) is the output term of
 #                 `if COLUMNS is column_terms[c] and ROWS is row_terms[r] then OUTPUT is cell`;
 #                 row_terms/column_terms default to all terms of the variable in order; `-` = no rule

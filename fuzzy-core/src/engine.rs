@@ -1608,13 +1608,16 @@ fn term_value(path: &str, f: &MembershipFunction, spec: &EngineSpec) -> Result<T
                 .variables()
                 .iter()
                 .map(|name| {
-                    if let Some(i) = spec.inputs.iter().position(|v| &v.name == name) {
+                    // `x` is the rule's activation even when a variable is called `x`, as in
+                    // fuzzylite.
+                    if name == "x" {
+                        Ok(Slot::Activation)
+                    } else if let Some(i) = spec.inputs.iter().position(|v| &v.name == name) {
                         Ok(Slot::Input(i as u32))
                     } else if let Some(i) = spec.outputs.iter().position(|v| &v.name == name) {
                         Ok(Slot::Output(i as u32))
                     } else {
                         match name.as_str() {
-                            "x" => Ok(Slot::Activation),
                             "pi" => Ok(Slot::Constant(core::f64::consts::PI)),
                             "e" => Ok(Slot::Constant(core::f64::consts::E)),
                             _ => Err(param(

@@ -182,7 +182,7 @@ pub enum MembershipFunction {
     },
     /// A Takagi-Sugeno consequent given as a formula of the variables' values (fuzzylite
     /// `Function`), e.g. `sin(inputX) / inputX`: `+ - * / % ^`, comparisons, `pi`, `e`, and the C
-    /// maths functions. `x` is the rule's activation. Only in the outputs of a weighted
+    /// maths functions. `x` is the rule's activation (even if a variable is called `x`). Only in the outputs of a weighted
     /// defuzzifier.
     Function {
         /// The formula.

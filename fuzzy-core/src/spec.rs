@@ -138,10 +138,18 @@ fn is_zero(x: &f64) -> bool {
 /// How the rules' activations are turned into firings (fuzzylite's activation methods). A
 /// rule fires only if its (possibly changed) activation reaches the firing threshold.
 ///
-/// In YAML: `activation: proportional`, `activation: { highest: { rules: 2 } }`,
-/// `activation: { threshold: { comparison: ">=", value: 0.5 } }`.
+/// Written as fuzzylite writes it, in lower case: `general`, `proportional`,
+/// `threshold >= 0.5`, `first 2 0.3` (rules, least activation), `last 1`, `highest 2`,
+/// `lowest 1`.
+///
+/// ```
+/// use fuzzy_core::{Activation, Comparison};
+/// let a: Activation = "threshold >= 0.5".parse().unwrap();
+/// assert_eq!(a, Activation::Threshold { comparison: Comparison::GreaterOrEqual, value: 0.5 });
+/// assert_eq!(a.to_string(), "threshold >= 0.5");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[serde(try_from = "String", into = "String")]
 pub enum Activation {
     /// Every rule, with its own activation.
     #[default]
@@ -160,7 +168,6 @@ pub enum Activation {
         /// How many rules fire at most.
         rules: usize,
         /// The least activation that counts.
-        #[serde(default)]
         threshold: f64,
     },
     /// The last `rules` rules, in order, whose activation is at least `threshold`.
@@ -168,7 +175,6 @@ pub enum Activation {
         /// How many rules fire at most.
         rules: usize,
         /// The least activation that counts.
-        #[serde(default)]
         threshold: f64,
     },
     /// The `rules` most activated rules (ties: the earlier rule first).
@@ -189,26 +195,101 @@ impl Activation {
     }
 }
 
+impl core::str::FromStr for Activation {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let w: Vec<&str> = s.split_whitespace().collect();
+        let bad = || {
+            alloc::format!(
+                "`{s}` is not an activation: general, proportional, threshold OP VALUE, first N [MIN], last N [MIN], highest N, lowest N"
+            )
+        };
+        let count = |i: usize| -> Result<usize, String> {
+            w.get(i).map_or(Ok(1), |t| t.parse().map_err(|_| bad()))
+        };
+        let real = |i: usize| -> Result<f64, String> {
+            w.get(i).map_or(Ok(0.0), |t| t.parse().map_err(|_| bad()))
+        };
+        let name = w
+            .first()
+            .map(|n| n.to_ascii_lowercase())
+            .unwrap_or_default();
+        let max_words = match name.as_str() {
+            "general" | "proportional" => 1,
+            "highest" | "lowest" => 2,
+            _ => 3,
+        };
+        if w.len() > max_words {
+            return Err(bad());
+        }
+        Ok(match name.as_str() {
+            "general" => Activation::General,
+            "proportional" => Activation::Proportional,
+            "threshold" => Activation::Threshold {
+                comparison: match w.get(1) {
+                    None => Comparison::GreaterOrEqual,
+                    Some(c) => Comparison::from_symbol(c).ok_or_else(bad)?,
+                },
+                value: real(2)?,
+            },
+            "first" => Activation::First {
+                rules: count(1)?,
+                threshold: real(2)?,
+            },
+            "last" => Activation::Last {
+                rules: count(1)?,
+                threshold: real(2)?,
+            },
+            "highest" => Activation::Highest { rules: count(1)? },
+            "lowest" => Activation::Lowest { rules: count(1)? },
+            _ => return Err(bad()),
+        })
+    }
+}
+
+impl core::fmt::Display for Activation {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            Activation::General => f.write_str("general"),
+            Activation::Proportional => f.write_str("proportional"),
+            Activation::Threshold { comparison, value } => {
+                write!(f, "threshold {} {value:?}", comparison.symbol())
+            }
+            Activation::First { rules, threshold } => write!(f, "first {rules} {threshold:?}"),
+            Activation::Last { rules, threshold } => write!(f, "last {rules} {threshold:?}"),
+            Activation::Highest { rules } => write!(f, "highest {rules}"),
+            Activation::Lowest { rules } => write!(f, "lowest {rules}"),
+        }
+    }
+}
+
+impl TryFrom<String> for Activation {
+    type Error = String;
+    fn try_from(s: String) -> Result<Self, String> {
+        s.parse()
+    }
+}
+
+impl From<Activation> for String {
+    fn from(a: Activation) -> String {
+        alloc::format!("{a}")
+    }
+}
+
 /// A comparison of an activation with a value, for [`Activation::Threshold`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Comparison {
     /// `<`
-    #[serde(rename = "<")]
     Less,
     /// `<=`
-    #[serde(rename = "<=")]
     LessOrEqual,
     /// `==`
-    #[serde(rename = "==")]
     Equal,
     /// `!=`
-    #[serde(rename = "!=")]
     NotEqual,
     /// `>=`
-    #[serde(rename = ">=")]
     GreaterOrEqual,
     /// `>`
-    #[serde(rename = ">")]
     Greater,
 }
 

@@ -368,3 +368,17 @@ proptest! {
         survive(*format, &text);
     }
 }
+
+/// The shipped Takagi-Sugeno YAML is fuzzylite's linear tip calculator: same numbers as its
+/// .fll (with fuzzylite's firing threshold).
+#[test]
+fn shipped_sugeno_yaml_matches_its_fll_original() {
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut y = yaml::read_file(root.join("examples/rule-bases/sugeno_tip.yaml")).unwrap();
+    y.rules.firing_threshold = 1e-6;
+    let f = fll::read_file(
+        testdata().join("fuzzylite-examples/takagi-sugeno_octave_linear_tip_calculator.fll"),
+    )
+    .unwrap();
+    same_numbers(&f, &y);
+}

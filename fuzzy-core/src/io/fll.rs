@@ -22,7 +22,7 @@ use crate::error::{Error, Result};
 use crate::membership::MembershipFunction as M;
 use crate::norm::{SNorm, TNorm};
 use crate::spec::{
-    Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
+    Activation, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
 };
 use alloc::format;
 use alloc::string::{String, ToString};
@@ -373,57 +373,10 @@ fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifie
 }
 
 fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
-    let w: Vec<&str> = value.split_whitespace().collect();
-    let count = |i: usize, default: usize| -> Result<usize> {
-        match w.get(i) {
-            None => Ok(default),
-            Some(s) => s
-                .parse::<usize>()
-                .map_err(|_| located(line, col, format!("`{s}` is not a whole number of rules"))),
-        }
-    };
-    let real = |i: usize, default: f64| -> Result<f64> {
-        match w.get(i) {
-            None => Ok(default),
-            Some(s) => number(s, line, col),
-        }
-    };
-    Ok(match w.first().copied().unwrap_or("General") {
-        "General" | "none" => Activation::General,
-        "Proportional" => Activation::Proportional,
-        "Threshold" => {
-            let comparison = match w.get(1) {
-                None => Comparison::GreaterOrEqual,
-                Some(s) => Comparison::from_symbol(s)
-                    .ok_or_else(|| located(line, col, format!("`{s}` is not a comparison")))?,
-            };
-            Activation::Threshold {
-                comparison,
-                value: real(2, 0.0)?,
-            }
-        }
-        "First" => Activation::First {
-            rules: count(1, 1)?,
-            threshold: real(2, 0.0)?,
-        },
-        "Last" => Activation::Last {
-            rules: count(1, 1)?,
-            threshold: real(2, 0.0)?,
-        },
-        "Highest" => Activation::Highest {
-            rules: count(1, 1)?,
-        },
-        "Lowest" => Activation::Lowest {
-            rules: count(1, 1)?,
-        },
-        other => {
-            return Err(located(
-                line,
-                col,
-                format!("unknown activation method `{other}`"),
-            ));
-        }
-    })
+    if value.is_empty() || value == "none" {
+        return Ok(Activation::General);
+    }
+    value.parse().map_err(|m: String| located(line, col, m))
 }
 
 /// Parses a `.fll` engine. Errors carry the line and column.
@@ -786,18 +739,13 @@ fn term_line(t: &TermSpec) -> String {
     format!("  term: {} {body}\n", t.name)
 }
 
+/// fuzzylite's spelling of an activation method: ours, capitalised (`Highest 2`).
 fn activation_text(a: Activation) -> String {
-    match a {
-        Activation::General => "General".into(),
-        Activation::Proportional => "Proportional".into(),
-        Activation::Threshold { comparison, value } => {
-            format!("Threshold {} {}", comparison.symbol(), num(value))
-        }
-        Activation::First { rules, threshold } => format!("First {rules} {}", num(threshold)),
-        Activation::Last { rules, threshold } => format!("Last {rules} {}", num(threshold)),
-        Activation::Highest { rules } => format!("Highest {rules}"),
-        Activation::Lowest { rules } => format!("Lowest {rules}"),
-    }
+    let t = a.to_string();
+    let mut c = t.chars();
+    c.next().map_or(String::new(), |f| {
+        f.to_ascii_uppercase().to_string() + c.as_str()
+    })
 }
 
 /// Writes an engine as `.fll`. Rule tables are written as the text rules they stand for.
