@@ -128,12 +128,17 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // The reader stopped reading (`fuzzy eval ... | head`): not an error.
+        Err(msg) if msg == CLOSED_PIPE => ExitCode::SUCCESS,
         Err(msg) => {
             eprintln!("fuzzy: {}", msg.replace('\n', " "));
             ExitCode::from(1)
         }
     }
 }
+
+/// The error of a write to a closed pipe, which ends the command quietly.
+const CLOSED_PIPE: &str = "stdout closed";
 
 fn format_of(path: &Path, name: Option<&str>) -> Result<Format, String> {
     match name {
@@ -189,7 +194,13 @@ fn eval(
         });
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
-    let io_err = |e: std::io::Error| format!("writing output: {e}");
+    let io_err = |e: std::io::Error| {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            CLOSED_PIPE.to_string()
+        } else {
+            format!("writing output: {e}")
+        }
+    };
     let names = engine
         .input_names()
         .chain(engine.output_names())
@@ -220,6 +231,9 @@ fn convert(input: &Path, output: &Path, to: Option<&str>, load: &Load) -> Result
         .map_err(|e| format!("{}: {e}", output.display()))?;
     for note in format.notes(&spec) {
         eprintln!("fuzzy: note: {note}");
+    }
+    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
     std::fs::write(output, text).map_err(|e| format!("{}: {e}", output.display()))
 }
