@@ -82,6 +82,14 @@ pub struct Simulation {
     pid_prev: [f64; 5],
     i_ref: [f64; 6],
     fk_guess: Pose,
+    /// The estimate before `fk_guess`: the forward kinematics start from their extrapolation.
+    fk_prev: Option<Pose>,
+    /// The desired pose's state at time `.0`, from the end of the last step (the next
+    /// controller tick needs the same one).
+    desired: Option<(f64, PoseState)>,
+    /// The plant's mass matrix (factored) and bias forces at `here`, from the end of the last
+    /// step: the next step's first stage has the same state and rates.
+    here_dynamics: Option<(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised)>,
     disturbance: f64,
     f_true: Sliders,
     f6_ref: f64,
@@ -187,6 +195,9 @@ impl Simulation {
             pid_prev: [0.0; 5],
             i_ref: [0.0; 6],
             fk_guess: q0,
+            fk_prev: None,
+            desired: None,
+            here_dynamics: None,
             disturbance: 0.0,
             f_true: Sliders::zeros(),
             f6_ref: 0.0,
@@ -266,11 +277,46 @@ impl Simulation {
         d: f64,
         rates: &Rates,
     ) -> Result<Pose> {
+        let mass = self.mass_at(s, q, qd, rates)?;
+        Ok(self.acceleration_with(&mass, s, qd, i, d, rates))
+    }
+
+    /// The plant's mass matrix, factored, and its bias forces `n` at a state.
+    fn mass_at(
+        &self,
+        s: &PoseState,
+        q: &Pose,
+        qd: &Pose,
+        rates: &Rates,
+    ) -> Result<(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised)> {
         let (jd_qd, jwd_qd) = *rates;
+        let sv = &self.cfg.servo;
+        let ma = sv.rotor_inertia / (sv.screw_ratio * sv.screw_ratio);
+        let mm = self.plant.model_with_reflected(s, qd, &jd_qd, &jwd_qd, ma);
+        // The mass matrix is symmetric positive definite.
+        match mm.m.cholesky() {
+            Some(ch) => Ok((ch, mm.n)),
+            None => Err(Error::Singular {
+                pose: pose_array(q),
+                reason: "the mass matrix is not positive definite".into(),
+            }),
+        }
+    }
+
+    /// The acceleration for motor currents `i` and interference `d`, the mass model known.
+    fn acceleration_with(
+        &self,
+        (ch, n): &(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised),
+        s: &PoseState,
+        qd: &Pose,
+        i: &[f64; 6],
+        d: f64,
+        rates: &Rates,
+    ) -> Pose {
+        let jd_qd = rates.0;
         let sv = &self.cfg.servo;
         let (ks, jm) = (sv.screw_ratio, sv.rotor_inertia);
         let ma = jm / (ks * ks);
-        let mm = self.plant.model_with_reflected(s, qd, &jd_qd, &jwd_qd, ma);
         let rhod = s.j * qd;
         let mut force = Sliders::zeros();
         for k in 0..6 {
@@ -284,17 +330,8 @@ impl Simulation {
                 - fric;
         }
         force[5] += d;
-        let lhs = mm.m;
-        let rhs = s.j.transpose() * force - mm.n;
-        // The mass matrix is symmetric positive definite: Cholesky, with LU as the fallback.
-        let qdd = match lhs.cholesky() {
-            Some(ch) => ch.solve(&rhs),
-            None => lhs.lu().solve(&rhs).ok_or_else(|| Error::Singular {
-                pose: pose_array(q),
-                reason: "the mass matrix is singular".into(),
-            })?,
-        };
-        Ok(qdd)
+        let rhs = s.j.transpose() * force - n;
+        ch.solve(&rhs)
     }
 
     /// The controllers' tick: commands for the next sample period.
@@ -309,7 +346,10 @@ impl Simulation {
         let (ks, kt) = (sv.screw_ratio, sv.torque_constant);
         let ts = c.sample_time;
         let des = self.traj.at(self.t);
-        let sd = self.kin.state(&des.q)?;
+        let sd = match self.desired.take() {
+            Some((t, sd)) if t == self.t => sd,
+            _ => self.kin.state(&des.q)?,
+        };
         let rho_d = sd.rho;
         let rhod_d = sd.j * des.qd;
         let kpv = sv.rotor_inertia * c.speed_bandwidth / kt;
@@ -340,7 +380,14 @@ impl Simulation {
         }
         // Branch 6: the reference thrust from the minimum-norm split at the measured pose.
         let meas = [rho[0], rho[1], rho[2], rho[3], rho[4]];
-        let (qm, sm) = self.kin.forward_state(&meas, &self.fk_guess, 4)?;
+        // Newton from the estimate extrapolated over the last tick (its error is second order
+        // in the tick, so one or two iterations suffice).
+        let guess = match self.fk_prev {
+            Some(prev) => self.fk_guess * 2.0 - prev,
+            None => self.fk_guess,
+        };
+        let (qm, sm) = self.kin.forward_state(&meas, &guess, 4)?;
+        self.fk_prev = Some(self.fk_guess);
         self.fk_guess = qm;
         let j5 = sm.j.fixed_rows::<5>(0).into_owned();
         let rhod5 = nalgebra::SVector::<f64, 5>::from_fn(|i, _| rhod[i]);
@@ -399,9 +446,13 @@ impl Simulation {
         };
         // RK4 on (q, q'), the Jacobian rates taken at the middle of the step.
         let (q, v) = (self.q, self.qd);
-        let a1 = match &self.here {
-            Some((s0, _)) => self.acceleration_at(s0, &q, &v, &i_mean, d, &rates0)?,
-            None => self.acceleration(&q, &v, &i_mean, d, &rates0)?,
+        // The first stage's mass model is the one the last step ended with.
+        let a1 = match (&self.here, self.here_dynamics.take()) {
+            (Some((s0, _)), Some(mass)) => {
+                self.acceleration_with(&mass, s0, &v, &i_mean, d, &rates0)
+            }
+            (Some((s0, _)), None) => self.acceleration_at(s0, &q, &v, &i_mean, d, &rates0)?,
+            (None, _) => self.acceleration(&q, &v, &i_mean, d, &rates0)?,
         };
         let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
         let s2 = self.kin.state(&q2)?;
@@ -420,7 +471,8 @@ impl Simulation {
         // The rates of the step's middle serve its end too (they change little over a step).
         let rates = mid_rates;
         let s = self.kin.state(&self.q)?;
-        let qdd = self.acceleration_at(&s, &self.q, &self.qd, &currents, d, &rates)?;
+        let mass = self.mass_at(&s, &self.q, &self.qd, &rates)?;
+        let qdd = self.acceleration_with(&mass, &s, &self.qd, &currents, d, &rates);
         let jd_qd = rates.0;
         let rhod = s.j * self.qd;
         let rhodd = s.j * qdd + jd_qd;
@@ -440,7 +492,9 @@ impl Simulation {
         };
         self.f6_meas = self.f_true[5] + self.cfg.interference.sensor_sigma * noise;
         let des = self.traj.at(self.t);
-        let rho_d = self.kin.sliders(&des.q)?;
+        // The next tick's controllers need the desired pose's whole state: computed once.
+        let sd = self.kin.state(&des.q)?;
+        let rho_d = sd.rho;
         let sample = Sample {
             t: self.t,
             f6_ref: self.f6_ref,
@@ -454,6 +508,8 @@ impl Simulation {
         };
         // The state at the end of this step starts the next one.
         self.here = Some((s, rates));
+        self.here_dynamics = Some(mass);
+        self.desired = Some((self.t, sd));
         Ok(sample)
     }
 
