@@ -41,5 +41,48 @@ fn paper_engine(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, paper_engine);
+/// fuzzylite's own example engines (read from their .fll), over their datasets' inputs in order.
+fn fuzzylite_examples(c: &mut Criterion) {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../testdata/fuzzylite-examples");
+    let mut group = c.benchmark_group("fuzzylite_examples");
+    group.throughput(Throughput::Elements(1));
+    for name in [
+        "mamdani_AllTerms",
+        "mamdani_SimpleDimmer",
+        "mamdani_matlab_tipper",
+        "mamdani_octave_mamdani_tip_calculator",
+        "takagi-sugeno_approximation",
+        "takagi-sugeno_octave_linear_tip_calculator",
+    ] {
+        let spec = fuzzy_core::io::fll::read_file(dir.join(format!("{name}.fll"))).expect("fll");
+        let engine = Engine::new(spec).expect("engine");
+        let text = std::fs::read_to_string(dir.join(format!("{name}.fld"))).expect("fld");
+        let ni = engine.input_count();
+        let points: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| {
+                l.split_whitespace()
+                    .take(ni)
+                    .map(|w| w.parse().expect("number"))
+                    .collect()
+            })
+            .collect();
+        let mut scratch = engine.scratch();
+        let mut out = vec![0.0; engine.output_count()];
+        let mut i = 0usize;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let p = &points[i % points.len()];
+                i = i.wrapping_add(1);
+                let _ = engine.evaluate(black_box(p), &mut out, &mut scratch);
+                black_box(out[0])
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper_engine, fuzzylite_examples);
 criterion_main!(benches);
