@@ -59,6 +59,20 @@ pub struct PoseState {
     pub rb: [Vector3<f64>; 6],
 }
 
+impl PoseState {
+    /// All zeros: storage for [`Kinematics::state_into`].
+    pub fn zeros() -> PoseState {
+        PoseState {
+            r: Matrix3::zeros(),
+            rho: Sliders::zeros(),
+            u: [Vector3::zeros(); 6],
+            j: Jacobian::zeros(),
+            jw: AngularJacobian::zeros(),
+            rb: [Vector3::zeros(); 6],
+        }
+    }
+}
+
 impl Kinematics {
     /// From the robot parameters.
     pub fn new(p: &RobotParams) -> Kinematics {
@@ -148,6 +162,14 @@ impl Kinematics {
 
     /// Sliders, link vectors and Jacobians at pose `q`.
     pub fn state(&self, q: &Pose) -> Result<PoseState> {
+        let mut s = PoseState::zeros();
+        self.state_into(q, &mut s)?;
+        Ok(s)
+    }
+
+    /// [`Self::state`] written into `out` (the simulation's hot path keeps its states in place).
+    /// On an error `out` holds a partial state.
+    pub fn state_into(&self, q: &Pose, out: &mut PoseState) -> Result<()> {
         if !q.iter().all(|v| v.is_finite()) {
             return Err(Error::Unreachable {
                 leg: 0,
@@ -157,10 +179,6 @@ impl Kinematics {
         }
         let (r, jw) = Self::rotation_and_angular_jacobian(q);
         let p = Vector3::new(q[0], q[1], q[2]);
-        let mut rho = Sliders::zeros();
-        let mut u = [Vector3::zeros(); 6];
-        let mut j = Jacobian::zeros();
-        let mut rbs = [Vector3::zeros(); 6];
         for i in 0..6 {
             let (rho_i, u_i, rb) = self.leg(i, &p, &r, q)?;
             if u_i.z < MIN_LINK_COSINE {
@@ -173,29 +191,24 @@ impl Kinematics {
                     ),
                 });
             }
-            rho[i] = rho_i;
-            u[i] = u_i;
-            rbs[i] = rb;
+            out.rho[i] = rho_i;
+            out.u[i] = u_i;
+            out.rb[i] = rb;
             // rho_i' = [u^T, ((R b) x u)^T] / u_z . [p'; omega]
             let m = rb.cross(&u_i);
             let row_p = u_i / u_i.z;
             let row_w = m / u_i.z;
             let row = row_w.transpose() * jw;
             for k in 0..3 {
-                j[(i, k)] = row_p[k] + row[k];
+                out.j[(i, k)] = row_p[k] + row[k];
             }
             for k in 3..5 {
-                j[(i, k)] = row[k];
+                out.j[(i, k)] = row[k];
             }
         }
-        Ok(PoseState {
-            r,
-            rho,
-            u,
-            j,
-            jw,
-            rb: rbs,
-        })
+        out.r = r;
+        out.jw = jw;
+        Ok(())
     }
 
     /// Forward kinematics from the sliders of legs 1-5 by Newton, starting from `guess`.
@@ -216,16 +229,29 @@ impl Kinematics {
         guess: &Pose,
         iterations: usize,
     ) -> Result<(Pose, PoseState)> {
+        let mut s = PoseState::zeros();
+        let q = self.forward_into(rho_measured, guess, iterations, &mut s)?;
+        Ok((q, s))
+    }
+
+    /// [`Self::forward_state`] with the state written into `out`.
+    pub fn forward_into(
+        &self,
+        rho_measured: &[f64; 5],
+        guess: &Pose,
+        iterations: usize,
+        out: &mut PoseState,
+    ) -> Result<Pose> {
         let mut q = *guess;
         let mut residual = f64::INFINITY;
         for _ in 0..iterations.max(1) {
-            let s = self.state(&q)?;
-            let f = SVector::<f64, 5>::from_fn(|i, _| s.rho[i] - rho_measured[i]);
+            self.state_into(&q, out)?;
+            let f = SVector::<f64, 5>::from_fn(|i, _| out.rho[i] - rho_measured[i]);
             residual = f.amax();
             if residual < 1e-12 {
-                return Ok((q, s));
+                return Ok(q);
             }
-            let j5 = s.j.fixed_rows::<5>(0).into_owned();
+            let j5 = out.j.fixed_rows::<5>(0).into_owned();
             let dq = j5.lu().solve(&f).ok_or_else(|| Error::Singular {
                 pose: [q[0], q[1], q[2], q[3], q[4]],
                 reason: "the 5 x 5 slider Jacobian is singular".into(),
@@ -235,17 +261,17 @@ impl Kinematics {
                 // Quadratic convergence: the step just taken leaves a residual below 1e-18 m.
                 // The state at the previous iterate is 1e-10 m off, well within what its
                 // Jacobian is used for.
-                return Ok((q, s));
+                return Ok(q);
             }
         }
-        let s = self.state(&q)?;
+        self.state_into(&q, out)?;
         residual = residual.min(
             (0..5)
-                .map(|i| (s.rho[i] - rho_measured[i]).abs())
+                .map(|i| (out.rho[i] - rho_measured[i]).abs())
                 .fold(0.0, f64::max),
         );
         if residual < 1e-9 {
-            Ok((q, s))
+            Ok(q)
         } else {
             Err(Error::NoConvergence {
                 start: [guess[0], guess[1], guess[2], guess[3], guess[4]],

@@ -84,9 +84,14 @@ pub struct Simulation {
     fk_guess: Pose,
     /// The estimate before `fk_guess`: the forward kinematics start from their extrapolation.
     fk_prev: Option<Pose>,
-    /// The desired pose's state at time `.0`, from the end of the last step (the next
-    /// controller tick needs the same one).
-    desired: Option<(f64, PoseState)>,
+    /// The desired pose's state at time `desired_t` (NaN: none), from the end of the last step
+    /// (the next controller tick needs the same one).
+    desired_state: PoseState,
+    desired_t: f64,
+    /// The measured pose's state (the forward kinematics write it here).
+    fk_state: PoseState,
+    /// Work space for the integration stages' states.
+    stage: PoseState,
     /// The plant's mass matrix (factored) and bias forces at `here`, from the end of the last
     /// step: the next step's first stage has the same state and rates.
     here_dynamics: Option<(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised)>,
@@ -94,8 +99,11 @@ pub struct Simulation {
     f_true: Sliders,
     f6_ref: f64,
     f6_meas: f64,
-    /// Pose state and Jacobian rates at the current state (from the end of the last step).
-    here: Option<(PoseState, Rates)>,
+    /// Pose state and Jacobian rates at the current state (from the end of the last step),
+    /// when `here_valid`. The states live in place: the step writes them, nothing copies them.
+    here_state: PoseState,
+    here_rates: Rates,
+    here_valid: bool,
     ticks: usize,
     every: usize,
     steps: usize,
@@ -196,13 +204,18 @@ impl Simulation {
             i_ref: [0.0; 6],
             fk_guess: q0,
             fk_prev: None,
-            desired: None,
+            desired_state: PoseState::zeros(),
+            desired_t: f64::NAN,
+            fk_state: PoseState::zeros(),
+            stage: PoseState::zeros(),
             here_dynamics: None,
             disturbance: 0.0,
             f_true: Sliders::zeros(),
             f6_ref: 0.0,
             f6_meas: 0.0,
-            here: None,
+            here_state: PoseState::zeros(),
+            here_rates: (Sliders::zeros(), nalgebra::Vector3::zeros()),
+            here_valid: false,
             ticks: 0,
             every: every.max(1),
             steps,
@@ -240,34 +253,20 @@ impl Simulation {
         Ok(())
     }
 
-    /// The pose state and Jacobian rates at the current state.
-    fn here(&mut self) -> Result<&(PoseState, Rates)> {
-        if self.here.is_none() {
-            let s = self.kin.state(&self.q)?;
-            let r = self.kin.rates(&s, &self.q, &self.qd);
-            self.here = Some((s, r));
+    /// Makes `here_state` and `here_rates` those of the current state.
+    fn ensure_here(&mut self) -> Result<()> {
+        if !self.here_valid {
+            self.here_dynamics = None;
+            self.kin.state_into(&self.q, &mut self.here_state)?;
+            self.here_rates = self.kin.rates(&self.here_state, &self.q, &self.qd);
+            self.here_valid = true;
         }
-        self.here
-            .as_ref()
-            .ok_or_else(|| Error::Config("no state".into()))
+        Ok(())
     }
 
-    /// The plant's generalised acceleration for motor currents `i` and interference `d`.
-    /// `rates` are `(J_rho' q', J_omega' q')`, evaluated once per step: they change little over
-    /// one step and cost two extra kinematic evaluations each.
-    fn acceleration(
-        &self,
-        q: &Pose,
-        qd: &Pose,
-        i: &[f64; 6],
-        d: f64,
-        rates: &Rates,
-    ) -> Result<Pose> {
-        let s = self.kin.state(q)?;
-        self.acceleration_at(&s, q, qd, i, d, rates)
-    }
-
-    /// [`Self::acceleration`] with the pose state already computed.
+    /// The plant's generalised acceleration at a state whose pose state is `s`, for motor
+    /// currents `i` and interference `d`. `rates` are `(J_rho' q', J_omega' q')`, evaluated once
+    /// per step: they change little over one step and cost two extra kinematic evaluations each.
     fn acceleration_at(
         &self,
         s: &PoseState,
@@ -337,21 +336,25 @@ impl Simulation {
     /// The controllers' tick: commands for the next sample period.
     fn control(&mut self) -> Result<()> {
         let qd_now = self.qd;
-        let (rho, rhod, here_rates) = {
-            let (s, r) = self.here()?;
-            (s.rho, s.j * qd_now, *r)
-        };
+        self.ensure_here()?;
+        let (rho, rhod, here_rates) = (
+            self.here_state.rho,
+            self.here_state.j * qd_now,
+            self.here_rates,
+        );
         let c = &self.cfg.control;
         let sv = &self.cfg.servo;
         let (ks, kt) = (sv.screw_ratio, sv.torque_constant);
         let ts = c.sample_time;
         let des = self.traj.at(self.t);
-        let sd = match self.desired.take() {
-            Some((t, sd)) if t == self.t => sd,
-            _ => self.kin.state(&des.q)?,
-        };
-        let rho_d = sd.rho;
-        let rhod_d = sd.j * des.qd;
+        if self.desired_t != self.t {
+            self.desired_t = f64::NAN;
+            self.kin.state_into(&des.q, &mut self.desired_state)?;
+            self.desired_t = self.t;
+        }
+        let rho_d = self.desired_state.rho;
+        let rhod_d = self.desired_state.j * des.qd;
+        let rhodd6_desired = (self.desired_state.j * des.qdd)[5];
         let kpv = sv.rotor_inertia * c.speed_bandwidth / kt;
         let kiv = kpv * c.speed_bandwidth / 4.0;
         for k in 0..5 {
@@ -386,9 +389,12 @@ impl Simulation {
             Some(prev) => self.fk_guess * 2.0 - prev,
             None => self.fk_guess,
         };
-        let (qm, sm) = self.kin.forward_state(&meas, &guess, 4)?;
+        let qm = self
+            .kin
+            .forward_into(&meas, &guess, 4, &mut self.fk_state)?;
         self.fk_prev = Some(self.fk_guess);
         self.fk_guess = qm;
+        let sm = &self.fk_state;
         let j5 = sm.j.fixed_rows::<5>(0).into_owned();
         let rhod5 = nalgebra::SVector::<f64, 5>::from_fn(|i, _| rhod[i]);
         let qdm = j5.lu().solve(&rhod5).unwrap_or_else(Pose::zeros);
@@ -397,11 +403,11 @@ impl Simulation {
         let (jd_qd, jwd_qd) = if (qm - self.q).amax() < 1e-9 && (qdm - self.qd).amax() < 1e-9 {
             here_rates
         } else {
-            self.kin.rates(&sm, &qm, &qdm)
+            self.kin.rates(sm, &qm, &qdm)
         };
-        let mm = self.nominal.model(&sm, &qdm, &jd_qd, &jwd_qd);
+        let mm = self.nominal.model(sm, &qdm, &jd_qd, &jwd_qd);
         let fprime: Generalised = mm.m * des.qdd + mm.n;
-        let tau = dynamics::min_norm(&sm, &fprime, &[1.0; 6])?;
+        let tau = dynamics::min_norm(sm, &fprime, &[1.0; 6])?;
         self.f6_ref = tau[5];
         let u_f = match &mut self.force {
             ForceController::None => 0.0,
@@ -410,7 +416,7 @@ impl Simulation {
         };
         // Feedforward of the rotor inertia along the desired slider acceleration, with the
         // Jacobian rate of the measured pose (micrometres from the desired one).
-        let rhodd6 = (sd.j * des.qdd)[5] + jd_qd[5];
+        let rhodd6 = rhodd6_desired + jd_qd[5];
         let jm_nom = sv.rotor_inertia * self.cfg.nominal_model.rotor_inertia_factor;
         self.i_ref[5] = ((ks * (self.f6_ref + u_f) + jm_nom * rhodd6 / ks) / kt)
             .clamp(-sv.current_limit, sv.current_limit);
@@ -426,10 +432,8 @@ impl Simulation {
         self.ticks += 1;
         // Currents over the step (mean, for the torque), with the motor speeds held.
         let qd = self.qd;
-        let (rhod, rates0) = {
-            let (s0, rates0) = self.here()?;
-            (s0.j * qd, *rates0)
-        };
+        self.ensure_here()?;
+        let (rhod, rates0) = (self.here_state.j * qd, self.here_rates);
         let mut i_mean = [0.0; 6];
         for k in 0..6 {
             i_mean[k] = self.loops[k].step(&self.cfg.servo, self.i_ref[k], rhod[k] / self.ks(), h);
@@ -447,22 +451,21 @@ impl Simulation {
         // RK4 on (q, q'), the Jacobian rates taken at the middle of the step.
         let (q, v) = (self.q, self.qd);
         // The first stage's mass model is the one the last step ended with.
-        let a1 = match (&self.here, self.here_dynamics.take()) {
-            (Some((s0, _)), Some(mass)) => {
-                self.acceleration_with(&mass, s0, &v, &i_mean, d, &rates0)
-            }
-            (Some((s0, _)), None) => self.acceleration_at(s0, &q, &v, &i_mean, d, &rates0)?,
-            (None, _) => self.acceleration(&q, &v, &i_mean, d, &rates0)?,
+        let a1 = match self.here_dynamics.take() {
+            Some(mass) => self.acceleration_with(&mass, &self.here_state, &v, &i_mean, d, &rates0),
+            None => self.acceleration_at(&self.here_state, &q, &v, &i_mean, d, &rates0)?,
         };
         let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
-        let s2 = self.kin.state(&q2)?;
-        let rates = self.kin.rates(&s2, &q2, &v2);
-        let a2 = self.acceleration_at(&s2, &q2, &v2, &i_mean, d, &rates)?;
+        self.kin.state_into(&q2, &mut self.stage)?;
+        let rates = self.kin.rates(&self.stage, &q2, &v2);
+        let a2 = self.acceleration_at(&self.stage, &q2, &v2, &i_mean, d, &rates)?;
         let mid_rates = rates;
         let (q3, v3) = (q + v2 * (h / 2.0), v + a2 * (h / 2.0));
-        let a3 = self.acceleration(&q3, &v3, &i_mean, d, &rates)?;
+        self.kin.state_into(&q3, &mut self.stage)?;
+        let a3 = self.acceleration_at(&self.stage, &q3, &v3, &i_mean, d, &rates)?;
         let (q4, v4) = (q + v3 * h, v + a3 * h);
-        let a4 = self.acceleration(&q4, &v4, &i_mean, d, &rates)?;
+        self.kin.state_into(&q4, &mut self.stage)?;
+        let a4 = self.acceleration_at(&self.stage, &q4, &v4, &i_mean, d, &rates)?;
         self.q = q + (v + v2 * 2.0 + v3 * 2.0 + v4) * (h / 6.0);
         self.qd = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
         self.t += h;
@@ -470,9 +473,14 @@ impl Simulation {
         let currents: [f64; 6] = core::array::from_fn(|k| self.loops[k].i);
         // The rates of the step's middle serve its end too (they change little over a step).
         let rates = mid_rates;
-        let s = self.kin.state(&self.q)?;
-        let mass = self.mass_at(&s, &self.q, &self.qd, &rates)?;
-        let qdd = self.acceleration_with(&mass, &s, &self.qd, &currents, d, &rates);
+        // The end state is the next step's start: written in place.
+        self.here_valid = false;
+        self.kin.state_into(&self.q, &mut self.here_state)?;
+        self.here_rates = rates;
+        self.here_valid = true;
+        let s = &self.here_state;
+        let mass = self.mass_at(s, &self.q, &self.qd, &rates)?;
+        let qdd = self.acceleration_with(&mass, s, &self.qd, &currents, d, &rates);
         let jd_qd = rates.0;
         let rhod = s.j * self.qd;
         let rhodd = s.j * qdd + jd_qd;
@@ -493,8 +501,11 @@ impl Simulation {
         self.f6_meas = self.f_true[5] + self.cfg.interference.sensor_sigma * noise;
         let des = self.traj.at(self.t);
         // The next tick's controllers need the desired pose's whole state: computed once.
-        let sd = self.kin.state(&des.q)?;
-        let rho_d = sd.rho;
+        self.desired_t = f64::NAN;
+        self.kin.state_into(&des.q, &mut self.desired_state)?;
+        self.desired_t = self.t;
+        let rho_d = self.desired_state.rho;
+        let s = &self.here_state;
         let sample = Sample {
             t: self.t,
             f6_ref: self.f6_ref,
@@ -502,14 +513,12 @@ impl Simulation {
             f6_meas: self.f6_meas,
             rho_d: core::array::from_fn(|k| rho_d[k]),
             rho: core::array::from_fn(|k| s.rho[k]),
-            internal: dynamics::internal_force(&s, &self.f_true),
+            internal: dynamics::internal_force(s, &self.f_true),
             peak_current: currents.iter().fold(0.0f64, |m, c| m.max(c.abs())),
             disturbance: d,
         };
-        // The state at the end of this step starts the next one.
-        self.here = Some((s, rates));
+        // The state at the end of this step starts the next one, with its mass model.
         self.here_dynamics = Some(mass);
-        self.desired = Some((self.t, sd));
         Ok(sample)
     }
 
