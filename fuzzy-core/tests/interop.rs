@@ -276,6 +276,9 @@ fn parse_errors_say_line_and_column() {
     .unwrap_err();
     assert!(e.to_string().starts_with("line 6, column 5:"), "{e}");
     assert!(e.to_string().contains("nosuchmf"), "{e}");
+    let rules = "[System]\nType='mamdani'\n[Input1]\nName='a'\nRange=[0 1]\nMF1='t':'trimf',[0 1 2]\n[Output1]\nName='o'\nRange=[0 1]\nMF1='u':'trimf',[0 1 2]\n[Rules]\nnan, 1 (1) : 1\n";
+    let e = fis::parse(rules).unwrap_err();
+    assert!(e.to_string().contains("not a term index"), "{e}");
 }
 
 #[test]

@@ -272,6 +272,9 @@ fn mf(
 
 /// A rule index's hedges, from its fractional part (Octave's dialect).
 fn hedges_of(x: f64, line: usize, col: usize) -> Result<(usize, bool, Vec<Hedge>)> {
+    if !x.is_finite() {
+        return Err(located(line, col, format!("`{x}` is not a term index")));
+    }
     let not = x < 0.0;
     let a = x.abs();
     let whole = a.trunc();
@@ -649,7 +652,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             if x == 0.0 {
                 continue;
             }
-            if x < 0.0 || x.fract() != 0.0 {
+            if !x.is_finite() || x < 0.0 || x.fract() != 0.0 {
                 return Err(bad(format!(
                     "output index `{x}`: negated or hedged consequents are not supported"
                 )));
