@@ -57,7 +57,8 @@
 #                 fuzzylite's)
 #   text:         list of rules: `if E is NB and (EC is Z or EC is not PS) then U is PB with 0.5`
 #                 (hedges: very, somewhat, extremely, seldom, any, not; `X is any` is always
-#                 true; a condition may name an output: its activation so far, as fuzzylite)
+#                 true; a condition may name an output: its activation so far, as fuzzylite;
+#                 a consequent may carry hedges: `then U is very PB` hedges the activation)
 #   tables:       list of two-input tables; cell (r, c) is the output term of
 #                 `if COLUMNS is column_terms[c] and ROWS is row_terms[r] then OUTPUT is cell`;
 #                 row_terms/column_terms default to all terms of the variable in order; `-` = no rule

@@ -317,6 +317,8 @@ pub struct Engine {
     ops: Vec<Op>,
     loads: Vec<u32>,
     consequents: Vec<(u32, u32)>,
+    /// The hedges of each consequent (parallel to `consequents`; mostly empty).
+    consequent_hedges: Vec<Vec<rule::Hedge>>,
     conjunction: TNorm,
     disjunction: SNorm,
     implication: TNorm,
@@ -596,19 +598,21 @@ impl Engine {
                     position,
                     message,
                 })?;
-            let (prog, cons) = rule::compile_rule(index, text, &parsed, &names, &offsets)?;
-            compiled.push((parsed.weight, prog, cons));
+            let (prog, cons, hedges) = rule::compile_rule(index, text, &parsed, &names, &offsets)?;
+            compiled.push((parsed.weight, prog, cons, hedges));
         }
         // Rules that read outputs, and activation methods other than `general`, need the rules
         // evaluated one by one in their order.
         let ordered = spec.rules.activation != Activation::General
             || compiled
                 .iter()
-                .any(|(_, prog, _)| prog.iter().any(|op| matches!(op, Op::LoadCut(_))));
-        for (weight, prog, cons) in compiled {
+                .any(|(_, prog, ..)| prog.iter().any(|op| matches!(op, Op::LoadCut(_))));
+        let mut consequent_hedges = Vec::new();
+        for (weight, prog, cons, hedges) in compiled {
             // `L L And` into a per-term output: the pair fast path.
-            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false) =
-                (prog.as_slice(), cons.as_slice(), ordered)
+            let plain = hedges.iter().all(Vec::is_empty);
+            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false, true) =
+                (prog.as_slice(), cons.as_slice(), ordered, plain)
             {
                 let out = &outputs[*o as usize];
                 if weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum {
@@ -645,6 +649,7 @@ impl Engine {
             };
             let cons_start = consequents.len() as u32;
             consequents.extend_from_slice(&cons);
+            consequent_hedges.extend(hedges);
             rules.push(CompiledRule {
                 body,
                 weight,
@@ -704,6 +709,7 @@ impl Engine {
             ops,
             loads,
             consequents,
+            consequent_hedges,
         })
     }
 
@@ -1085,11 +1091,15 @@ impl Engine {
         if !(a > 0.0) {
             return;
         }
-        for &(o, t) in
-            &self.consequents[r.cons_start as usize..(r.cons_start + r.cons_len) as usize]
+        let range = r.cons_start as usize..(r.cons_start + r.cons_len) as usize;
+        for (&(o, t), hedges) in self.consequents[range.clone()]
+            .iter()
+            .zip(&self.consequent_hedges[range])
         {
             let out = &self.outputs[o as usize];
-            if a < out.threshold {
+            // Consequent hedges change the activation the term receives (as fuzzylite).
+            let a = hedges.iter().rev().fold(a, |v, h| h.apply(v));
+            if !(a > 0.0) || a < out.threshold {
                 continue;
             }
             let c = &mut s.cuts[out.cut_offset + t as usize];

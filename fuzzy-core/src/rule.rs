@@ -114,6 +114,9 @@ pub struct Rule {
     pub antecedent: Antecedent,
     /// `(output variable, term)` pairs.
     pub consequents: Vec<(String, String)>,
+    /// The hedges of each consequent, in the order written (the last applies first): they
+    /// change the activation the consequent receives (`then U is very PB`, as fuzzylite).
+    pub consequent_hedges: Vec<Vec<Hedge>>,
     /// The weight (default 1), in `[0, 1]`.
     pub weight: f64,
 }
@@ -354,18 +357,35 @@ pub fn parse_rule(text: &str) -> core::result::Result<Rule, (usize, String)> {
     let antecedent = p.expr(0)?;
     p.expect_kw("then")?;
     let mut consequents = Vec::new();
+    let mut consequent_hedges = Vec::new();
     loop {
         let v = p.name("an output variable")?;
         p.expect_kw("is")?;
-        if let Tok::Word(w, pos) = *p.peek() {
-            if Hedge::from_word(&w.to_ascii_lowercase()).is_some() {
-                if let Some(Tok::Word(..)) = p.toks.get(p.pos + 1) {
-                    return Err((pos, format!("hedge `{w}` in a consequent is not supported")));
-                }
+        // Hedges: words before the term (a term may itself be called `very`).
+        let mut hedges = Vec::new();
+        while let Tok::Word(w, pos) = *p.peek() {
+            let Some(h) = Hedge::from_word(&w.to_ascii_lowercase()) else {
+                break;
+            };
+            let next_is_name = match p.toks.get(p.pos + 1) {
+                Some(Tok::Word(n, _)) => !KEYWORDS.iter().any(|k| is_kw(n, k)),
+                _ => false,
+            };
+            if !next_is_name {
+                break;
+            }
+            if h == Hedge::Any {
+                return Err((pos, "`any` cannot qualify a consequent".into()));
+            }
+            hedges.push(h);
+            p.bump();
+            if hedges.len() > 16 {
+                return Err((p.at(), "too many hedges".into()));
             }
         }
         let t = p.name("a term")?;
         consequents.push((v, t));
+        consequent_hedges.push(hedges);
         if !p.keyword("and") {
             break;
         }
@@ -392,6 +412,7 @@ pub fn parse_rule(text: &str) -> core::result::Result<Rule, (usize, String)> {
         Ok(Rule {
             antecedent,
             consequents,
+            consequent_hedges,
             weight,
         })
     } else {
@@ -461,7 +482,11 @@ impl core::fmt::Display for Rule {
             if i > 0 {
                 write!(f, " and ")?;
             }
-            write!(f, "{v} is {t}")?;
+            write!(f, "{v} is ")?;
+            for h in self.consequent_hedges.get(i).into_iter().flatten() {
+                write!(f, "{} ", h.word())?;
+            }
+            write!(f, "{t}")?;
         }
         if self.weight != 1.0 {
             write!(f, " with {}", self.weight)?;
@@ -560,8 +585,9 @@ fn compile_expr(
     Ok(())
 }
 
-/// A compiled rule: the antecedent program and the `(output, term)` consequents.
-pub(crate) type CompiledRule = (Vec<Op>, Vec<(u32, u32)>);
+/// A compiled rule: the antecedent program and the `(output, term)` consequents with their
+/// hedges.
+pub(crate) type CompiledRule = (Vec<Op>, Vec<(u32, u32)>, Vec<Vec<Hedge>>);
 
 /// Compiles a parsed rule against the engine's names: `(ops, consequents)`.
 pub(crate) fn compile_rule(
@@ -600,7 +626,7 @@ pub(crate) fn compile_rule(
         })?;
         cons.push((o as u32, k as u32));
     }
-    Ok((ops, cons))
+    Ok((ops, cons, rule.consequent_hedges.clone()))
 }
 
 /// Expands a rule table into text rules, row by row. `terms_of(name)` lists a variable's terms.
@@ -709,8 +735,20 @@ mod tests {
         assert!(msg.contains("expected `)`"), "{msg}");
         let (_, msg) = parse_rule("if A is x then O is o extra").unwrap_err();
         assert!(msg.contains("end of the rule"), "{msg}");
+        let r = parse_rule("if A is x then O is very o and P is not somewhat p").unwrap();
+        assert_eq!(
+            r.consequent_hedges,
+            [vec![Hedge::Very], vec![Hedge::Not, Hedge::Somewhat]]
+        );
+        assert_eq!(
+            r.to_string(),
+            "if A is x then O is very o and P is not somewhat p"
+        );
+        // A term may be called like a hedge.
+        let r = parse_rule("if A is x then O is very").unwrap();
+        assert_eq!(r.consequents[0].1, "very");
         assert!(
-            parse_rule("if A is x then O is very o")
+            parse_rule("if A is x then O is any o")
                 .unwrap_err()
                 .1
                 .contains("consequent")

@@ -267,3 +267,26 @@ fn activation_methods_survive_fll_and_yaml() {
     assert!("highest two".parse::<fuzzy_core::Activation>().is_err());
     assert!("threshold => 1".parse::<fuzzy_core::Activation>().is_err());
 }
+
+#[test]
+fn consequent_hedges_change_the_activation_a_term_receives() {
+    let base = engine("", "");
+    let mut spec = base.spec().clone();
+    spec.rules.text = vec![
+        "if x is a then u is very ten".into(),
+        "if x is b then u is somewhat twenty".into(),
+    ];
+    let e = Engine::new(spec.clone()).unwrap();
+    // x = 0.4: a 0.2 -> very 0.04; b 0.8 -> somewhat sqrt(0.8).
+    let (wa, wb) = (0.04, 0.8f64.sqrt());
+    close(eval(&e, 0.4, 0.0), (wa * 10.0 + wb * 20.0) / (wa + wb));
+    // Through .fll and back, the same; .fis cannot say it.
+    let back = fuzzy_core::io::fll::parse(&fuzzy_core::io::fll::write(&spec).unwrap()).unwrap();
+    close(
+        eval(&Engine::new(back).unwrap(), 0.4, 0.0),
+        (wa * 10.0 + wb * 20.0) / (wa + wb),
+    );
+    spec.outputs[0].terms.truncate(3); // constants only: .fis can say those
+    let e = fuzzy_core::io::fis::write(&spec).unwrap_err().to_string();
+    assert!(e.contains("hedges on a consequent"), "{e}");
+}

@@ -802,6 +802,9 @@ fn rule_indices(spec: &EngineSpec, text: &str) -> Result<(Vec<String>, Vec<Strin
             .ok_or_else(|| unsupported("an unknown term"))?;
         ins[k] = format!("{}{}{frac}", if not { "-" } else { "" }, t + 1);
     }
+    if rule.consequent_hedges.iter().any(|h| !h.is_empty()) {
+        return Err(unsupported("hedges on a consequent cannot be written"));
+    }
     let mut outs = alloc::vec![String::from("0"); spec.outputs.len()];
     for (v, t) in &rule.consequents {
         let k = spec
