@@ -45,6 +45,8 @@
 #   default:      (outputs only) value when no rule fires (may be .nan); without it that is an error
 #   lock_previous: (outputs only) when no rule fires keep the last finite value (default false)
 #   lock_range:   (outputs only) clamp the value to the range (default false)
+#   enabled:      false disables the variable as fuzzylite does: propositions about it are 0, and
+#                 a disabled output is NaN and receives nothing (default true)
 #
 # rules
 #   conjunction:  t-norm of `and`: minimum (default), product, bounded_difference,

@@ -123,8 +123,9 @@ pub fn report(engine: &Engine) -> Result<String, String> {
         let names: Vec<&str> = v.terms.iter().map(|t| t.name.as_str()).collect();
         let _ = writeln!(
             s,
-            "input  {} [{}, {}], {:?}: {} terms: {}",
+            "input  {}{} [{}, {}], {:?}: {} terms: {}",
             v.name,
+            if v.enabled { "" } else { " (disabled)" },
             v.range[0],
             v.range[1],
             v.out_of_range,
@@ -139,8 +140,9 @@ pub fn report(engine: &Engine) -> Result<String, String> {
             .map_or("none (an error)".to_string(), |d| d.to_string());
         let _ = writeln!(
             s,
-            "output {} [{}, {}], {}, aggregation {:?}, default {default}: {} terms: {}",
+            "output {}{} [{}, {}], {}, aggregation {:?}, default {default}: {} terms: {}",
             v.name,
+            if v.enabled { "" } else { " (disabled)" },
             v.range[0],
             v.range[1],
             v.defuzzifier,

@@ -211,6 +211,7 @@ struct Output {
     weighted: Option<Vec<TermValue>>,
     lock_previous: bool,
     lock_range: bool,
+    enabled: bool,
 }
 
 /// What a Takagi-Sugeno consequent term is worth.
@@ -394,6 +395,13 @@ impl Names for NameTable<'_> {
             .terms
             .iter()
             .position(|t| t.name == term)
+    }
+    fn enabled(&self, output: bool, i: usize) -> bool {
+        if output {
+            self.spec.outputs.get(i).is_none_or(|v| v.enabled)
+        } else {
+            self.spec.inputs.get(i).is_none_or(|v| v.enabled)
+        }
     }
 }
 
@@ -904,6 +912,11 @@ impl Engine {
         self.activate(s);
         for (o, y) in outputs.iter_mut().enumerate() {
             let out = &self.outputs[o];
+            if !out.enabled {
+                s.values[o] = f64::NAN;
+                *y = f64::NAN;
+                continue;
+            }
             let mut v = match self.defuzzify(o, s) {
                 Some(v) => v,
                 None => {
@@ -1528,7 +1541,7 @@ fn stack_depth(prog: &[Op]) -> usize {
     let mut max = 0;
     for op in prog {
         match op {
-            Op::Load(_) | Op::LoadCut(_) => d += 1,
+            Op::Load(_) | Op::LoadCut(_) | Op::Zero => d += 1,
             Op::And | Op::Or => d = d.saturating_sub(1),
             Op::Hedge(_) | Op::Not => {}
         }
@@ -1550,6 +1563,7 @@ fn run_program(
         match *op {
             Op::Load(i) => stack.push(mu[i as usize]),
             Op::LoadCut(i) => stack.push(cuts[i as usize]),
+            Op::Zero => stack.push(0.0),
             Op::Hedge(h) => {
                 if let Some(t) = stack.last_mut() {
                     *t = h.apply(*t);
@@ -1687,6 +1701,7 @@ fn build_output(
             weighted: Some(values),
             lock_previous: v.lock_previous,
             lock_range: v.lock_range,
+            enabled: v.enabled,
         });
     }
     if let Some((k, t)) = v.terms.iter().enumerate().find(|(_, t)| {
@@ -1774,6 +1789,7 @@ fn build_output(
         weighted: None,
         lock_previous: v.lock_previous,
         lock_range: v.lock_range,
+        enabled: v.enabled,
     })
 }
 
@@ -2059,6 +2075,7 @@ mod tests {
                 name: "x".into(),
                 range: [-5.0, 5.0],
                 out_of_range: OutOfRange::AsGiven,
+                enabled: true,
                 terms: ins,
             }],
             outputs: vec![OutputSpec {
@@ -2069,6 +2086,7 @@ mod tests {
                 default: None,
                 lock_previous: false,
                 lock_range: false,
+                enabled: true,
                 terms,
             }],
             rules: RuleBaseSpec {

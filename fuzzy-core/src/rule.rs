@@ -501,6 +501,8 @@ pub(crate) trait Names {
     fn input_term(&self, input: usize, term: &str) -> Option<usize>;
     fn output(&self, name: &str) -> Option<usize>;
     fn output_term(&self, output: usize, term: &str) -> Option<usize>;
+    /// Whether input `i` (or output `i`, with `output`) is enabled.
+    fn enabled(&self, output: bool, i: usize) -> bool;
 }
 
 /// One step of a compiled antecedent, evaluated on a small stack.
@@ -511,6 +513,8 @@ pub(crate) enum Op {
     /// Push the activation so far of the output term with this flat cut index (a proposition
     /// about an output, as fuzzylite chains rule blocks).
     LoadCut(u32),
+    /// Push 0: a proposition about a disabled variable, whatever its hedges.
+    Zero,
     /// Apply a hedge to the top.
     Hedge(Hedge),
     /// Conjunction of the top two.
@@ -550,6 +554,10 @@ fn compile_expr(
                     names.input_term(v, term)
                 }
                 .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                if !names.enabled(false, v) {
+                    out.push(Op::Zero);
+                    return Ok(());
+                }
                 out.push(Op::Load((offsets.inputs[v] + t) as u32));
             } else {
                 let v = names
@@ -561,6 +569,10 @@ fn compile_expr(
                     names.output_term(v, term)
                 }
                 .ok_or_else(|| (variable.clone(), Some(term.clone())))?;
+                if !names.enabled(true, v) {
+                    out.push(Op::Zero);
+                    return Ok(());
+                }
                 out.push(Op::LoadCut((offsets.outputs[v] + t) as u32));
             }
             for h in hedges.iter().rev() {
@@ -612,6 +624,7 @@ pub(crate) fn compile_rule(
         },
     })?;
     let mut cons = Vec::new();
+    let mut hedges = Vec::new();
     for (v, t) in &rule.consequents {
         let o = names.output(v).ok_or_else(|| Error::UnknownVariable {
             index,
@@ -625,8 +638,19 @@ pub(crate) fn compile_rule(
             term: t.clone(),
         })?;
         cons.push((o as u32, k as u32));
+        hedges.push(
+            rule.consequent_hedges
+                .get(cons.len() - 1)
+                .cloned()
+                .unwrap_or_default(),
+        );
+        if !names.enabled(true, o) {
+            // A disabled output receives nothing.
+            cons.pop();
+            hedges.pop();
+        }
     }
-    Ok((ops, cons, rule.consequent_hedges.clone()))
+    Ok((ops, cons, hedges))
 }
 
 /// Expands a rule table into text rules, row by row. `terms_of(name)` lists a variable's terms.

@@ -64,8 +64,20 @@ pub struct InputSpec {
     /// What to do with values outside the range.
     #[serde(default, skip_serializing_if = "OutOfRange::is_default")]
     pub out_of_range: OutOfRange,
+    /// A disabled input (fuzzylite's `enabled: false`) makes every proposition about it 0,
+    /// whatever its hedges; it still takes a value. Default true.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub enabled: bool,
     /// The terms.
     pub terms: Vec<TermSpec>,
+}
+
+fn yes() -> bool {
+    true
+}
+
+fn is_true(b: &bool) -> bool {
+    *b
 }
 
 /// An output variable.
@@ -93,6 +105,10 @@ pub struct OutputSpec {
     /// Clamp the defuzzified value to the range (fuzzylite's `lock-range` on an output).
     #[serde(default, skip_serializing_if = "is_false")]
     pub lock_range: bool,
+    /// A disabled output (fuzzylite's `enabled: false`) is not computed: it is NaN, no rule
+    /// fires into it, and propositions about it are 0. Default true.
+    #[serde(default = "yes", skip_serializing_if = "is_true")]
+    pub enabled: bool,
     /// The terms.
     pub terms: Vec<TermSpec>,
 }

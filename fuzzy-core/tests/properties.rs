@@ -289,6 +289,8 @@ fn build_spec(
             } else {
                 fuzzy_core::OutOfRange::Clamp
             },
+            // Now and then a disabled input: its propositions are 0.
+            enabled: i != 2,
             terms: terms(fs),
         })
         .collect();
@@ -303,6 +305,7 @@ fn build_spec(
             default: *default,
             lock_previous: false,
             lock_range: i % 2 == 1,
+            enabled: true,
             terms: terms(fs),
         })
         .collect();

@@ -290,3 +290,48 @@ fn consequent_hedges_change_the_activation_a_term_receives() {
     let e = fuzzy_core::io::fis::write(&spec).unwrap_err().to_string();
     assert!(e.contains("hedges on a consequent"), "{e}");
 }
+
+#[test]
+fn disabled_variables_as_fuzzylite() {
+    let fll = "Engine: d
+InputVariable: a
+  enabled: true
+  range: 0 1
+  term: x Triangle -1 0 1
+InputVariable: b
+  enabled: false
+  range: 0 1
+  term: y Triangle -1 0 1
+OutputVariable: o
+  range: 0 1
+  defuzzifier: WeightedAverage TakagiSugeno
+  aggregation: none
+  default: -1
+  term: z Constant 0.5
+  term: w Constant 0.25
+OutputVariable: off
+  enabled: false
+  range: 0 1
+  defuzzifier: WeightedAverage
+  aggregation: none
+  default: 7
+  term: q Constant 1
+RuleBlock: r
+  rule: if a is x and b is y then o is z
+  rule: if a is x or not b is y then o is w and off is q
+";
+    let spec = fuzzy_core::io::fll::parse(fll).unwrap();
+    assert!(!spec.inputs[1].enabled && !spec.outputs[1].enabled);
+    let e = Engine::new(spec.clone()).unwrap();
+    // a = 0.25: x = 0.75. Rule 1: min(0.75, 0) = 0, does not fire. Rule 2: max(0.75, 0) (the
+    // disabled proposition is 0 whatever its `not`) into w; the disabled output is NaN.
+    let out = e.eval(&[0.25, 0.0]).unwrap();
+    assert_eq!(out[0], 0.25);
+    assert!(out[1].is_nan());
+    // Kept through .fll and YAML; .fis cannot say it.
+    let back = fuzzy_core::io::fll::parse(&fuzzy_core::io::fll::write(&spec).unwrap()).unwrap();
+    assert!(!back.inputs[1].enabled && !back.outputs[1].enabled);
+    let y = fuzzy_core::io::yaml::parse(&fuzzy_core::io::yaml::write(&spec).unwrap()).unwrap();
+    assert!(!y.inputs[1].enabled && !y.outputs[1].enabled);
+    assert!(fuzzy_core::io::fis::write(&spec).is_err());
+}

@@ -560,6 +560,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             name,
             range,
             out_of_range: OutOfRange::AsGiven,
+            enabled: true,
             terms,
         });
     }
@@ -576,6 +577,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             default: Some(0.5 * (range[0] + range[1])),
             lock_previous: false,
             lock_range: false,
+            enabled: true,
             terms,
         });
     }
@@ -831,6 +833,11 @@ fn rule_indices(spec: &EngineSpec, text: &str) -> Result<(Vec<String>, Vec<Strin
 pub fn write(spec: &EngineSpec) -> Result<String> {
     let rules = crate::engine::expanded_rules(spec)?;
     let r = &spec.rules;
+    if spec.inputs.iter().any(|v| !v.enabled) || spec.outputs.iter().any(|v| !v.enabled) {
+        return Err(Error::Unsupported(
+            "disabled variables cannot be written in .fis".into(),
+        ));
+    }
     if r.activation != Activation::General {
         return Err(Error::Unsupported(
             "activation methods other than `general` cannot be written in .fis".into(),

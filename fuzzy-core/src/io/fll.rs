@@ -9,8 +9,8 @@
 //! fuzzylite does (`firing_threshold`), and a defuzzifier without resolution takes fuzzylite's
 //! default, 100.
 //!
-//! Not expressible, and so an error rather than a silent change: disabled variables or rule
-//! blocks, term heights, `Binary` terms, Tsukamoto defuzzification, `NormalizedSum`, several rule
+//! Not expressible, and so an error rather than a silent change: disabled rule blocks, term
+//! heights, `Binary` terms, Tsukamoto defuzzification, `NormalizedSum`, several rule
 //! blocks with different operators. Written: an exact, trapezoid or sampled integration (fuzzylite
 //! integrates only by the midpoint rule). Written with a change of meaning, and so documented
 //! here: an output without a default is written with `default: nan` (fuzzylite has no "error
@@ -453,6 +453,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                         name: value.into(),
                         range: [f64::NAN, f64::NAN],
                         out_of_range: OutOfRange::AsGiven,
+                        enabled: true,
                         terms: Vec::new(),
                     });
                 } else {
@@ -470,6 +471,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                         default: Some(f64::NAN),
                         lock_previous: false,
                         lock_range: false,
+                        enabled: true,
                         terms: Vec::new(),
                     });
                 }
@@ -495,12 +497,26 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 }
             }
             (_, "enabled") => {
-                if !boolean(value, line, vcol)? {
-                    return Err(located(
-                        line,
-                        vcol,
-                        "disabled variables and rule blocks are not supported",
-                    ));
+                let on = boolean(value, line, vcol)?;
+                match section {
+                    Section::Input => {
+                        if let Some(v) = spec.inputs.last_mut() {
+                            v.enabled = on;
+                        }
+                    }
+                    Section::Output => {
+                        if let Some(v) = spec.outputs.last_mut() {
+                            v.enabled = on;
+                        }
+                    }
+                    _ if !on => {
+                        return Err(located(
+                            line,
+                            vcol,
+                            "disabled rule blocks (and engines) are not supported",
+                        ));
+                    }
+                    _ => {}
                 }
             }
             (Section::Input | Section::Output, "range") => {
@@ -759,7 +775,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
     }
     for v in &spec.inputs {
         let _ = writeln!(s, "InputVariable: {}", v.name);
-        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  enabled: {}", v.enabled);
         let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
         let _ = writeln!(s, "  lock-range: {}", v.out_of_range == OutOfRange::Clamp);
         for t in &v.terms {
@@ -799,7 +815,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
             snorm_name(v.aggregation)
         };
         let _ = writeln!(s, "OutputVariable: {}", v.name);
-        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  enabled: {}", v.enabled);
         let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
         let _ = writeln!(s, "  lock-range: {}", v.lock_range);
         let _ = writeln!(s, "  aggregation: {aggregation}");
