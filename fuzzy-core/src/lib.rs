@@ -1,9 +1,11 @@
 //! # fuzzy-core
 //!
-//! A Mamdani fuzzy inference engine for control: linguistic variables with Gaussian and the usual
-//! family of membership functions, rules as text (`if E is NB and EC is NB then U is PB`) or as a
-//! two-input rule table like a controller's textbook matrix, t-norms and s-norms, and
-//! defuzzification with the centroid above all. The centroid is computed **exactly** (no grid:
+//! A fuzzy inference engine for control, Mamdani and Takagi-Sugeno: linguistic variables with
+//! Gaussian and the usual families of membership functions (MATLAB's and fuzzylite's), rules as
+//! text (`if E is NB and EC is NB then U is PB`) or as a two-input rule table like a controller's
+//! textbook matrix, t-norms and s-norms, fuzzylite's activation methods, and defuzzification with
+//! the centroid above all. Rule bases come from YAML, fuzzylite's `.fll` or MATLAB's and Octave's
+//! `.fis` ([`io`]) and go back out the same way. The centroid is computed **exactly** (no grid:
 //! closed form on every smooth piece of the aggregated set) or on the grid of a reference tool,
 //! reproducing fuzzylite (midpoint rule), Octave (trapezoid rule) and MATLAB (sample sums) to
 //! 1e-12, at a cost that does not grow with the grid.
