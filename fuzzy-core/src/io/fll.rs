@@ -10,8 +10,9 @@
 //! default, 100.
 //!
 //! Not expressible, and so an error rather than a silent change: disabled rule blocks, term
-//! heights, `Binary` terms, Tsukamoto defuzzification, `NormalizedSum`, several rule
-//! blocks with different operators. Written: an exact, trapezoid or sampled integration (fuzzylite
+//! heights, `Binary` terms, Tsukamoto defuzzification, several rule blocks with different
+//! operators. (`NormalizedSum` is read as `BoundedSum`, which it equals in fuzzylite 6 and 7.)
+//! Written: an exact, trapezoid or sampled integration (fuzzylite
 //! integrates only by the midpoint rule). Written with a change of meaning, and so documented
 //! here: an output without a default is written with `default: nan` (fuzzylite has no "error
 //! when nothing fires"), and the firing threshold is fuzzylite's own whatever the engine's.
@@ -72,7 +73,8 @@ fn snorm(name: &str) -> Option<Option<SNorm>> {
         "none" | "" => return Some(None),
         "Maximum" => SNorm::Maximum,
         "AlgebraicSum" => SNorm::ProbabilisticSum,
-        "BoundedSum" => SNorm::BoundedSum,
+        // fuzzylite 6 and 7 compute NormalizedSum as (a + b) / max(1, a + b): BoundedSum.
+        "BoundedSum" | "NormalizedSum" => SNorm::BoundedSum,
         "DrasticSum" => SNorm::DrasticSum,
         "EinsteinSum" => SNorm::EinsteinSum,
         "HamacherSum" => SNorm::HamacherSum,
