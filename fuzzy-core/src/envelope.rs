@@ -9,7 +9,7 @@
 //! `mu` and `x mu` are closed form (erf and exp, or polynomials), and a grid sum over the piece is
 //! the difference of two prefix sums of the tabulated term.
 
-use crate::math::{erf_diff, exp, fmax, fmin, ln, sqrt};
+use crate::math::{erf_diff, exp, fmax, fmin, ln, ln_call, sqrt};
 
 /// An elementary function on one segment of the real line.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -411,11 +411,11 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
 #[inline]
 fn log_quad(s: &Shape, x: f64) -> (f64, f64, f64) {
     match *s {
-        Shape::Const(v) => (ln(v), 0.0, 0.0),
+        Shape::Const(v) => (ln_call(v), 0.0, 0.0),
         Shape::Gauss { mean, sigma, scale } => {
             let inv = 1.0 / (sigma * sigma);
             let d = x - mean;
-            (ln(scale) - 0.5 * d * d * inv, -d * inv, -0.5 * inv)
+            (ln_call(scale) - 0.5 * d * d * inv, -d * inv, -0.5 * inv)
         }
         Shape::Linear { .. } => (f64::NAN, f64::NAN, f64::NAN),
     }
@@ -472,6 +472,10 @@ fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
         if v <= 0.0 {
             return Some(a);
         }
+        if let Shape::Const(sv) = *s {
+            // Two constants: the log-domain test below, `ln(sv / v) > TOL`, without the logs.
+            return if sv > v * (1.0 + TOL) { Some(a) } else { None };
+        }
     }
     let (ls, ds, hs) = log_quad(s, a);
     let (ld, dd, hd) = log_quad(d, a);
@@ -524,7 +528,11 @@ pub struct Envelope {
     pub(crate) stack: alloc::vec::Vec<(u32, f64, u8)>,
     /// Per term: plateau edge `sqrt(-ln c)` and `erf` at it (NaN until needed).
     pub(crate) plateau: alloc::vec::Vec<(f64, f64)>,
+    /// The active terms' clipped segments: slots reused from one build to the next (a
+    /// `Segments` is large, so they are filled in place, never moved).
     terms: alloc::vec::Vec<(u32, f64, Segments)>,
+    /// How many of `terms` the current build uses.
+    n_terms: usize,
     cursor: alloc::vec::Vec<usize>,
 }
 
@@ -536,6 +544,7 @@ impl Envelope {
             stack: alloc::vec::Vec::with_capacity(terms + 1),
             plateau: alloc::vec::Vec::with_capacity(terms),
             terms: alloc::vec::Vec::with_capacity(terms),
+            n_terms: 0,
             cursor: alloc::vec::Vec::with_capacity(terms),
         }
     }
@@ -551,29 +560,34 @@ impl Envelope {
         hi: f64,
     ) -> bool {
         self.pieces.clear();
-        self.terms.clear();
+        self.n_terms = 0;
         self.cursor.clear();
         for (k, (segs, &c)) in term_segments.iter().zip(cuts).enumerate() {
             if c > 0.0 {
-                let mut out = Segments::default();
-                implicate(segs, c, how, lo, hi, &mut out);
-                if out.overflowed() || segs.overflowed() {
+                if self.terms.len() == self.n_terms {
+                    self.terms.push((0, 0.0, Segments::default()));
+                }
+                let slot = &mut self.terms[self.n_terms];
+                implicate(segs, c, how, lo, hi, &mut slot.2);
+                if slot.2.overflowed() || segs.overflowed() {
                     return false;
                 }
-                if out.len > 0 {
-                    let factor = if how == Implication::Scale { c } else { 1.0 };
-                    self.terms.push((k as u32, factor, out));
+                if slot.2.len > 0 {
+                    slot.0 = k as u32;
+                    slot.1 = if how == Implication::Scale { c } else { 1.0 };
+                    self.n_terms += 1;
                     self.cursor.push(0);
                 }
             }
         }
-        if self.terms.is_empty() {
+        let n_terms = self.n_terms;
+        if n_terms == 0 {
             return true;
         }
         // Dominant term at lo.
         let mut d = 0;
         let mut best = f64::NEG_INFINITY;
-        for (j, (_, _, segs)) in self.terms.iter().enumerate() {
+        for (j, (_, _, segs)) in self.terms[..n_terms].iter().enumerate() {
             let v = segs.items[0].shape.value(lo);
             if v > best {
                 best = v;
@@ -583,7 +597,7 @@ impl Envelope {
         let mut dseg = 0usize;
         let mut x = lo;
         let eps = 1e-12 * (hi - lo);
-        let total: usize = self.terms.iter().map(|t| t.2.len).sum();
+        let total: usize = self.terms[..n_terms].iter().map(|t| t.2.len).sum();
         let mut guard = 4 * total * total + 64;
         loop {
             if guard == 0 {
@@ -594,7 +608,7 @@ impl Envelope {
             let dend = fmin(self.terms[d].2.items[dseg].hi, hi);
             let mut next = dend;
             let mut who: Option<(usize, usize)> = None;
-            for j in 0..self.terms.len() {
+            for j in 0..n_terms {
                 if j == d {
                     continue;
                 }
@@ -622,7 +636,7 @@ impl Envelope {
                 }
             }
             if next > x {
-                let (term, factor, _) = self.terms[d];
+                let (term, factor) = (self.terms[d].0, self.terms[d].1);
                 self.pieces.push(Piece {
                     lo: x,
                     hi: next,

@@ -14,15 +14,8 @@
 //! an evaluation computes.
 
 use crate::envelope::{Envelope, Piece, PieceSink, Shape, UNKNOWN, signed_erfc};
-use crate::math::{erfc, exp, fmax, fmin, ln, sqrt};
+use crate::math::{erfc, exp, fmax, fmin, ln_call, sqrt};
 use alloc::vec::Vec;
-
-/// `ln` behind a call boundary: LLVM treats the `ln` intrinsic as free to speculate and would
-/// compute it on the branch that already has the logarithm.
-#[inline(never)]
-fn ln_call(x: f64) -> f64 {
-    ln(x)
-}
 
 const FRAC_1_SQRT_2: f64 = core::f64::consts::FRAC_1_SQRT_2;
 

@@ -51,6 +51,13 @@ mod imp {
 
 pub use imp::{cos, exp, ln, powf, sqrt};
 
+/// `ln` behind a call boundary: LLVM treats the `ln` intrinsic as free to speculate, and hoists
+/// it above the branches that make it unnecessary (computing `ln 0` on paths that return early).
+#[inline(never)]
+pub fn ln_call(x: f64) -> f64 {
+    ln(x)
+}
+
 /// The error function (no platform version exists in `std`).
 #[inline]
 pub fn erf(x: f64) -> f64 {
