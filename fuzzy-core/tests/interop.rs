@@ -282,6 +282,18 @@ fn parse_errors_say_line_and_column() {
 }
 
 #[test]
+fn a_function_term_named_like_its_type_keeps_its_formula() {
+    let text = "Engine: f\nInputVariable: a\n  range: 0 1\n  term: t Triangle 0 0.5 1\nOutputVariable: o\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: MyFunction Function a * 2 + 1\nRuleBlock:\n  rule: if a is t then o is MyFunction\n";
+    let spec = fll::parse(text).unwrap();
+    assert_eq!(
+        spec.outputs[0].terms[0].function,
+        fuzzy_core::MembershipFunction::Function {
+            expression: "a * 2 + 1".into()
+        }
+    );
+}
+
+#[test]
 fn yaml_alias_bombs_are_refused_quickly() {
     let mut doc = String::from("a: &a [\"x\",\"x\",\"x\",\"x\",\"x\",\"x\",\"x\",\"x\",\"x\"]\n");
     let names = ["b", "c", "d", "e", "f", "g", "h", "i", "j"];

@@ -135,8 +135,9 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
         return Err(located(line, col, "a term needs a name and a type"));
     };
     if kind == "Function" {
-        let at = value.find("Function").map_or(0, |i| i + "Function".len());
-        let expression = value[at..].trim().to_string();
+        // The formula is the rest of the line after the name and the type (it may hold spaces).
+        let after_name = value.trim_start()[name.len()..].trim_start();
+        let expression = after_name["Function".len()..].trim().to_string();
         if expression.is_empty() {
             return Err(located(line, col, "a Function term needs a formula"));
         }
