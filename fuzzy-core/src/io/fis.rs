@@ -1,5 +1,5 @@
 //! MATLAB's and Octave's `.fis`: [`parse`] a fuzzy inference system into an [`EngineSpec`],
-//! [`write`] one back.
+//! [`write()`] one back.
 //!
 //! Read: `[System]`, `[Input N]`, `[Output N]`, `[Rules]`, version 2.0 and older files, and
 //! Octave's dialect (`#` and `%` comments, spaces around `=`, hedges as the fractional part of a

@@ -1,4 +1,4 @@
-//! The fuzzylite language (`.fll`): [`parse`] an engine into an [`EngineSpec`], [`write`] one
+//! The fuzzylite language (`.fll`): [`parse`] an engine into an [`EngineSpec`], [`write()`] one
 //! back.
 //!
 //! Read: `Engine`, `InputVariable` and `OutputVariable` with every option (`enabled`, `range`,

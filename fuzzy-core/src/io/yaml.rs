@@ -1,4 +1,4 @@
-//! YAML rule bases: [`parse`] a string into an [`EngineSpec`], [`write`] one back. The schema is
+//! YAML rule bases: [`parse`] a string into an [`EngineSpec`], [`write()`] one back. The schema is
 //! documented, with comments, in `examples/rule-bases/paper_table1.yaml`.
 
 use crate::error::{Error, Result};
