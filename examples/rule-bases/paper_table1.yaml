@@ -27,6 +27,7 @@
 #                   concave      inflection != end (fuzzylite Concave)
 #                   cosine, spike   center, width (> 0) (fuzzylite Cosine, Spike)
 #                   discrete     points: [[x, y], ...], x not decreasing (fuzzylite Discrete)
+#                   scaled       height (>= 0), function: { type: SHAPE, ... } (a term's height)
 #                 and, in Takagi-Sugeno outputs only:
 #                   linear       coefficients: [c_1 .. c_n] or [c_1 .. c_n, c_0] over the inputs
 #                   function     expression: a formula of the variables (`sin(x1) / x1`; `x` is

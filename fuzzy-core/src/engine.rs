@@ -2042,7 +2042,16 @@ mod tests {
             (0.05f64..0.9).prop_map(|value| M::Constant { value }),
         ]
         .boxed();
-        if gauss { g } else { l }
+        let family = if gauss { g } else { l };
+        // Now and then a term with a height (fuzzylite's), through the same walks.
+        prop_oneof![
+            3 => family.clone(),
+            1 => (family, 0.2f64..1.0).prop_map(|(f, height)| M::Scaled {
+                height,
+                function: Box::new(f),
+            }),
+        ]
+        .boxed()
     }
 
     /// An engine whose cuts are the input memberships of `x`: rule k maps term k to term k.

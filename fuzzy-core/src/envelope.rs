@@ -179,6 +179,25 @@ impl Segments {
         }
         self.len = j;
     }
+    /// Multiplies every segment's values by `h >= 0` (a term's height).
+    pub fn scale(&mut self, h: f64) {
+        for s in &mut self.items[..self.len] {
+            s.shape = match s.shape {
+                Shape::Const(v) => Shape::Const(v * h),
+                Shape::Linear { slope, x0, y0 } => Shape::Linear {
+                    slope: slope * h,
+                    x0,
+                    y0: y0 * h,
+                },
+                Shape::Gauss { mean, sigma, scale } => Shape::Gauss {
+                    mean,
+                    sigma,
+                    scale: scale * h,
+                },
+            };
+        }
+    }
+
     /// The segments.
     pub fn as_slice(&self) -> &[Segment] {
         &self.items[..self.len]

@@ -188,6 +188,14 @@ pub enum MembershipFunction {
         /// The formula.
         expression: String,
     },
+    /// Another shape times `height` (fuzzylite's term height, its optional last parameter):
+    /// `{ type: scaled, height: 0.5, function: { type: triangle, a: 0, b: 1, c: 2 } }`.
+    Scaled {
+        /// The factor, finite and `>= 0`.
+        height: f64,
+        /// The shape scaled (not a Takagi-Sugeno consequent, not itself scaled).
+        function: alloc::boxed::Box<MembershipFunction>,
+    },
 }
 
 /// Linear interpolation through sorted points, flat beyond the ends (fuzzylite `Discrete`).
@@ -283,6 +291,10 @@ impl MembershipFunction {
             Self::Spike { center, width } => exp(-(10.0 / width * (x - center)).abs()),
             Self::Discrete { ref points } => discrete(points, x),
             Self::Linear { .. } | Self::Function { .. } => f64::NAN,
+            Self::Scaled {
+                height,
+                ref function,
+            } => height * function.degree(x),
             Self::Gaussian { mean, sigma } => {
                 let t = (x - mean) / sigma;
                 exp(-0.5 * t * t)
@@ -363,6 +375,10 @@ impl MembershipFunction {
         match *self {
             Self::Constant { value } => value.abs().max(1.0),
             Self::Discrete { ref points } => points.iter().fold(1.0, |m, p| p[1].abs().max(m)),
+            Self::Scaled {
+                height,
+                ref function,
+            } => height * function.degree_bound(),
             _ => 1.0,
         }
     }
@@ -390,6 +406,7 @@ impl MembershipFunction {
             Self::Discrete { .. } => "discrete",
             Self::Linear { .. } => "linear",
             Self::Function { .. } => "function",
+            Self::Scaled { .. } => "scaled",
         }
     }
 
@@ -548,6 +565,24 @@ impl MembershipFunction {
                 }
                 Ok(())
             }
+            Self::Scaled {
+                height,
+                ref function,
+            } => {
+                finite("height", height)?;
+                if height < 0.0 {
+                    return Err(format!("height must be >= 0, got {height}"));
+                }
+                if matches!(
+                    **function,
+                    Self::Scaled { .. } | Self::Linear { .. } | Self::Function { .. }
+                ) {
+                    return Err(format!("a `{}` term cannot be scaled", function.kind()));
+                }
+                function
+                    .validate()
+                    .map_err(|m| format!("{} {m}", function.kind()))
+            }
             Self::Function { ref expression } => crate::expression::Expression::parse(expression)
                 .map(|_| ())
                 .map_err(|(at, m)| format!("expression `{expression}`, column {}: {m}", at + 1)),
@@ -577,6 +612,7 @@ impl MembershipFunction {
                 out[2] = center + 0.5 * width;
                 return 3;
             }
+            Self::Scaled { function, .. } => return function.kinks(out),
             Self::Discrete { points } => {
                 let n = points.len().min(4);
                 for (o, p) in out.iter_mut().zip(points) {
@@ -827,6 +863,16 @@ impl MembershipFunction {
                 if out.overflowed() {
                     return false;
                 }
+            }
+            Self::Scaled {
+                height,
+                ref function,
+            } => {
+                if !function.segments(out) {
+                    return false;
+                }
+                out.scale(height);
+                return true;
             }
             _ => return false,
         }

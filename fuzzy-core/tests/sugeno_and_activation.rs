@@ -335,3 +335,64 @@ RuleBlock: r
     assert!(!y.inputs[1].enabled && !y.outputs[1].enabled);
     assert!(fuzzy_core::io::fis::write(&spec).is_err());
 }
+
+#[test]
+fn term_heights_as_fuzzylite() {
+    let fll = "Engine: h
+InputVariable: a
+  range: 0 1
+  term: lo Triangle -1 0 1 0.5
+  term: hi Discrete 0 0 1 1 0.8
+OutputVariable: o
+  range: 0 1
+  defuzzifier: Centroid 100
+  default: nan
+  term: x Triangle 0 0.25 0.5 0.5
+  term: y Ramp 0.5 1 0.9
+RuleBlock: r
+  rule: if a is lo then o is x
+  rule: if a is hi then o is y
+";
+    let spec = fuzzy_core::io::fll::parse(fll).unwrap();
+    let lo = &spec.inputs[0].terms[0].function;
+    assert!(matches!(lo, fuzzy_core::MembershipFunction::Scaled { height, .. } if *height == 0.5));
+    assert_eq!(lo.degree(0.0), 0.5);
+    assert_eq!(spec.inputs[0].terms[1].function.degree(0.5), 0.4);
+    let e = Engine::new(spec.clone()).unwrap();
+    // a = 0.5: lo 0.25, hi 0.4. The set: min(0.25, 0.5 tri) and min(0.4, 0.9 ramp), summed on
+    // fuzzylite's 100 midpoints, by hand.
+    let (tri, ramp) = (
+        |x: f64| {
+            0.5 * if x <= 0.25 {
+                x / 0.25
+            } else {
+                ((0.5 - x) / 0.25).max(0.0)
+            }
+        },
+        |x: f64| 0.9 * ((x - 0.5) / 0.5).clamp(0.0, 1.0),
+    );
+    let (mut m0, mut m1) = (0.0, 0.0);
+    for i in 0..100 {
+        let x = (i as f64 + 0.5) / 100.0;
+        let v = tri(x).min(0.25).max(ramp(x).min(0.4));
+        m0 += v;
+        m1 += v * x;
+    }
+    assert!((e.eval(&[0.5,]).unwrap()[0] - m1 / m0).abs() < 1e-12);
+    // The exact centroid through the same scaled segments agrees with a fine grid.
+    let mut exact = spec.clone();
+    exact.outputs[0].defuzzifier = "centroid".parse().unwrap();
+    let mut fine = spec.clone();
+    fine.outputs[0].defuzzifier = "centroid-midpoint:100000".parse().unwrap();
+    let (a, b) = (
+        Engine::new(exact).unwrap().eval(&[0.5]).unwrap()[0],
+        Engine::new(fine).unwrap().eval(&[0.5]).unwrap()[0],
+    );
+    assert!((a - b).abs() < 1e-8, "{a} vs {b}");
+    // Through .fll and YAML, the same engine; .fis has no heights.
+    let back = fuzzy_core::io::fll::parse(&fuzzy_core::io::fll::write(&spec).unwrap()).unwrap();
+    assert_eq!(back.inputs, spec.inputs);
+    let y = fuzzy_core::io::yaml::parse(&fuzzy_core::io::yaml::write(&spec).unwrap()).unwrap();
+    assert_eq!(y.inputs, spec.inputs);
+    assert!(fuzzy_core::io::fis::write(&spec).is_err());
+}

@@ -9,8 +9,8 @@
 //! fuzzylite does (`firing_threshold`), and a defuzzifier without resolution takes fuzzylite's
 //! default, 100.
 //!
-//! Not expressible, and so an error rather than a silent change: disabled rule blocks, term
-//! heights, `Binary` terms, Tsukamoto defuzzification, several rule blocks with different
+//! Not expressible, and so an error rather than a silent change: disabled rule blocks,
+//! `Binary` terms, Tsukamoto defuzzification, several rule blocks with different
 //! operators. (`NormalizedSum` is read as `BoundedSum`, which it equals in fuzzylite 6 and 7.)
 //! Written: an exact, trapezoid or sampled integration (fuzzylite
 //! integrates only by the midpoint rule). Written with a change of meaning, and so documented
@@ -150,21 +150,27 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
     for w in words {
         p.push(number(w, line, col)?);
     }
+    // One parameter more than the shape takes is fuzzylite's term height (not for constants).
+    let arity = match kind {
+        "Triangle" | "Bell" => 3,
+        "Trapezoid" | "GaussianProduct" | "SigmoidDifference" | "SigmoidProduct" | "PiShape" => 4,
+        "Rectangle" | "Gaussian" | "Sigmoid" | "SShape" | "ZShape" | "Ramp" | "Concave"
+        | "Cosine" | "Spike" => 2,
+        _ => usize::MAX,
+    };
+    let mut height = None;
+    if p.len() == arity.wrapping_add(1) {
+        height = p.pop();
+    }
     let need = |n: usize| -> Result<()> {
         if p.len() == n {
             Ok(())
-        } else if p.len() == n + 1 {
-            Err(located(
-                line,
-                col,
-                format!("term `{name}`: term heights are not supported"),
-            ))
         } else {
             Err(located(
                 line,
                 col,
                 format!(
-                    "term `{name}`: {kind} takes {n} parameters, got {}",
+                    "term `{name}`: {kind} takes {n} parameters (and an optional height), got {}",
                     p.len()
                 ),
             ))
@@ -280,14 +286,9 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
             M::Constant { value: p[0] }
         }
         "Discrete" => {
+            // An odd count ends with the height.
             if p.len() % 2 == 1 {
-                return Err(located(
-                    line,
-                    col,
-                    format!(
-                        "term `{name}`: a Discrete term takes x y pairs (an odd count is a height, which is not supported)"
-                    ),
-                ));
+                height = p.pop();
             }
             M::Discrete {
                 points: p.chunks(2).map(|c| [c[0], c[1]]).collect(),
@@ -301,6 +302,13 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
                 format!("term `{name}`: unknown or unsupported term type `{other}`"),
             ));
         }
+    };
+    let function = match height {
+        Some(height) if height != 1.0 => M::Scaled {
+            height,
+            function: alloc::boxed::Box::new(function),
+        },
+        _ => function,
     };
     Ok(TermSpec {
         name: name.into(),
@@ -704,8 +712,13 @@ pub(crate) fn num(x: f64) -> String {
 }
 
 fn term_line(t: &TermSpec) -> String {
+    format!("  term: {} {}\n", t.name, term_body(&t.function))
+}
+
+/// `TYPE PARAMETERS` of a term, its height last.
+fn term_body(f: &M) -> String {
     let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
-    let body = match &t.function {
+    match f {
         M::Triangle { a, b, c } => format!("Triangle {}", p(&[*a, *b, *c])),
         M::Trapezoid { a, b, c, d } => format!("Trapezoid {}", p(&[*a, *b, *c, *d])),
         M::Rectangle { start, end } => format!("Rectangle {}", p(&[*start, *end])),
@@ -754,8 +767,8 @@ fn term_line(t: &TermSpec) -> String {
         }
         M::Linear { coefficients } => format!("Linear {}", p(coefficients)),
         M::Function { expression } => format!("Function {expression}"),
-    };
-    format!("  term: {} {body}\n", t.name)
+        M::Scaled { height, function } => format!("{} {}", term_body(function), num(*height)),
+    }
 }
 
 /// fuzzylite's spelling of an activation method: ours, capitalised (`Highest 2`).
