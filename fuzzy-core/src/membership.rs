@@ -370,6 +370,158 @@ impl MembershipFunction {
         }
     }
 
+    /// The shape named `kind` (its YAML `type`) from its parameters in the order its fields are
+    /// declared, e.g. `("gaussian", [mean, sigma])`; `None` for an unknown name or a shape that
+    /// is not a fixed list of numbers (discrete, linear, function, scaled). The file formats map
+    /// their own names and parameter orders onto this one form.
+    pub fn from_params(kind: &str, p: &[f64]) -> Option<MembershipFunction> {
+        let n = match kind {
+            "constant" => 1,
+            "gaussian" | "sigmoid" | "s_shape" | "z_shape" | "rectangle" | "ramp" | "concave"
+            | "cosine" | "spike" => 2,
+            "triangle" | "bell" => 3,
+            "gaussian2" | "trapezoid" | "diff_sigmoid" | "prod_sigmoid" | "pi_shape" => 4,
+            _ => return None,
+        };
+        if p.len() != n {
+            return None;
+        }
+        Some(match kind {
+            "constant" => Self::Constant { value: p[0] },
+            "gaussian" => Self::Gaussian {
+                mean: p[0],
+                sigma: p[1],
+            },
+            "sigmoid" => Self::Sigmoid {
+                slope: p[0],
+                center: p[1],
+            },
+            "s_shape" => Self::SShape {
+                start: p[0],
+                end: p[1],
+            },
+            "z_shape" => Self::ZShape {
+                start: p[0],
+                end: p[1],
+            },
+            "rectangle" => Self::Rectangle {
+                start: p[0],
+                end: p[1],
+            },
+            "ramp" => Self::Ramp {
+                start: p[0],
+                end: p[1],
+            },
+            "concave" => Self::Concave {
+                inflection: p[0],
+                end: p[1],
+            },
+            "cosine" => Self::Cosine {
+                center: p[0],
+                width: p[1],
+            },
+            "spike" => Self::Spike {
+                center: p[0],
+                width: p[1],
+            },
+            "triangle" => Self::Triangle {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+            },
+            "bell" => Self::Bell {
+                width: p[0],
+                slope: p[1],
+                center: p[2],
+            },
+            "gaussian2" => Self::Gaussian2 {
+                mean1: p[0],
+                sigma1: p[1],
+                mean2: p[2],
+                sigma2: p[3],
+            },
+            "trapezoid" => Self::Trapezoid {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+            "diff_sigmoid" => Self::DiffSigmoid {
+                slope1: p[0],
+                center1: p[1],
+                slope2: p[2],
+                center2: p[3],
+            },
+            "prod_sigmoid" => Self::ProdSigmoid {
+                slope1: p[0],
+                center1: p[1],
+                slope2: p[2],
+                center2: p[3],
+            },
+            _ => Self::PiShape {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+        })
+    }
+
+    /// The inverse of [`MembershipFunction::from_params`]: the parameters in field order, or
+    /// `None` for the shapes that are not a fixed list of numbers.
+    pub fn params(&self) -> Option<Vec<f64>> {
+        Some(match *self {
+            Self::Constant { value } => alloc::vec![value],
+            Self::Gaussian { mean, sigma } => alloc::vec![mean, sigma],
+            Self::Sigmoid { slope, center } => alloc::vec![slope, center],
+            Self::SShape { start, end }
+            | Self::ZShape { start, end }
+            | Self::Rectangle { start, end }
+            | Self::Ramp { start, end } => alloc::vec![start, end],
+            Self::Concave { inflection, end } => alloc::vec![inflection, end],
+            Self::Cosine { center, width } | Self::Spike { center, width } => {
+                alloc::vec![center, width]
+            }
+            Self::Triangle { a, b, c } => alloc::vec![a, b, c],
+            Self::Bell {
+                width,
+                slope,
+                center,
+            } => alloc::vec![width, slope, center],
+            Self::Gaussian2 {
+                mean1,
+                sigma1,
+                mean2,
+                sigma2,
+            } => alloc::vec![mean1, sigma1, mean2, sigma2],
+            Self::Trapezoid { a, b, c, d } | Self::PiShape { a, b, c, d } => {
+                alloc::vec![a, b, c, d]
+            }
+            Self::DiffSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            }
+            | Self::ProdSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            } => alloc::vec![slope1, center1, slope2, center2],
+            Self::Discrete { .. }
+            | Self::Linear { .. }
+            | Self::Function { .. }
+            | Self::Scaled { .. } => return None,
+        })
+    }
+
+    /// Whether this is a Takagi-Sugeno consequent (linear or formula), which has no membership
+    /// degree of its own.
+    pub fn is_consequent(&self) -> bool {
+        matches!(self, Self::Linear { .. } | Self::Function { .. })
+    }
+
     /// An upper bound of the degree over all `x` (1, or the value of a constant).
     pub fn degree_bound(&self) -> f64 {
         match *self {
@@ -878,5 +1030,44 @@ impl MembershipFunction {
         }
         out.drop_empty();
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every fixed shape goes to its parameters and back, and names itself by its YAML type.
+    #[test]
+    fn params_round_trip() {
+        for kind in [
+            "constant",
+            "gaussian",
+            "sigmoid",
+            "s_shape",
+            "z_shape",
+            "rectangle",
+            "ramp",
+            "concave",
+            "cosine",
+            "spike",
+            "triangle",
+            "bell",
+            "gaussian2",
+            "trapezoid",
+            "diff_sigmoid",
+            "prod_sigmoid",
+            "pi_shape",
+        ] {
+            let n = (1..=4)
+                .find(|&n| MembershipFunction::from_params(kind, &[0.5; 4][..n]).is_some())
+                .unwrap();
+            let p: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+            let f = MembershipFunction::from_params(kind, &p).unwrap();
+            assert_eq!(f.kind(), kind);
+            assert_eq!(f.params().unwrap(), p, "{kind}");
+        }
+        assert!(MembershipFunction::from_params("triangle", &[1.0, 2.0]).is_none());
+        assert!(MembershipFunction::from_params("blob", &[1.0]).is_none());
     }
 }

@@ -23,7 +23,7 @@
 //! name for. [`notes`] lists what it says differently (the integration, the firing threshold,
 //! clamped inputs, defaults, lock-previous).
 
-use super::located;
+use super::{ShapeName, located, shape_from, shape_to};
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction as M;
@@ -141,133 +141,48 @@ fn count(s: &str, line: usize, col: usize) -> Result<usize> {
     }
 }
 
-fn mf(
-    kind: &str,
-    p: &[f64],
-    line: usize,
-    col: usize,
-    n_inputs: usize,
-) -> Result<crate::membership::MembershipFunction> {
-    let need = |n: usize| -> Result<()> {
-        if p.len() == n {
-            Ok(())
-        } else {
-            Err(located(
-                line,
-                col,
-                format!("{kind} takes {n} parameters, got {}", p.len()),
-            ))
-        }
+/// MATLAB's names and parameter orders of the shapes (`gaussmf [sigma c]`, `gauss2mf
+/// [sig1 c1 sig2 c2]`; the rest in our field order).
+const SHAPES: &[ShapeName] = &[
+    ("trimf", "triangle", &[0, 1, 2]),
+    ("trapmf", "trapezoid", &[0, 1, 2, 3]),
+    ("gaussmf", "gaussian", &[1, 0]),
+    ("gauss2mf", "gaussian2", &[1, 0, 3, 2]),
+    ("gbellmf", "bell", &[0, 1, 2]),
+    ("sigmf", "sigmoid", &[0, 1]),
+    ("dsigmf", "diff_sigmoid", &[0, 1, 2, 3]),
+    ("psigmf", "prod_sigmoid", &[0, 1, 2, 3]),
+    ("smf", "s_shape", &[0, 1]),
+    ("zmf", "z_shape", &[0, 1]),
+    ("pimf", "pi_shape", &[0, 1, 2, 3]),
+    ("constant", "constant", &[0]),
+];
+
+fn mf(kind: &str, p: &[f64], line: usize, col: usize, n_inputs: usize) -> Result<M> {
+    let count = |n: usize| {
+        located(
+            line,
+            col,
+            format!("{kind} takes {n} parameters, got {}", p.len()),
+        )
     };
-    Ok(match kind {
-        "trimf" => {
-            need(3)?;
-            M::Triangle {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-            }
+    if kind == "linear" {
+        if p.len() != n_inputs + 1 {
+            return Err(count(n_inputs + 1));
         }
-        "trapmf" => {
-            need(4)?;
-            M::Trapezoid {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            }
-        }
-        "gaussmf" => {
-            need(2)?;
-            M::Gaussian {
-                sigma: p[0],
-                mean: p[1],
-            }
-        }
-        "gauss2mf" => {
-            need(4)?;
-            M::Gaussian2 {
-                sigma1: p[0],
-                mean1: p[1],
-                sigma2: p[2],
-                mean2: p[3],
-            }
-        }
-        "gbellmf" => {
-            need(3)?;
-            M::Bell {
-                width: p[0],
-                slope: p[1],
-                center: p[2],
-            }
-        }
-        "sigmf" => {
-            need(2)?;
-            M::Sigmoid {
-                slope: p[0],
-                center: p[1],
-            }
-        }
-        "dsigmf" | "psigmf" => {
-            need(4)?;
-            let (slope1, center1, slope2, center2) = (p[0], p[1], p[2], p[3]);
-            if kind == "dsigmf" {
-                M::DiffSigmoid {
-                    slope1,
-                    center1,
-                    slope2,
-                    center2,
-                }
-            } else {
-                M::ProdSigmoid {
-                    slope1,
-                    center1,
-                    slope2,
-                    center2,
-                }
-            }
-        }
-        "smf" => {
-            need(2)?;
-            M::SShape {
-                start: p[0],
-                end: p[1],
-            }
-        }
-        "zmf" => {
-            need(2)?;
-            M::ZShape {
-                start: p[0],
-                end: p[1],
-            }
-        }
-        "pimf" => {
-            need(4)?;
-            M::PiShape {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            }
-        }
-        "constant" => {
-            need(1)?;
-            M::Constant { value: p[0] }
-        }
-        "linear" => {
-            need(n_inputs + 1)?;
-            M::Linear {
-                coefficients: p.to_vec(),
-            }
-        }
-        other => {
-            return Err(located(
-                line,
-                col,
-                format!("unknown membership function type `{other}`"),
-            ));
-        }
-    })
+        return Ok(M::Linear {
+            coefficients: p.to_vec(),
+        });
+    }
+    match shape_from(SHAPES, kind, p) {
+        Some(Ok(f)) => Ok(f),
+        Some(Err(n)) => Err(count(n)),
+        None => Err(located(
+            line,
+            col,
+            format!("unknown membership function type `{kind}`"),
+        )),
+    }
 }
 
 /// A rule index's hedges, from its fractional part (Octave's dialect).
@@ -682,43 +597,13 @@ fn num(x: f64) -> String {
     super::fll::num(x)
 }
 
-fn mf_text(f: &crate::membership::MembershipFunction) -> Option<(&'static str, Vec<f64>)> {
-    Some(match f {
-        M::Triangle { a, b, c } => ("trimf", alloc::vec![*a, *b, *c]),
-        M::Trapezoid { a, b, c, d } => ("trapmf", alloc::vec![*a, *b, *c, *d]),
-        M::Rectangle { start, end } => ("trapmf", alloc::vec![*start, *start, *end, *end]),
-        M::Gaussian { mean, sigma } => ("gaussmf", alloc::vec![*sigma, *mean]),
-        M::Gaussian2 {
-            mean1,
-            sigma1,
-            mean2,
-            sigma2,
-        } => ("gauss2mf", alloc::vec![*sigma1, *mean1, *sigma2, *mean2]),
-        M::Bell {
-            width,
-            slope,
-            center,
-        } => ("gbellmf", alloc::vec![*width, *slope, *center]),
-        M::Sigmoid { slope, center } => ("sigmf", alloc::vec![*slope, *center]),
-        M::DiffSigmoid {
-            slope1,
-            center1,
-            slope2,
-            center2,
-        } => ("dsigmf", alloc::vec![*slope1, *center1, *slope2, *center2]),
-        M::ProdSigmoid {
-            slope1,
-            center1,
-            slope2,
-            center2,
-        } => ("psigmf", alloc::vec![*slope1, *center1, *slope2, *center2]),
-        M::SShape { start, end } => ("smf", alloc::vec![*start, *end]),
-        M::ZShape { start, end } => ("zmf", alloc::vec![*start, *end]),
-        M::PiShape { a, b, c, d } => ("pimf", alloc::vec![*a, *b, *c, *d]),
-        M::Constant { value } => ("constant", alloc::vec![*value]),
-        M::Linear { coefficients } => ("linear", coefficients.clone()),
-        _ => return None,
-    })
+fn mf_text(f: &M) -> Option<(&'static str, Vec<f64>)> {
+    match f {
+        // trapmf with vertical sides is the same function.
+        M::Rectangle { start, end } => Some(("trapmf", alloc::vec![*start, *start, *end, *end])),
+        M::Linear { coefficients } => Some(("linear", coefficients.clone())),
+        _ => shape_to(SHAPES, f),
+    }
 }
 
 /// A rule as index lists: `(inputs, outputs, weight, connection)`.

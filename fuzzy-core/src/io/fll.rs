@@ -17,7 +17,7 @@
 //! here: an output without a default is written with `default: nan` (fuzzylite has no "error
 //! when nothing fires"), and the firing threshold is fuzzylite's own whatever the engine's.
 
-use super::located;
+use super::{ShapeName, located, shape_arity, shape_from, shape_to};
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction as M;
@@ -29,6 +29,28 @@ use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use core::fmt::Write as _;
+
+/// fuzzylite's names and parameter orders of the shapes.
+const SHAPES: &[ShapeName] = &[
+    ("Triangle", "triangle", &[0, 1, 2]),
+    ("Trapezoid", "trapezoid", &[0, 1, 2, 3]),
+    ("Rectangle", "rectangle", &[0, 1]),
+    ("Gaussian", "gaussian", &[0, 1]),
+    ("GaussianProduct", "gaussian2", &[0, 1, 2, 3]),
+    // Bell center width slope; Sigmoid inflection slope; Sigmoid* left rising falling right.
+    ("Bell", "bell", &[1, 2, 0]),
+    ("Sigmoid", "sigmoid", &[1, 0]),
+    ("SigmoidDifference", "diff_sigmoid", &[1, 0, 2, 3]),
+    ("SigmoidProduct", "prod_sigmoid", &[1, 0, 2, 3]),
+    ("SShape", "s_shape", &[0, 1]),
+    ("ZShape", "z_shape", &[0, 1]),
+    ("PiShape", "pi_shape", &[0, 1, 2, 3]),
+    ("Ramp", "ramp", &[0, 1]),
+    ("Concave", "concave", &[0, 1]),
+    ("Cosine", "cosine", &[0, 1]),
+    ("Spike", "spike", &[0, 1]),
+    ("Constant", "constant", &[0]),
+];
 
 /// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
 pub const DEFAULT_RESOLUTION: usize = 100;
@@ -151,140 +173,12 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
         p.push(number(w, line, col)?);
     }
     // One parameter more than the shape takes is fuzzylite's term height (not for constants).
-    let arity = match kind {
-        "Triangle" | "Bell" => 3,
-        "Trapezoid" | "GaussianProduct" | "SigmoidDifference" | "SigmoidProduct" | "PiShape" => 4,
-        "Rectangle" | "Gaussian" | "Sigmoid" | "SShape" | "ZShape" | "Ramp" | "Concave"
-        | "Cosine" | "Spike" => 2,
-        _ => usize::MAX,
-    };
     let mut height = None;
-    if p.len() == arity.wrapping_add(1) {
-        height = p.pop();
+    match shape_arity(SHAPES, kind) {
+        Some(n) if kind != "Constant" && p.len() == n + 1 => height = p.pop(),
+        _ => {}
     }
-    let need = |n: usize| -> Result<()> {
-        if p.len() == n {
-            Ok(())
-        } else {
-            Err(located(
-                line,
-                col,
-                format!(
-                    "term `{name}`: {kind} takes {n} parameters (and an optional height), got {}",
-                    p.len()
-                ),
-            ))
-        }
-    };
     let function = match kind {
-        "Triangle" => {
-            need(3)?;
-            M::Triangle {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-            }
-        }
-        "Trapezoid" => {
-            need(4)?;
-            M::Trapezoid {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            }
-        }
-        "Rectangle" => {
-            need(2)?;
-            M::Rectangle {
-                start: p[0],
-                end: p[1],
-            }
-        }
-        "Gaussian" => {
-            need(2)?;
-            M::Gaussian {
-                mean: p[0],
-                sigma: p[1],
-            }
-        }
-        "GaussianProduct" => {
-            need(4)?;
-            M::Gaussian2 {
-                mean1: p[0],
-                sigma1: p[1],
-                mean2: p[2],
-                sigma2: p[3],
-            }
-        }
-        "Bell" => {
-            need(3)?;
-            M::Bell {
-                center: p[0],
-                width: p[1],
-                slope: p[2],
-            }
-        }
-        "Sigmoid" => {
-            need(2)?;
-            M::Sigmoid {
-                center: p[0],
-                slope: p[1],
-            }
-        }
-        "SigmoidDifference" | "SigmoidProduct" => {
-            need(4)?;
-            let (center1, slope1, slope2, center2) = (p[0], p[1], p[2], p[3]);
-            if kind == "SigmoidDifference" {
-                M::DiffSigmoid {
-                    slope1,
-                    center1,
-                    slope2,
-                    center2,
-                }
-            } else {
-                M::ProdSigmoid {
-                    slope1,
-                    center1,
-                    slope2,
-                    center2,
-                }
-            }
-        }
-        "SShape" | "ZShape" | "Ramp" | "Concave" | "Cosine" | "Spike" => {
-            need(2)?;
-            let (a, b) = (p[0], p[1]);
-            match kind {
-                "SShape" => M::SShape { start: a, end: b },
-                "ZShape" => M::ZShape { start: a, end: b },
-                "Ramp" => M::Ramp { start: a, end: b },
-                "Concave" => M::Concave {
-                    inflection: a,
-                    end: b,
-                },
-                "Cosine" => M::Cosine {
-                    center: a,
-                    width: b,
-                },
-                _ => M::Spike {
-                    center: a,
-                    width: b,
-                },
-            }
-        }
-        "PiShape" => {
-            need(4)?;
-            M::PiShape {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            }
-        }
-        "Constant" => {
-            need(1)?;
-            M::Constant { value: p[0] }
-        }
         "Discrete" => {
             // An odd count ends with the height.
             if p.len() % 2 == 1 {
@@ -295,13 +189,26 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
             }
         }
         "Linear" => M::Linear { coefficients: p },
-        other => {
-            return Err(located(
-                line,
-                col,
-                format!("term `{name}`: unknown or unsupported term type `{other}`"),
-            ));
-        }
+        _ => match shape_from(SHAPES, kind, &p) {
+            Some(Ok(f)) => f,
+            Some(Err(n)) => {
+                return Err(located(
+                    line,
+                    col,
+                    format!(
+                        "term `{name}`: {kind} takes {n} parameters (and an optional height), got {}",
+                        p.len()
+                    ),
+                ));
+            }
+            None => {
+                return Err(located(
+                    line,
+                    col,
+                    format!("term `{name}`: unknown or unsupported term type `{kind}`"),
+                ));
+            }
+        },
     };
     let function = match height {
         Some(height) if height != 1.0 => M::Scaled {
@@ -711,67 +618,36 @@ pub(crate) fn num(x: f64) -> String {
     }
 }
 
-fn term_line(t: &TermSpec) -> String {
-    format!("  term: {} {}\n", t.name, term_body(&t.function))
+fn term_line(t: &TermSpec) -> Result<String> {
+    let body = term_body(&t.function).ok_or_else(|| {
+        Error::Unsupported(format!(
+            "term `{}`: a `{}` term has no .fll form",
+            t.name,
+            t.function.kind()
+        ))
+    })?;
+    Ok(format!("  term: {} {body}\n", t.name))
 }
 
 /// `TYPE PARAMETERS` of a term, its height last.
-fn term_body(f: &M) -> String {
+fn term_body(f: &M) -> Option<String> {
     let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
-    match f {
-        M::Triangle { a, b, c } => format!("Triangle {}", p(&[*a, *b, *c])),
-        M::Trapezoid { a, b, c, d } => format!("Trapezoid {}", p(&[*a, *b, *c, *d])),
-        M::Rectangle { start, end } => format!("Rectangle {}", p(&[*start, *end])),
-        M::Gaussian { mean, sigma } => format!("Gaussian {}", p(&[*mean, *sigma])),
-        M::Gaussian2 {
-            mean1,
-            sigma1,
-            mean2,
-            sigma2,
-        } => format!("GaussianProduct {}", p(&[*mean1, *sigma1, *mean2, *sigma2])),
-        M::Bell {
-            width,
-            slope,
-            center,
-        } => format!("Bell {}", p(&[*center, *width, *slope])),
-        M::Sigmoid { slope, center } => format!("Sigmoid {}", p(&[*center, *slope])),
-        M::DiffSigmoid {
-            slope1,
-            center1,
-            slope2,
-            center2,
-        } => format!(
-            "SigmoidDifference {}",
-            p(&[*center1, *slope1, *slope2, *center2])
-        ),
-        M::ProdSigmoid {
-            slope1,
-            center1,
-            slope2,
-            center2,
-        } => format!(
-            "SigmoidProduct {}",
-            p(&[*center1, *slope1, *slope2, *center2])
-        ),
-        M::SShape { start, end } => format!("SShape {}", p(&[*start, *end])),
-        M::ZShape { start, end } => format!("ZShape {}", p(&[*start, *end])),
-        M::PiShape { a, b, c, d } => format!("PiShape {}", p(&[*a, *b, *c, *d])),
-        M::Constant { value } => format!("Constant {}", num(*value)),
-        M::Ramp { start, end } => format!("Ramp {}", p(&[*start, *end])),
-        M::Concave { inflection, end } => format!("Concave {}", p(&[*inflection, *end])),
-        M::Cosine { center, width } => format!("Cosine {}", p(&[*center, *width])),
-        M::Spike { center, width } => format!("Spike {}", p(&[*center, *width])),
+    Some(match f {
         M::Discrete { points } => {
             let flat: Vec<f64> = points.iter().flatten().copied().collect();
             format!("Discrete {}", p(&flat))
         }
         M::Linear { coefficients } => format!("Linear {}", p(coefficients)),
         M::Function { expression } => format!("Function {expression}"),
-        M::Scaled { height, function } => format!("{} {}", term_body(function), num(*height)),
-    }
+        M::Scaled { height, function } => format!("{} {}", term_body(function)?, num(*height)),
+        // Every other shape has its fuzzylite name.
+        _ => {
+            let (name, params) = shape_to(SHAPES, f)?;
+            format!("{name} {}", p(&params))
+        }
+    })
 }
 
-/// fuzzylite's spelling of an activation method: ours, capitalised (`Highest 2`).
 fn activation_text(a: Activation) -> String {
     let t = a.to_string();
     let mut c = t.chars();
@@ -795,7 +671,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
         let _ = writeln!(s, "  lock-range: {}", v.out_of_range == OutOfRange::Clamp);
         for t in &v.terms {
-            s.push_str(&term_line(t));
+            s.push_str(&term_line(t)?);
         }
     }
     for v in &spec.outputs {
@@ -839,7 +715,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         let _ = writeln!(s, "  default: {}", num(v.default.unwrap_or(f64::NAN)));
         let _ = writeln!(s, "  lock-previous: {}", v.lock_previous);
         for t in &v.terms {
-            s.push_str(&term_line(t));
+            s.push_str(&term_line(t)?);
         }
     }
     let r = &spec.rules;

@@ -92,6 +92,45 @@ pub fn read_file(path: impl AsRef<std::path::Path>, format: Option<Format>) -> R
     format.parse(&read_text(path)?)
 }
 
+/// A file format's name for a shape: `(the format's name, ours (the YAML type), order)`, where
+/// `order` says where each of our parameters (in field order) stands in the format's list:
+/// `ours[i] = file[order[i]]`.
+pub(crate) type ShapeName = (&'static str, &'static str, &'static [usize]);
+
+/// The shape a format names `name` with parameters `p`: `None` if the format has no such name,
+/// `Some(Err(n))` if it takes `n` parameters and got another count.
+pub(crate) fn shape_from(
+    table: &[ShapeName],
+    name: &str,
+    p: &[f64],
+) -> Option<core::result::Result<crate::MembershipFunction, usize>> {
+    let &(_, kind, order) = table.iter().find(|s| s.0 == name)?;
+    if p.len() != order.len() {
+        return Some(Err(order.len()));
+    }
+    let ours: alloc::vec::Vec<f64> = order.iter().map(|&i| p[i]).collect();
+    crate::MembershipFunction::from_params(kind, &ours).map(Ok)
+}
+
+/// A shape as a format writes it: its name there and its parameters in its order.
+pub(crate) fn shape_to(
+    table: &[ShapeName],
+    f: &crate::MembershipFunction,
+) -> Option<(&'static str, alloc::vec::Vec<f64>)> {
+    let &(name, _, order) = table.iter().find(|s| s.1 == f.kind())?;
+    let ours = f.params()?;
+    let mut file = alloc::vec![0.0; ours.len()];
+    for (v, &i) in ours.iter().zip(order) {
+        file[i] = *v;
+    }
+    Some((name, file))
+}
+
+/// The number of parameters a format's shape takes, if it has that name.
+pub(crate) fn shape_arity(table: &[ShapeName], name: &str) -> Option<usize> {
+    table.iter().find(|s| s.0 == name).map(|s| s.2.len())
+}
+
 /// A parse error at a place.
 pub(crate) fn located(line: usize, column: usize, message: impl Into<String>) -> Error {
     Error::Parse {
