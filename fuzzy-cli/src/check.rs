@@ -36,9 +36,10 @@ fn degree_bounds(f: &MembershipFunction, lo: f64, hi: f64) -> (f64, f64) {
         })
 }
 
-/// Whether an antecedent can never reach `threshold` (sound: `true` only when it cannot).
-/// Each proposition is bounded by its term's lowest and highest degree over the range; hedges
-/// and operators are monotone, so the bounds carry through (`not` swaps them).
+/// Lower and upper bounds of an antecedent's degree over the variables' ranges: each
+/// proposition is bounded by its term's lowest and highest degree over the range, and hedges and
+/// operators are monotone, so the bounds carry through (`not` swaps them). An upper bound of 0
+/// means the rule can never fire.
 fn bounds(a: &Antecedent, spec: &EngineSpec) -> (f64, f64) {
     match a {
         Antecedent::Is {
@@ -46,28 +47,18 @@ fn bounds(a: &Antecedent, spec: &EngineSpec) -> (f64, f64) {
             hedges,
             term,
         } => {
-            let (lo, hi) = if term.is_empty() {
-                (1.0, 1.0)
-            } else {
-                let var = spec
-                    .inputs
+            let (lo, hi) = match spec.variable(variable) {
+                // `X is any`.
+                _ if term.is_empty() => (1.0, 1.0),
+                // An output's activation so far can be anything in [0, 1].
+                Some(v) if !v.is_output => v
+                    .terms
                     .iter()
-                    .map(|v| (&v.name, v.range, &v.terms))
-                    .chain(spec.outputs.iter().map(|v| (&v.name, v.range, &v.terms)))
-                    .find(|(n, ..)| *n == variable);
-                match var {
-                    // An output's activation can be anything in [0, 1].
-                    Some((_, _, _)) if spec.outputs.iter().any(|o| &o.name == variable) => {
-                        (0.0, 1.0)
-                    }
-                    Some((_, range, terms)) => terms
-                        .iter()
-                        .find(|t| &t.name == term)
-                        .map_or((0.0, 1.0), |t| {
-                            degree_bounds(&t.function, range[0], range[1])
-                        }),
-                    None => (0.0, 1.0),
-                }
+                    .find(|t| &t.name == term)
+                    .map_or((0.0, 1.0), |t| {
+                        degree_bounds(&t.function, v.range[0], v.range[1])
+                    }),
+                _ => (0.0, 1.0),
             };
             hedges
                 .iter()
@@ -168,15 +159,10 @@ pub fn report(engine: &Engine) -> Result<String, String> {
         }
     }
     let mut unused = Vec::new();
-    for (name, terms) in spec
-        .inputs
-        .iter()
-        .map(|v| (&v.name, &v.terms))
-        .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
-    {
-        for t in terms {
-            if !used.iter().any(|(v, u)| v == name && u == &t.name) {
-                unused.push(format!("{name}.{}", t.name));
+    for v in spec.variables() {
+        for t in v.terms {
+            if !used.iter().any(|(n, u)| n == v.name && u == &t.name) {
+                unused.push(format!("{}.{}", v.name, t.name));
             }
         }
     }

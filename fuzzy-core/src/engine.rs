@@ -483,20 +483,7 @@ impl Engine {
             all_names.push(&v.name);
             check_range(&path, v.range)?;
             check_terms(&path, &v.terms)?;
-            if let Some((k, t)) = v.terms.iter().enumerate().find(|(_, t)| {
-                matches!(
-                    t.function,
-                    MembershipFunction::Linear { .. } | MembershipFunction::Function { .. }
-                )
-            }) {
-                return Err(param(
-                    format!("{path}.terms[{k}] ({})", t.name),
-                    format!(
-                        "a `{}` term is a Takagi-Sugeno consequent: inputs need membership functions",
-                        t.function.kind()
-                    ),
-                ));
-            }
+            refuse_consequents(&path, &v.terms, "inputs need membership functions")?;
             inputs.push(Input {
                 name: Arc::from(v.name.as_str()),
                 lo: v.range[0],
@@ -1589,17 +1576,32 @@ fn run_program(
     stack.last().copied().unwrap_or(0.0)
 }
 
+/// An error for the first Takagi-Sugeno consequent (linear, formula) among `terms`, which may
+/// only stand in the outputs of a weighted defuzzifier.
+fn refuse_consequents(path: &str, terms: &[crate::spec::TermSpec], hint: &str) -> Result<()> {
+    match terms
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t.function.is_consequent())
+    {
+        Some((k, t)) => Err(param(
+            format!("{path}.terms[{k}] ({})", t.name),
+            format!(
+                "a `{}` term is a Takagi-Sugeno consequent: {hint}",
+                t.function.kind()
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The rule base as text rules: the text rules, then every table's cells row by row.
 pub fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
     let mut texts: Vec<String> = spec.rules.text.clone();
     for (t, table) in spec.rules.tables.iter().enumerate() {
         let terms_of = |name: &str| -> Option<Vec<String>> {
-            spec.inputs
-                .iter()
-                .map(|v| (&v.name, &v.terms))
-                .chain(spec.outputs.iter().map(|v| (&v.name, &v.terms)))
-                .find(|(n, _)| n.as_str() == name)
-                .map(|(_, terms)| terms.iter().map(|t| t.name.clone()).collect())
+            spec.variable(name)
+                .map(|v| v.terms.iter().map(|t| t.name.clone()).collect())
         };
         texts.extend(rule::expand_table(table, t, &terms_of)?);
     }
@@ -1704,20 +1706,11 @@ fn build_output(
             enabled: v.enabled,
         });
     }
-    if let Some((k, t)) = v.terms.iter().enumerate().find(|(_, t)| {
-        matches!(
-            t.function,
-            MembershipFunction::Linear { .. } | MembershipFunction::Function { .. }
-        )
-    }) {
-        return Err(param(
-            format!("{path}.terms[{k}] ({})", t.name),
-            format!(
-                "a `{}` term is a Takagi-Sugeno consequent: use `defuzzifier: weighted_average` (or weighted_sum)",
-                t.function.kind()
-            ),
-        ));
-    }
+    refuse_consequents(
+        path,
+        &v.terms,
+        "use `defuzzifier: weighted_average` (or weighted_sum)",
+    )?;
     let mut segments = None;
     if per_term && matches!(implication, TNorm::Minimum | TNorm::Product) {
         let mut segs = Vec::with_capacity(terms.len());

@@ -59,7 +59,7 @@ pub use norm::{SNorm, TNorm};
 pub use rule::Hedge;
 pub use spec::{
     Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec,
-    RuleTableSpec, TermSpec,
+    RuleTableSpec, TermSpec, Variable,
 };
 pub use surface::Surface;
 

@@ -725,10 +725,7 @@ impl MembershipFunction {
                 if height < 0.0 {
                     return Err(format!("height must be >= 0, got {height}"));
                 }
-                if matches!(
-                    **function,
-                    Self::Scaled { .. } | Self::Linear { .. } | Self::Function { .. }
-                ) {
+                if function.is_consequent() || matches!(**function, Self::Scaled { .. }) {
                     return Err(format!("a `{}` term cannot be scaled", function.kind()));
                 }
                 function

@@ -101,25 +101,13 @@ pub fn line_chart(path: &Path, title: &str, x_desc: &str, y_desc: &str, series: 
 /// degree)` rows, inputs first. Takagi-Sugeno consequents (linear, formulas) have no curve and
 /// are left out.
 pub fn membership_samples(engine: &Engine, points: usize) -> Vec<(String, String, f64, f64)> {
-    let spec = engine.spec();
-    let vars = spec
-        .inputs
-        .iter()
-        .map(|v| (&v.name, v.range, &v.terms))
-        .chain(spec.outputs.iter().map(|v| (&v.name, v.range, &v.terms)));
     let mut rows = Vec::new();
-    for (name, [lo, hi], terms) in vars {
-        for t in terms {
-            if matches!(
-                t.function,
-                crate::MembershipFunction::Linear { .. }
-                    | crate::MembershipFunction::Function { .. }
-            ) {
-                continue;
-            }
+    for v in engine.spec().variables() {
+        let [lo, hi] = v.range;
+        for t in v.terms.iter().filter(|t| !t.function.is_consequent()) {
             for k in 0..points {
                 let x = lo + (hi - lo) * k as f64 / (points.max(2) - 1) as f64;
-                rows.push((name.clone(), t.name.clone(), x, t.function.degree(x)));
+                rows.push((v.name.into(), t.name.clone(), x, t.function.degree(x)));
             }
         }
     }

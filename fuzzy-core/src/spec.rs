@@ -26,6 +26,47 @@ pub struct EngineSpec {
     pub rules: RuleBaseSpec,
 }
 
+/// A variable of either kind, as the code that treats inputs and outputs alike sees it.
+#[derive(Clone, Copy, Debug)]
+pub struct Variable<'a> {
+    /// Its name.
+    pub name: &'a str,
+    /// Its range.
+    pub range: [f64; 2],
+    /// Its terms.
+    pub terms: &'a [TermSpec],
+    /// Whether it is an output.
+    pub is_output: bool,
+    /// Its position among the inputs, or among the outputs.
+    pub index: usize,
+}
+
+impl EngineSpec {
+    /// Every variable, inputs first, in order.
+    pub fn variables(&self) -> impl Iterator<Item = Variable<'_>> {
+        let input = self.inputs.iter().enumerate().map(|(index, v)| Variable {
+            name: &v.name,
+            range: v.range,
+            terms: &v.terms,
+            is_output: false,
+            index,
+        });
+        let output = self.outputs.iter().enumerate().map(|(index, v)| Variable {
+            name: &v.name,
+            range: v.range,
+            terms: &v.terms,
+            is_output: true,
+            index,
+        });
+        input.chain(output)
+    }
+
+    /// The variable named `name`.
+    pub fn variable(&self, name: &str) -> Option<Variable<'_>> {
+        self.variables().find(|v| v.name == name)
+    }
+}
+
 /// What an input does with a value outside its range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

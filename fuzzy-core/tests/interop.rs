@@ -43,13 +43,9 @@ fn canonical(spec: &EngineSpec) -> String {
     s + &rules.join("\n")
 }
 
-/// The rule texts, tables expanded (through the YAML -> fll writer, which expands them).
+/// The rule texts, tables expanded.
 fn expanded(spec: &EngineSpec) -> Vec<String> {
-    let mut flat = spec.clone();
-    flat.outputs
-        .iter_mut()
-        .for_each(|o| o.defuzzifier = "centroid-midpoint:10".parse().unwrap());
-    fll::parse(&fll::write(&flat).unwrap()).unwrap().rules.text
+    fuzzy_core::engine::expanded_rules(spec).unwrap()
 }
 
 fn paper_spec() -> EngineSpec {

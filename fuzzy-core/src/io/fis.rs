@@ -771,26 +771,14 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
     let _ = writeln!(s, "ImpMethod='{}'", tnorm_name(r.implication));
     let _ = writeln!(s, "AggMethod='{}'", snorm_name(aggregation));
     let _ = writeln!(s, "DefuzzMethod='{defuzz}'");
-    let vars = spec
-        .inputs
-        .iter()
-        .map(|v| ("Input", &v.name, v.range, &v.terms))
-        .chain(
-            spec.outputs
-                .iter()
-                .map(|v| ("Output", &v.name, v.range, &v.terms)),
+    for v in spec.variables() {
+        let (what, name, range, terms) = (
+            if v.is_output { "Output" } else { "Input" },
+            v.name,
+            v.range,
+            v.terms,
         );
-    let mut k_in = 0;
-    let mut k_out = 0;
-    for (what, name, range, terms) in vars {
-        let k = if what == "Input" {
-            k_in += 1;
-            k_in
-        } else {
-            k_out += 1;
-            k_out
-        };
-        let _ = writeln!(s, "\n[{what}{k}]");
+        let _ = writeln!(s, "\n[{what}{}]", v.index + 1);
         let _ = writeln!(s, "Name='{name}'");
         let _ = writeln!(s, "Range=[{} {}]", num(range[0]), num(range[1]));
         let _ = writeln!(s, "NumMFs={}", terms.len());

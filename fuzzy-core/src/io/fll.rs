@@ -562,19 +562,19 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
     if let Some(a) = merged.activation {
         spec.rules.activation = a;
     }
-    for (what, name, range) in spec
-        .inputs
-        .iter()
-        .map(|v| ("input", &v.name, v.range))
-        .chain(spec.outputs.iter().map(|v| ("output", &v.name, v.range)))
+    if let Some(v) = spec
+        .variables()
+        .find(|v| v.range.iter().any(|x| x.is_nan()))
     {
-        if range.iter().any(|x| x.is_nan()) {
-            return Err(Error::Parse {
-                line: None,
-                column: None,
-                message: format!("{what} `{name}` has no range"),
-            });
-        }
+        return Err(Error::Parse {
+            line: None,
+            column: None,
+            message: format!(
+                "{} `{}` has no range",
+                if v.is_output { "output" } else { "input" },
+                v.name
+            ),
+        });
     }
     Ok(spec)
 }
