@@ -8,8 +8,9 @@
 //! nonlinearity.
 
 use fuzzy_core::Engine;
+use fuzzy_core::plot::{Series, line_chart};
 use fuzzy_pi::{Controller, FuzzyPi, FuzzyPiConfig, Limits, Pi, linearize};
-use plotters::prelude::*;
+use plotters::style::{BLACK, BLUE, RED, RGBColor};
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 
@@ -89,48 +90,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let path = std::path::Path::new(&out_dir).join("fuzzy_pi_step.svg");
-    let root = SVGBackend::new(&path, (900, 560)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Step response: fuzzy PI vs PI with the same linearisation (tau = 50 ms, Ts = 1 ms)",
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(55)
-        .build_cartesian_2d(0f64..(N as f64 * TS), -0.1f64..1.6f64)?;
-    chart
-        .configure_mesh()
-        .x_desc("time t [s]")
-        .y_desc("output y [-]")
-        .draw()?;
     let colours = [RED, BLUE, RGBColor(255, 150, 150), RGBColor(140, 160, 255)];
-    for (run, colour) in runs.iter().zip(colours) {
-        chart
-            .draw_series(LineSeries::new(
-                run.y.iter().enumerate().map(|(k, &v)| (k as f64 * TS, v)),
-                colour.stroke_width(2),
-            ))?
-            .label(run.name.clone())
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            });
-    }
-    chart
-        .draw_series(LineSeries::new(
-            [(0.0, 1.0), (N as f64 * TS, 1.0)],
-            BLACK.stroke_width(1),
-        ))?
-        .label("setpoint r")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    root.present()?;
+    let mut series: Vec<Series> = runs
+        .iter()
+        .zip(colours)
+        .map(|(run, colour)| {
+            let pts = run.y.iter().enumerate().map(|(k, &v)| (k as f64 * TS, v));
+            (run.name.as_str(), colour, pts.collect())
+        })
+        .collect();
+    series.push(("setpoint r", BLACK, vec![(0.0, 1.0), (N as f64 * TS, 1.0)]));
+    line_chart(
+        &path,
+        "Step response: fuzzy PI vs PI with the same linearisation (tau = 50 ms, Ts = 1 ms)",
+        "time t [s]",
+        "output y [-]",
+        &series,
+    )?;
     println!("wrote {}", path.display());
     Ok(())
 }

@@ -157,6 +157,21 @@ const BRANCH_COLOURS: [RGBColor; 5] = [
     RGBColor(120, 50, 170),
 ];
 
+/// Branch 6's thrust under PI and fuzzy PI against the reference (taken from the fuzzy PI run).
+fn thrust_chart(path: &Path, title: &str, pi: Option<&Outcome>, fz: Option<&Outcome>) -> Plot {
+    line_chart(
+        path,
+        title,
+        "time t [s]",
+        "thrust f6 [N]",
+        &[
+            ("reference f6,ref", BLACK, pick(fz, |s| s.f6_ref)),
+            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6)),
+            ("fuzzy PI", RGBColor(200, 30, 30), pick(fz, |s| s.f6)),
+        ],
+    )
+}
+
 /// Writes the figures.
 pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engine) -> Plot {
     membership_figure(&dir.join("fig04_membership_functions.svg"), engine)?;
@@ -169,16 +184,11 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
         find(outcomes, ForceLaw::Pi, true),
         find(outcomes, ForceLaw::FuzzyPi, true),
     );
-    line_chart(
+    thrust_chart(
         &dir.join("fig07_force_no_interference.svg"),
         "Branch-6 thrust against its minimum-norm reference, no interference",
-        "time t [s]",
-        "thrust f6 [N]",
-        &[
-            ("reference f6,ref", BLACK, pick(fz, |s| s.f6_ref)),
-            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6)),
-            ("fuzzy PI", RGBColor(200, 30, 30), pick(fz, |s| s.f6)),
-        ],
+        pi,
+        fz,
     )?;
     line_chart(
         &dir.join("fig08_force_error_no_interference.svg"),
@@ -194,16 +204,11 @@ pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engi
             ),
         ],
     )?;
-    line_chart(
+    thrust_chart(
         &dir.join("fig09_force_interference.svg"),
         "Branch-6 thrust with interference (process 20 N at 20 Hz, sensor 5 N), seed 1",
-        "time t [s]",
-        "thrust f6 [N]",
-        &[
-            ("reference f6,ref", BLACK, pick(fzi, |s| s.f6_ref)),
-            ("PI", RGBColor(30, 120, 200), pick(pii, |s| s.f6)),
-            ("fuzzy PI", RGBColor(200, 30, 30), pick(fzi, |s| s.f6)),
-        ],
+        pii,
+        fzi,
     )?;
     let names = ["branch 1", "branch 2", "branch 3", "branch 4", "branch 5"];
     let motion: Vec<Series> = (0..5)
