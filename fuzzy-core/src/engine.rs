@@ -8,7 +8,7 @@
 
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
-use crate::equal_width::EqualWidth;
+use crate::equal_width::{EqualWidth, Levels};
 use crate::error::{Error, Result};
 use crate::expression::Expression;
 use crate::math::{fmax, fmin};
@@ -205,6 +205,9 @@ struct Output {
     segments: Option<Vec<Segments>>,
     /// Gaussian terms of one width under min implication: the linear-time walk.
     equal_width: Option<EqualWidth>,
+    /// The cuts stay logs until the walk needs one (all-Gaussian pair rules into an
+    /// equal-width output whose centroid is walked): `Scratch::cuts` is not written.
+    lazy_cuts: bool,
     grid: Option<Grid>,
     threshold: f64,
     /// A Takagi-Sugeno output: the value of each term at its activation.
@@ -266,6 +269,10 @@ struct PairGroup {
     end: u32,
     cut: u32,
     threshold: f64,
+    /// `ln threshold` (`-inf` for 0), for outputs with `lazy_cuts`.
+    ln_threshold: f64,
+    /// The output's `lazy_cuts`.
+    lazy: bool,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -654,6 +661,18 @@ impl Engine {
         }
         let log_cuts =
             rules.is_empty() && n_mu <= 256 && inputs.iter().all(|i| i.gaussian.is_some());
+        for out in &mut outputs {
+            out.lazy_cuts = log_cuts
+                && out.equal_width.is_some()
+                && out.defuzzifier.method == Method::Centroid
+                && !matches!(out.defuzzifier.integration, Integration::Trapezoid { .. });
+        }
+        let lazy_cut = |cut: u32| {
+            outputs.iter().any(|o| {
+                o.lazy_cuts
+                    && (o.cut_offset..o.cut_offset + o.terms.len()).contains(&(cut as usize))
+            })
+        };
         pair_rules.sort_by_key(|r| r.cut);
         let mut pair_groups: Vec<PairGroup> = Vec::new();
         for (i, r) in pair_rules.iter().enumerate() {
@@ -664,6 +683,12 @@ impl Engine {
                     end: i as u32 + 1,
                     cut: r.cut,
                     threshold: r.threshold,
+                    ln_threshold: if r.threshold > 0.0 {
+                        crate::math::ln(r.threshold)
+                    } else {
+                        f64::NEG_INFINITY
+                    },
+                    lazy: lazy_cut(r.cut),
                 }),
             }
         }
@@ -960,6 +985,17 @@ impl Engine {
                 for &[a, b] in pairs {
                     lbest = fmax(lbest, fmin(lmu[a as usize], lmu[b as usize]));
                 }
+                if g.lazy {
+                    // Compared in the log domain, except within rounding of the threshold.
+                    let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
+                        lbest > g.ln_threshold
+                    } else {
+                        crate::math::exp(lbest) >= g.threshold
+                    };
+                    lcuts[g.cut as usize] = if fires { lbest } else { f64::NEG_INFINITY };
+                    cuts[g.cut as usize] = f64::NAN;
+                    continue;
+                }
                 best = crate::math::exp(lbest);
                 if !(best >= g.threshold) {
                     (best, lbest) = (0.0, f64::NEG_INFINITY);
@@ -1180,7 +1216,9 @@ impl Engine {
         } else {
             None
         };
-        let fired = if out.per_term {
+        let fired = if out.lazy_cuts {
+            lcuts.is_some_and(|l| l.iter().any(|&lc| lc >= crate::equal_width::LOG_TINY))
+        } else if out.per_term {
             cuts.iter().any(|&c| c > 0.0)
         } else {
             acts.iter().any(|a| a.0 as usize == o)
@@ -1490,7 +1528,11 @@ fn walk<S: PieceSink>(
     sink: &mut S,
 ) -> bool {
     if let Some(ew) = &out.equal_width {
-        ew.walk(env, cuts, lcuts, out.lo, out.hi, exact, sink);
+        let levels = match lcuts {
+            Some(l) => Levels::Logs(l),
+            None => Levels::Cuts(cuts),
+        };
+        ew.walk(env, levels, out.lo, out.hi, exact, sink);
         return true;
     }
     match &out.segments {
@@ -1688,6 +1730,7 @@ fn build_output(
             .collect::<Result<Vec<TermValue>>>()?;
         return Ok(Output {
             equal_width: None,
+            lazy_cuts: false,
             name: Arc::from(v.name.as_str()),
             lo: v.range[0],
             hi: v.range[1],
@@ -1767,6 +1810,7 @@ fn build_output(
     };
     Ok(Output {
         equal_width,
+        lazy_cuts: false,
         name: Arc::from(v.name.as_str()),
         lo: v.range[0],
         hi: v.range[1],

@@ -545,8 +545,8 @@ pub struct Envelope {
     pub pieces: alloc::vec::Vec<Piece>,
     /// Work space of the equal-width walk: `(term, start)` of the terms on the envelope.
     pub(crate) stack: alloc::vec::Vec<(u32, f64, u8)>,
-    /// Per term: plateau edge `sqrt(-ln c)` and `erf` at it (NaN until needed).
-    pub(crate) plateau: alloc::vec::Vec<(f64, f64)>,
+    /// Per term: the cut of the equal-width walk.
+    pub(crate) cuts: alloc::vec::Vec<crate::equal_width::TermCut>,
     /// The active terms' clipped segments: slots reused from one build to the next (a
     /// `Segments` is large, so they are filled in place, never moved).
     terms: alloc::vec::Vec<(u32, f64, Segments)>,
@@ -561,7 +561,7 @@ impl Envelope {
         Envelope {
             pieces: alloc::vec::Vec::with_capacity(8 * terms * terms + 16),
             stack: alloc::vec::Vec::with_capacity(terms + 1),
-            plateau: alloc::vec::Vec::with_capacity(terms),
+            cuts: alloc::vec::Vec::with_capacity(terms),
             terms: alloc::vec::Vec::with_capacity(terms),
             n_terms: 0,
             cursor: alloc::vec::Vec::with_capacity(terms),

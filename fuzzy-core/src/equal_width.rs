@@ -30,6 +30,8 @@ pub struct EqualWidth {
     pair_e: Vec<f64>,
     /// `pair_g[j * n + k] = exp(-(m_k - m_j)^2 / (8 sigma^2))`, the value where the flanks cross.
     pair_g: Vec<f64>,
+    /// `pair_lg[j * n + k] = ln pair_g[j * n + k]`.
+    pair_lg: Vec<f64>,
     /// Per term, `(v, g)` at the range ends (`v` the signed erfc, see `Piece::known`).
     at_lo: Vec<(f64, f64)>,
     at_hi: Vec<(f64, f64)>,
@@ -56,11 +58,13 @@ impl EqualWidth {
         order.sort_by(|&a, &b| means[a as usize].total_cmp(&means[b as usize]));
         let mut pair_e = alloc::vec![0.0; n * n];
         let mut pair_g = alloc::vec![0.0; n * n];
+        let mut pair_lg = alloc::vec![0.0; n * n];
         for j in 0..n {
             for k in 0..n {
                 let z = 0.5 * (means[k] - means[j]).abs() / sigma;
                 pair_e[j * n + k] = crate::math::erfc(z * FRAC_1_SQRT_2);
                 pair_g[j * n + k] = exp(-0.5 * z * z);
+                pair_lg[j * n + k] = -0.5 * z * z;
             }
         }
         let at = |x: f64| -> Vec<(f64, f64)> {
@@ -77,108 +81,103 @@ impl EqualWidth {
             order,
             pair_e,
             pair_g,
+            pair_lg,
             at_lo: at(lo),
             at_hi: at(hi),
             means,
         })
     }
 
-    /// The plateau half-width of term `t` (its edges were computed by `walk`).
-    #[inline]
-    fn half_width(&self, env: &Envelope, t: usize) -> f64 {
-        core::f64::consts::SQRT_2 * self.sigma * env.plateau[t].0
-    }
-
-    /// `erfc` at the right plateau edge of term `t` (the signed complement there; the left
-    /// edge has its negative).
-    #[inline]
-    fn edge_erf(&self, env: &mut Envelope, t: usize) -> f64 {
-        let e = env.plateau[t].1;
-        if !e.is_nan() {
-            return e;
-        }
-        let e = erfc(env.plateau[t].0);
-        env.plateau[t].1 = e;
-        e
-    }
-
-    /// Where `k` (centred right of `j`) overtakes `j`, and how.
-    #[inline]
-    fn crossing(&self, env: &Envelope, cuts: &[f64], j: usize, k: usize) -> (f64, u8) {
-        let n = self.means.len();
-        let (cj, ck) = (cuts[j], cuts[k]);
-        let gm = self.pair_g[j * n + k];
-        if gm <= fmin(cj, ck) {
-            (0.5 * (self.means[j] + self.means[k]), MID)
-        } else if cj <= ck {
-            (self.means[k] - self.half_width(env, j), LEFT_PLATEAU)
-        } else {
-            (self.means[j] + self.half_width(env, k), RIGHT_PLATEAU)
-        }
-    }
-
     /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
-    /// left to right. `lcuts`, when given, are the logs of the cuts (saving a `ln` per term).
-    /// With `exact`, Gaussian pieces carry their endpoint erf and exp values.
+    /// left to right. `levels` are the cuts or their logs; from logs a cut is exponentiated
+    /// only when a piece needs its value. With `exact`, Gaussian pieces carry their endpoint
+    /// erf and exp values.
     #[allow(clippy::too_many_arguments)]
     pub fn walk<S: PieceSink>(
         &self,
         env: &mut Envelope,
-        cuts: &[f64],
-        lcuts: Option<&[f64]>,
+        levels: Levels<'_>,
         lo: f64,
         hi: f64,
         exact: bool,
         sink: &mut S,
     ) {
         let n = self.means.len();
-        env.stack.clear();
-        env.plateau.clear();
-        // Plateau edges of every active term, in units of sigma sqrt 2: sqrt(-ln c).
-        for (k, &c) in cuts.iter().enumerate().take(n) {
-            let l = if c > 0.0 && c < 1.0 {
-                let lc = match lcuts {
-                    Some(l) => l[k],
-                    None => ln_call(c),
+        let st = &mut env.cuts;
+        st.clear();
+        // Per term: the log of the cut and the plateau half-width in units of sigma sqrt 2,
+        // sqrt(-ln c) (0 for c >= 1). Inactive terms get a log of -inf.
+        match levels {
+            Levels::Cuts(cuts) => st.extend(cuts.iter().take(n).map(|&c| {
+                let lc = if !(c > 0.0) {
+                    f64::NEG_INFINITY
+                } else if c < 1.0 {
+                    ln_call(c)
+                } else {
+                    0.0
                 };
-                if lc < 0.0 { sqrt(-lc) } else { 0.0 }
-            } else {
-                0.0
-            };
-            env.plateau.push((l, f64::NAN));
+                TermCut::new(lc, c)
+            })),
+            Levels::Logs(lcuts) => st.extend(lcuts.iter().take(n).map(|&lc| {
+                let lc = if lc >= LOG_TINY {
+                    lc
+                } else {
+                    f64::NEG_INFINITY
+                };
+                TermCut::new(lc, f64::NAN)
+            })),
         }
+        if st.len() < n {
+            return;
+        }
+        let st = &mut st[..n];
+        let w_unit = core::f64::consts::SQRT_2 * self.sigma;
+        let stack = &mut env.stack;
+        stack.clear();
         for &k in &self.order {
             let k = k as usize;
-            if !(cuts[k] > 0.0) {
+            let lk = st[k].lc;
+            if lk == f64::NEG_INFINITY {
                 continue;
             }
             loop {
-                let Some(&(t, start, _)) = env.stack.last() else {
-                    env.stack.push((k as u32, f64::NEG_INFINITY, START));
+                let Some(&(t, start, _)) = stack.last() else {
+                    stack.push((k as u32, f64::NEG_INFINITY, START));
                     break;
                 };
                 let t = t as usize;
-                if self.means[t] == self.means[k] {
-                    if cuts[k] <= cuts[t] {
+                let (mt, mk) = (self.means[t], self.means[k]);
+                if mt == mk {
+                    if lk <= st[t].lc {
                         break;
                     }
-                    env.stack.pop();
+                    stack.pop();
                     continue;
                 }
-                let (x, kind) = self.crossing(env, cuts, t, k);
+                // Where k (centred right of t) overtakes t: the midpoint of the centres when
+                // both are on their flanks there, else a flank meets a plateau.
+                let lt = st[t].lc;
+                let (x, kind) = if self.pair_lg[t * n + k] <= fmin(lt, lk) {
+                    (0.5 * (mt + mk), MID)
+                } else if lt <= lk {
+                    (mk - w_unit * st[t].h, LEFT_PLATEAU)
+                } else {
+                    (mt + w_unit * st[k].h, RIGHT_PLATEAU)
+                };
                 if x <= start {
-                    env.stack.pop();
+                    stack.pop();
                     continue;
                 }
-                env.stack.push((k as u32, x, kind));
+                stack.push((k as u32, x, kind));
                 break;
             }
         }
-        let m = env.stack.len();
+        let stack = &env.stack[..];
+        let m = stack.len();
         for i in 0..m {
-            let (t, start, kind) = env.stack[i];
+            let (t, start, kind) = stack[i];
             let end = if i + 1 < m {
-                env.stack[i + 1].1
+                stack[i + 1].1
             } else {
                 f64::INFINITY
             };
@@ -193,91 +192,135 @@ impl EqualWidth {
                 ls = if start <= lo {
                     self.at_lo[t]
                 } else {
-                    let j = env.stack[i - 1].0 as usize;
+                    let j = stack[i - 1].0 as usize;
                     match kind {
                         MID => (-self.pair_e[j * n + t], self.pair_g[j * n + t]),
-                        LEFT_PLATEAU => (-self.edge_erf(env, j), cuts[j]),
+                        LEFT_PLATEAU => (-st[j].edge_erfc(), st[j].cut()),
                         _ => (f64::NAN, f64::NAN),
                     }
                 };
                 le = if end >= hi {
                     self.at_hi[t]
                 } else {
-                    let (k, _, kind_next) = env.stack[i + 1];
+                    let (k, _, kind_next) = stack[i + 1];
                     let k = k as usize;
                     match kind_next {
                         MID => (self.pair_e[t * n + k], self.pair_g[t * n + k]),
-                        RIGHT_PLATEAU => (self.edge_erf(env, k), cuts[k]),
+                        RIGHT_PLATEAU => (st[k].edge_erfc(), st[k].cut()),
                         _ => (f64::NAN, f64::NAN),
                     }
                 };
             }
-            self.emit(env, cuts, t, (xs, xe), ls, le, exact, sink);
+            let mean = self.means[t];
+            let tc = &mut st[t];
+            let flank = |lo: f64, hi: f64, a: (f64, f64), b: (f64, f64)| Piece {
+                lo,
+                hi,
+                shape: Shape::Gauss {
+                    mean,
+                    sigma: self.sigma,
+                    scale: 1.0,
+                },
+                term: t as u32,
+                factor: 1.0,
+                known: if a.0.is_nan() || b.0.is_nan() {
+                    UNKNOWN
+                } else {
+                    [a.0, a.1, b.0, b.1]
+                },
+            };
+            if tc.lc >= 0.0 {
+                sink.piece(&flank(xs, xe, ls, le));
+                continue;
+            }
+            let w = w_unit * tc.h;
+            let (pl, pr) = (mean - w, mean + w);
+            let c = tc.cut();
+            let ew = if exact && (xs < pl || pr < xe) {
+                tc.edge_erfc()
+            } else {
+                f64::NAN
+            };
+            if xs < pl {
+                let b = if xe <= pl { le } else { (-ew, c) };
+                sink.piece(&flank(xs, fmin(xe, pl), ls, b));
+            }
+            let (a, b) = (fmax(xs, pl), fmin(xe, pr));
+            if b > a {
+                sink.piece(&Piece {
+                    lo: a,
+                    hi: b,
+                    shape: Shape::Const(c),
+                    term: t as u32,
+                    factor: 1.0,
+                    known: UNKNOWN,
+                });
+            }
+            if pr < xe {
+                let a = if xs >= pr { ls } else { (ew, c) };
+                sink.piece(&flank(fmax(xs, pr), xe, a, le));
+            }
+        }
+    }
+}
+
+/// The activation levels of an output's terms, as given or as their logs.
+#[derive(Clone, Copy, Debug)]
+pub enum Levels<'a> {
+    /// The cuts (a term is active when its cut is positive).
+    Cuts(&'a [f64]),
+    /// The logs of the cuts (`-inf`, or below the log of the least positive double, when
+    /// inactive).
+    Logs(&'a [f64]),
+}
+
+/// Logs below this give a cut that `exp` rounds to zero.
+pub const LOG_TINY: f64 = -745.0;
+
+/// One term's cut during a walk.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct TermCut {
+    /// `ln c`, `-inf` when inactive, 0 when `c >= 1`.
+    lc: f64,
+    /// `c`, NaN until needed.
+    c: f64,
+    /// `sqrt(-ln c)`, the plateau half-width in units of sigma sqrt 2.
+    h: f64,
+    /// `erfc(h)`, NaN until needed.
+    e: f64,
+}
+
+impl TermCut {
+    #[inline]
+    fn new(lc: f64, c: f64) -> TermCut {
+        TermCut {
+            lc,
+            c,
+            h: if lc < 0.0 && lc > f64::NEG_INFINITY {
+                sqrt(-lc)
+            } else {
+                0.0
+            },
+            e: f64::NAN,
         }
     }
 
-    /// Hands the pieces of term `t` on `[xs, xe]` to the sink: flank, plateau, flank.
-    #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn emit<S: PieceSink>(
-        &self,
-        env: &mut Envelope,
-        cuts: &[f64],
-        t: usize,
-        (xs, xe): (f64, f64),
-        ls: (f64, f64),
-        le: (f64, f64),
-        exact: bool,
-        sink: &mut S,
-    ) {
-        let shape = Shape::Gauss {
-            mean: self.means[t],
-            sigma: self.sigma,
-            scale: 1.0,
-        };
-        let c = cuts[t];
-        let piece = |lo: f64, hi: f64, a: (f64, f64), b: (f64, f64)| Piece {
-            lo,
-            hi,
-            shape,
-            term: t as u32,
-            factor: 1.0,
-            known: if a.0.is_nan() || b.0.is_nan() {
-                UNKNOWN
-            } else {
-                [a.0, a.1, b.0, b.1]
-            },
-        };
-        if c >= 1.0 {
-            sink.piece(&piece(xs, xe, ls, le));
-            return;
+    fn cut(&mut self) -> f64 {
+        if self.c.is_nan() {
+            self.c = exp(self.lc);
         }
-        let w = self.half_width(env, t);
-        let (pl, pr) = (self.means[t] - w, self.means[t] + w);
-        let ew = if exact && (xs < pl || pr < xe) {
-            self.edge_erf(env, t)
-        } else {
-            f64::NAN
-        };
-        if xs < pl {
-            let b = if xe <= pl { le } else { (-ew, c) };
-            sink.piece(&piece(xs, fmin(xe, pl), ls, b));
+        self.c
+    }
+
+    /// `erfc` at the right plateau edge (the signed complement there; the left edge has its
+    /// negative).
+    #[inline]
+    fn edge_erfc(&mut self) -> f64 {
+        if self.e.is_nan() {
+            self.e = erfc(self.h);
         }
-        let (a, b) = (fmax(xs, pl), fmin(xe, pr));
-        if b > a {
-            sink.piece(&Piece {
-                lo: a,
-                hi: b,
-                shape: Shape::Const(c),
-                term: t as u32,
-                factor: 1.0,
-                known: UNKNOWN,
-            });
-        }
-        if pr < xe {
-            let a = if xs >= pr { ls } else { (ew, c) };
-            sink.piece(&piece(fmax(xs, pr), xe, a, le));
-        }
+        self.e
     }
 }
 
@@ -313,7 +356,7 @@ mod tests {
                 }
             }
             let mut pieces = Vec::new();
-            ew.walk(&mut env, &cuts, None, -6.0, 6.0, true, &mut pieces);
+            ew.walk(&mut env, Levels::Cuts(&cuts), -6.0, 6.0, true, &mut pieces);
             std::println!("({e}, {ec}) cuts {cuts:?}");
             for p in &pieces {
                 std::println!(

@@ -38,6 +38,7 @@ mod envelope;
 mod equal_width;
 mod erf;
 pub mod error;
+mod exp;
 pub mod expression;
 #[cfg(feature = "std")]
 pub mod io;

@@ -1,11 +1,12 @@
 //! The few elementary functions the engine needs, from `std` when it is there (the platform's
-//! libm is the fastest) and from the `libm` crate in `no_std` builds.
+//! libm is the fastest) and from the `libm` crate in `no_std` builds; `exp` is our own inlined
+//! table method (see `crate::exp`), with the library's for the rare far arguments.
 
 #[cfg(feature = "std")]
 mod imp {
     #[inline]
     pub fn exp(x: f64) -> f64 {
-        x.exp()
+        crate::exp::exp(x, f64::exp)
     }
     #[inline]
     pub fn ln(x: f64) -> f64 {
@@ -29,7 +30,7 @@ mod imp {
 mod imp {
     #[inline]
     pub fn exp(x: f64) -> f64 {
-        libm::exp(x)
+        crate::exp::exp(x, libm::exp)
     }
     #[inline]
     pub fn ln(x: f64) -> f64 {
