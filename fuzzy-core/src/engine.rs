@@ -42,8 +42,9 @@ struct Input {
     offset: usize,
     terms: Vec<MembershipFunction>,
     partition: Option<GaussianPartition>,
-    /// `(mean, 1/sigma)` of every term when all are Gaussian: their logs are then exact and free.
-    gaussian: Option<Vec<(f64, f64)>>,
+    /// `(means, 1/sigmas)` of the terms when all are Gaussian: their logs are then exact and
+    /// free.
+    gaussian: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 /// Gaussians of one width at equally spaced centres `m0 + k delta`: their degrees follow from
@@ -510,7 +511,8 @@ impl Engine {
                         MembershipFunction::Gaussian { mean, sigma } => Some((mean, 1.0 / sigma)),
                         _ => None,
                     })
-                    .collect();
+                    .collect::<Option<Vec<(f64, f64)>>>()
+                    .map(|g| g.into_iter().unzip());
             }
             n_mu += v.terms.len();
         }
@@ -904,10 +906,10 @@ impl Engine {
             if self.log_cuts {
                 // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
                 // work on them, and only the cuts are exponentiated.
-                if let Some(g) = &v.gaussian {
-                    for (l, &(mean, inv)) in
-                        s.lmu[v.offset..v.offset + v.terms.len()].iter_mut().zip(g)
-                    {
+                if let Some((means, invs)) = &v.gaussian {
+                    let n = means.len().min(invs.len());
+                    let lmu = &mut s.lmu[v.offset..v.offset + n];
+                    for ((l, &mean), &inv) in lmu.iter_mut().zip(&means[..n]).zip(&invs[..n]) {
                         let t = (x - mean) * inv;
                         *l = -0.5 * t * t;
                     }
@@ -975,16 +977,23 @@ impl Engine {
         let (lmu, cuts, lcuts): (&[f64; 256], &mut [f64], &mut [f64]) =
             (&s.lmu, &mut s.cuts, &mut s.lcuts);
         lcuts.fill(f64::NEG_INFINITY);
-        for g in &self.pair_groups {
-            let rules = &self.pair_rules[g.start as usize..g.end as usize];
-            let (mut best, mut lbest) = (0.0, f64::NEG_INFINITY);
-            if self.log_cuts {
-                // exp is monotone: the max of the mins of the logs is the log of the cut. A rule
-                // below the threshold never decides the max unless every rule is below it.
+        if self.log_cuts {
+            for g in &self.pair_groups {
+                // exp is monotone: the max of the mins of the logs is the log of the cut. A
+                // rule below the threshold never decides the max unless every rule is below it.
                 let pairs = &self.pair_index[g.start as usize..g.end as usize];
-                for &[a, b] in pairs {
-                    lbest = fmax(lbest, fmin(lmu[a as usize], lmu[b as usize]));
+                // Two running maxima, to halve the chain of dependent max instructions.
+                let (mut l0, mut l1) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+                let mut twos = pairs.chunks_exact(2);
+                for p in &mut twos {
+                    l0 = fmax(l0, fmin(lmu[p[0][0] as usize], lmu[p[0][1] as usize]));
+                    l1 = fmax(l1, fmin(lmu[p[1][0] as usize], lmu[p[1][1] as usize]));
                 }
+                for &[a, b] in twos.remainder() {
+                    l0 = fmax(l0, fmin(lmu[a as usize], lmu[b as usize]));
+                }
+                let lbest = fmax(l0, l1);
+                let cut = g.cut as usize;
                 if g.lazy {
                     // Compared in the log domain, except within rounding of the threshold.
                     let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
@@ -992,24 +1001,28 @@ impl Engine {
                     } else {
                         crate::math::exp(lbest) >= g.threshold
                     };
-                    lcuts[g.cut as usize] = if fires { lbest } else { f64::NEG_INFINITY };
-                    cuts[g.cut as usize] = f64::NAN;
-                    continue;
+                    lcuts[cut] = if fires { lbest } else { f64::NEG_INFINITY };
+                    cuts[cut] = f64::NAN;
+                } else {
+                    let best = crate::math::exp(lbest);
+                    (cuts[cut], lcuts[cut]) = if best >= g.threshold {
+                        (best, lbest)
+                    } else {
+                        (0.0, f64::NEG_INFINITY)
+                    };
                 }
-                best = crate::math::exp(lbest);
-                if !(best >= g.threshold) {
-                    (best, lbest) = (0.0, f64::NEG_INFINITY);
-                }
-            } else {
-                for r in rules {
+            }
+        } else {
+            for g in &self.pair_groups {
+                let mut best = 0.0;
+                for r in &self.pair_rules[g.start as usize..g.end as usize] {
                     let v = fmin(mu[r.a as usize], mu[r.b as usize]);
                     if v >= g.threshold {
                         best = fmax(best, v);
                     }
                 }
+                cuts[g.cut as usize] = best;
             }
-            cuts[g.cut as usize] = best;
-            lcuts[g.cut as usize] = lbest;
         }
         match self.activation {
             Activation::General => {
@@ -1232,12 +1245,9 @@ impl Engine {
         };
         let value = match (out.defuzzifier.method, out.defuzzifier.integration) {
             (Method::Centroid, Integration::Exact) => {
-                let mut sum = MomentSum::default();
-                let walked = walk(out, env, cuts, lcuts, how, true, &mut sum);
-                let (m0, m1) = if walked {
-                    (sum.m0, sum.m1)
-                } else {
-                    self.quadrature(o, cuts, acts, kinks, quad, SAMPLES)
+                let (m0, m1) = match walk(out, env, cuts, lcuts, how, true, MomentSum::default()) {
+                    Some(sum) => (sum.m0, sum.m1),
+                    None => self.quadrature(o, cuts, acts, kinks, quad, SAMPLES),
                 };
                 ratio(m1, m0)
             }
@@ -1246,7 +1256,7 @@ impl Engine {
                     return None;
                 };
                 let (mut m0, mut m1);
-                let mut sum = GridSum {
+                let sum = GridSum {
                     g,
                     lo: out.lo,
                     hi: out.hi,
@@ -1256,8 +1266,7 @@ impl Engine {
                 };
                 // Walk the envelope when the shapes allow it (constant cost in the grid size);
                 // else sum the tabulated grid.
-                let walked = walk(out, env, cuts, lcuts, how, false, &mut sum);
-                if walked {
+                if let Some(sum) = walk(out, env, cuts, lcuts, how, false, sum) {
                     (m0, m1) = (sum.m0, sum.m1);
                 } else {
                     let e = &mut buf[..g.n];
@@ -1281,9 +1290,7 @@ impl Engine {
             }
             (method, Integration::Exact) => {
                 pieces.clear();
-                if !walk(out, env, cuts, lcuts, how, true, pieces) {
-                    return None;
-                }
+                walk(out, env, cuts, lcuts, how, true, &mut *pieces)?;
                 exact_non_centroid(method, pieces)
             }
             (method, _) => {
@@ -1515,7 +1522,8 @@ impl Engine {
     }
 }
 
-/// Walks the envelope of the output's activated terms, if their shapes allow it.
+/// Walks the envelope of the output's activated terms into `sink` and returns it, if their
+/// shapes allow it. `lcuts` are read instead of `cuts` for outputs with `lazy_cuts`.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn walk<S: PieceSink>(
@@ -1525,28 +1533,23 @@ fn walk<S: PieceSink>(
     lcuts: Option<&[f64]>,
     how: Implication,
     exact: bool,
-    sink: &mut S,
-) -> bool {
+    mut sink: S,
+) -> Option<S> {
     if let Some(ew) = &out.equal_width {
         let levels = match lcuts {
-            Some(l) => Levels::Logs(l),
-            None => Levels::Cuts(cuts),
+            Some(l) if out.lazy_cuts => Levels::Logs(l),
+            _ => Levels::Cuts(cuts),
         };
-        ew.walk(env, levels, out.lo, out.hi, exact, sink);
-        return true;
+        return Some(ew.walk(env, levels, (out.lo, out.hi), exact, sink));
     }
-    match &out.segments {
-        Some(segs) => {
-            if !env.build(segs, cuts, how, out.lo, out.hi) {
-                return false;
-            }
-            for p in &env.pieces {
-                sink.piece(p);
-            }
-            true
-        }
-        None => false,
+    let segs = out.segments.as_ref()?;
+    if !env.build(segs, cuts, how, out.lo, out.hi) {
+        return None;
     }
+    for p in &env.pieces {
+        sink.piece(p);
+    }
+    Some(sink)
 }
 
 fn ratio(m1: f64, m0: f64) -> Option<f64> {

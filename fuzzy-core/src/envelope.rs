@@ -281,9 +281,40 @@ impl Piece {
 pub trait PieceSink {
     /// Takes the next piece (left to right).
     fn piece(&mut self, p: &Piece);
+
+    /// Takes the next piece when it is the Gaussian `term` (`mean`, `sigma`) itself on
+    /// `[lo, hi]`, with its end values `known` (see [`Piece::known`]).
+    #[inline(always)]
+    fn gauss(&mut self, term: u32, mean: f64, sigma: f64, (lo, hi): (f64, f64), known: [f64; 4]) {
+        self.piece(&Piece {
+            lo,
+            hi,
+            shape: Shape::Gauss {
+                mean,
+                sigma,
+                scale: 1.0,
+            },
+            term,
+            factor: 1.0,
+            known,
+        });
+    }
+
+    /// Takes the next piece when it is the constant `c` (a plateau of `term`) on `[lo, hi]`.
+    #[inline(always)]
+    fn constant(&mut self, term: u32, c: f64, (lo, hi): (f64, f64)) {
+        self.piece(&Piece {
+            lo,
+            hi,
+            shape: Shape::Const(c),
+            term,
+            factor: 1.0,
+            known: UNKNOWN,
+        });
+    }
 }
 
-impl PieceSink for alloc::vec::Vec<Piece> {
+impl PieceSink for &mut alloc::vec::Vec<Piece> {
     #[inline]
     fn piece(&mut self, p: &Piece) {
         self.push(*p);

@@ -13,7 +13,7 @@
 //! they are `erfc(sqrt(-ln c))` and `c`. One `ln`, `sqrt` and `erf` per visible clipped term is all
 //! an evaluation computes.
 
-use crate::envelope::{Envelope, Piece, PieceSink, Shape, UNKNOWN, signed_erfc};
+use crate::envelope::{Envelope, PieceSink, UNKNOWN, signed_erfc};
 use crate::math::{erfc, exp, fmax, fmin, ln_call, sqrt};
 use alloc::vec::Vec;
 
@@ -23,18 +23,32 @@ const FRAC_1_SQRT_2: f64 = core::f64::consts::FRAC_1_SQRT_2;
 #[derive(Clone, Debug)]
 pub struct EqualWidth {
     sigma: f64,
-    /// Term indices sorted by centre.
+    /// The term index at each centre position (the walk works in centre order).
     order: Vec<u32>,
-    means: Vec<f64>,
-    /// `pair_e[j * n + k] = erfc(|m_k - m_j| / (2 sigma sqrt 2))`.
-    pair_e: Vec<f64>,
-    /// `pair_g[j * n + k] = exp(-(m_k - m_j)^2 / (8 sigma^2))`, the value where the flanks cross.
-    pair_g: Vec<f64>,
-    /// `pair_lg[j * n + k] = ln pair_g[j * n + k]`.
-    pair_lg: Vec<f64>,
-    /// Per term, `(v, g)` at the range ends (`v` the signed erfc, see `Piece::known`).
-    at_lo: Vec<(f64, f64)>,
-    at_hi: Vec<(f64, f64)>,
+    /// Per centre position.
+    terms: Vec<TermTable>,
+    /// Per pair of centre positions `p < q`, at `p * n + q`.
+    pairs: Vec<PairTable>,
+}
+
+/// What the walk reads of one term.
+#[derive(Clone, Copy, Debug)]
+struct TermTable {
+    mean: f64,
+    /// `(v, g)` at the range ends (`v` the signed erfc, see `Piece::known`).
+    at_lo: (f64, f64),
+    at_hi: (f64, f64),
+}
+
+/// What the walk reads of two terms: where their flanks cross, half-way between the centres.
+#[derive(Clone, Copy, Debug)]
+struct PairTable {
+    /// `ln g`.
+    lg: f64,
+    /// `erfc(|m_q - m_p| / (2 sigma sqrt 2))`.
+    e: f64,
+    /// `g = exp(-(m_q - m_p)^2 / (8 sigma^2))`, the value where the flanks cross.
+    g: f64,
 }
 
 // Crossing kinds, stored with the term that starts at the crossing.
@@ -53,102 +67,93 @@ impl EqualWidth {
             return None;
         }
         let n = terms.len();
-        let means: Vec<f64> = terms.iter().map(|t| t.0).collect();
         let mut order: Vec<u32> = (0..n as u32).collect();
-        order.sort_by(|&a, &b| means[a as usize].total_cmp(&means[b as usize]));
-        let mut pair_e = alloc::vec![0.0; n * n];
-        let mut pair_g = alloc::vec![0.0; n * n];
-        let mut pair_lg = alloc::vec![0.0; n * n];
-        for j in 0..n {
-            for k in 0..n {
-                let z = 0.5 * (means[k] - means[j]).abs() / sigma;
-                pair_e[j * n + k] = crate::math::erfc(z * FRAC_1_SQRT_2);
-                pair_g[j * n + k] = exp(-0.5 * z * z);
-                pair_lg[j * n + k] = -0.5 * z * z;
+        order.sort_by(|&a, &b| terms[a as usize].0.total_cmp(&terms[b as usize].0));
+        let means: Vec<f64> = order.iter().map(|&t| terms[t as usize].0).collect();
+        let mut pairs = Vec::with_capacity(n * n);
+        for &mj in &means {
+            for &mk in &means {
+                let z = 0.5 * (mk - mj).abs() / sigma;
+                pairs.push(PairTable {
+                    lg: -0.5 * z * z,
+                    e: crate::math::erfc(z * FRAC_1_SQRT_2),
+                    g: exp(-0.5 * z * z),
+                });
             }
         }
-        let at = |x: f64| -> Vec<(f64, f64)> {
-            means
-                .iter()
-                .map(|&m| {
-                    let t = (x - m) / sigma;
-                    (signed_erfc(t * FRAC_1_SQRT_2), exp(-0.5 * t * t))
-                })
-                .collect()
+        let at = |x: f64, m: f64| {
+            let t = (x - m) / sigma;
+            (signed_erfc(t * FRAC_1_SQRT_2), exp(-0.5 * t * t))
         };
         Some(EqualWidth {
             sigma,
             order,
-            pair_e,
-            pair_g,
-            pair_lg,
-            at_lo: at(lo),
-            at_hi: at(hi),
-            means,
+            terms: means
+                .iter()
+                .map(|&mean| TermTable {
+                    mean,
+                    at_lo: at(lo, mean),
+                    at_hi: at(hi, mean),
+                })
+                .collect(),
+            pairs,
         })
     }
 
     /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
-    /// left to right. `levels` are the cuts or their logs; from logs a cut is exponentiated
-    /// only when a piece needs its value. With `exact`, Gaussian pieces carry their endpoint
-    /// erf and exp values.
-    #[allow(clippy::too_many_arguments)]
+    /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
+    /// cut is exponentiated only when a piece needs its value. With `exact`, Gaussian pieces
+    /// carry their endpoint erf and exp values.
     pub fn walk<S: PieceSink>(
         &self,
         env: &mut Envelope,
         levels: Levels<'_>,
-        lo: f64,
-        hi: f64,
+        (lo, hi): (f64, f64),
         exact: bool,
-        sink: &mut S,
-    ) {
-        let n = self.means.len();
+        mut sink: S,
+    ) -> S {
+        let n = self.order.len();
         let st = &mut env.cuts;
         st.clear();
-        // Per term: the log of the cut and the plateau half-width in units of sigma sqrt 2,
-        // sqrt(-ln c) (0 for c >= 1). Inactive terms get a log of -inf.
+        // Per centre position: the log of the cut and the plateau half-width in units of
+        // sigma sqrt 2, sqrt(-ln c) (0 for c >= 1). Inactive terms get a log of -inf.
         match levels {
-            Levels::Cuts(cuts) => st.extend(cuts.iter().take(n).map(|&c| {
-                let lc = if !(c > 0.0) {
-                    f64::NEG_INFINITY
-                } else if c < 1.0 {
-                    ln_call(c)
-                } else {
-                    0.0
-                };
-                TermCut::new(lc, c)
-            })),
-            Levels::Logs(lcuts) => st.extend(lcuts.iter().take(n).map(|&lc| {
-                let lc = if lc >= LOG_TINY {
-                    lc
-                } else {
-                    f64::NEG_INFINITY
-                };
-                TermCut::new(lc, f64::NAN)
-            })),
-        }
-        if st.len() < n {
-            return;
+            Levels::Cuts(cuts) if cuts.len() >= n => {
+                st.extend(
+                    self.order
+                        .iter()
+                        .map(|&t| TermCut::from_cut(cuts[t as usize])),
+                );
+            }
+            Levels::Logs(lcuts) if lcuts.len() >= n => {
+                st.extend(
+                    self.order
+                        .iter()
+                        .map(|&t| TermCut::from_log(lcuts[t as usize])),
+                );
+            }
+            _ => return sink,
         }
         let st = &mut st[..n];
+        let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         let stack = &mut env.stack;
         stack.clear();
-        for &k in &self.order {
-            let k = k as usize;
+        for k in 0..n {
             let lk = st[k].lc;
             if lk == f64::NEG_INFINITY {
                 continue;
             }
+            let mk = terms[k].mean;
             loop {
                 let Some(&(t, start, _)) = stack.last() else {
                     stack.push((k as u32, f64::NEG_INFINITY, START));
                     break;
                 };
                 let t = t as usize;
-                let (mt, mk) = (self.means[t], self.means[k]);
+                let (mt, lt) = (terms[t].mean, st[t].lc);
                 if mt == mk {
-                    if lk <= st[t].lc {
+                    if lk <= lt {
                         break;
                     }
                     stack.pop();
@@ -156,8 +161,7 @@ impl EqualWidth {
                 }
                 // Where k (centred right of t) overtakes t: the midpoint of the centres when
                 // both are on their flanks there, else a flank meets a plateau.
-                let lt = st[t].lc;
-                let (x, kind) = if self.pair_lg[t * n + k] <= fmin(lt, lk) {
+                let (x, kind) = if pairs[t * n + k].lg <= fmin(lt, lk) {
                     (0.5 * (mt + mk), MID)
                 } else if lt <= lk {
                     (mk - w_unit * st[t].h, LEFT_PLATEAU)
@@ -174,8 +178,15 @@ impl EqualWidth {
         }
         let stack = &env.stack[..];
         let m = stack.len();
+        let known = |a: (f64, f64), b: (f64, f64)| {
+            if a.0.is_nan() || b.0.is_nan() {
+                UNKNOWN
+            } else {
+                [a.0, a.1, b.0, b.1]
+            }
+        };
         for i in 0..m {
-            let (t, start, kind) = stack[i];
+            let (p, start, kind) = stack[i];
             let end = if i + 1 < m {
                 stack[i + 1].1
             } else {
@@ -185,52 +196,38 @@ impl EqualWidth {
             if !(xe > xs) {
                 continue;
             }
-            let t = t as usize;
-            // Endpoint values (E, g) of term t where known.
+            let p = p as usize;
+            let tt = terms[p];
+            // Endpoint values (v, g) of the term where known.
             let (mut ls, mut le) = ((f64::NAN, f64::NAN), (f64::NAN, f64::NAN));
             if exact {
                 ls = if start <= lo {
-                    self.at_lo[t]
+                    tt.at_lo
                 } else {
                     let j = stack[i - 1].0 as usize;
                     match kind {
-                        MID => (-self.pair_e[j * n + t], self.pair_g[j * n + t]),
+                        MID => (-pairs[j * n + p].e, pairs[j * n + p].g),
                         LEFT_PLATEAU => (-st[j].edge_erfc(), st[j].cut()),
                         _ => (f64::NAN, f64::NAN),
                     }
                 };
                 le = if end >= hi {
-                    self.at_hi[t]
+                    tt.at_hi
                 } else {
                     let (k, _, kind_next) = stack[i + 1];
                     let k = k as usize;
                     match kind_next {
-                        MID => (self.pair_e[t * n + k], self.pair_g[t * n + k]),
+                        MID => (pairs[p * n + k].e, pairs[p * n + k].g),
                         RIGHT_PLATEAU => (st[k].edge_erfc(), st[k].cut()),
                         _ => (f64::NAN, f64::NAN),
                     }
                 };
             }
-            let mean = self.means[t];
-            let tc = &mut st[t];
-            let flank = |lo: f64, hi: f64, a: (f64, f64), b: (f64, f64)| Piece {
-                lo,
-                hi,
-                shape: Shape::Gauss {
-                    mean,
-                    sigma: self.sigma,
-                    scale: 1.0,
-                },
-                term: t as u32,
-                factor: 1.0,
-                known: if a.0.is_nan() || b.0.is_nan() {
-                    UNKNOWN
-                } else {
-                    [a.0, a.1, b.0, b.1]
-                },
-            };
+            let term = self.order[p];
+            let (mean, sigma) = (tt.mean, self.sigma);
+            let tc = &mut st[p];
             if tc.lc >= 0.0 {
-                sink.piece(&flank(xs, xe, ls, le));
+                sink.gauss(term, mean, sigma, (xs, xe), known(ls, le));
                 continue;
             }
             let w = w_unit * tc.h;
@@ -243,24 +240,18 @@ impl EqualWidth {
             };
             if xs < pl {
                 let b = if xe <= pl { le } else { (-ew, c) };
-                sink.piece(&flank(xs, fmin(xe, pl), ls, b));
+                sink.gauss(term, mean, sigma, (xs, fmin(xe, pl)), known(ls, b));
             }
             let (a, b) = (fmax(xs, pl), fmin(xe, pr));
             if b > a {
-                sink.piece(&Piece {
-                    lo: a,
-                    hi: b,
-                    shape: Shape::Const(c),
-                    term: t as u32,
-                    factor: 1.0,
-                    known: UNKNOWN,
-                });
+                sink.constant(term, c, (a, b));
             }
             if pr < xe {
                 let a = if xs >= pr { ls } else { (ew, c) };
-                sink.piece(&flank(fmax(xs, pr), xe, a, le));
+                sink.gauss(term, mean, sigma, (fmax(xs, pr), xe), known(a, le));
             }
         }
+        sink
     }
 }
 
@@ -291,16 +282,37 @@ pub struct TermCut {
 }
 
 impl TermCut {
+    /// From a cut (active when positive).
+    #[inline]
+    fn from_cut(c: f64) -> TermCut {
+        let lc = if !(c > 0.0) {
+            f64::NEG_INFINITY
+        } else if c < 1.0 {
+            ln_call(c)
+        } else {
+            0.0
+        };
+        TermCut::new(lc, c)
+    }
+
+    /// From the log of a cut (active from `LOG_TINY` on).
+    #[inline]
+    fn from_log(lc: f64) -> TermCut {
+        let lc = if lc >= LOG_TINY {
+            lc
+        } else {
+            f64::NEG_INFINITY
+        };
+        TermCut::new(lc, f64::NAN)
+    }
+
     #[inline]
     fn new(lc: f64, c: f64) -> TermCut {
         TermCut {
             lc,
             c,
-            h: if lc < 0.0 && lc > f64::NEG_INFINITY {
-                sqrt(-lc)
-            } else {
-                0.0
-            },
+            // sqrt(inf) for inactive terms, which no piece reads.
+            h: sqrt(fmax(-lc, 0.0)),
             e: f64::NAN,
         }
     }
@@ -356,7 +368,13 @@ mod tests {
                 }
             }
             let mut pieces = Vec::new();
-            ew.walk(&mut env, Levels::Cuts(&cuts), -6.0, 6.0, true, &mut pieces);
+            ew.walk(
+                &mut env,
+                Levels::Cuts(&cuts),
+                (-6.0, 6.0),
+                true,
+                &mut pieces,
+            );
             std::println!("({e}, {ec}) cuts {cuts:?}");
             for p in &pieces {
                 std::println!(
