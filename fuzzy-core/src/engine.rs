@@ -163,6 +163,8 @@ struct GridSum<'a> {
 }
 
 impl PieceSink for GridSum<'_> {
+    const KNOWN: bool = false;
+
     #[inline(always)]
     fn piece(&mut self, p: &Piece) {
         let g = self.g;
@@ -1245,7 +1247,7 @@ impl Engine {
         };
         let value = match (out.defuzzifier.method, out.defuzzifier.integration) {
             (Method::Centroid, Integration::Exact) => {
-                let (m0, m1) = match walk(out, env, cuts, lcuts, how, true, MomentSum::default()) {
+                let (m0, m1) = match walk(out, env, cuts, lcuts, how, MomentSum::default()) {
                     Some(sum) => (sum.m0, sum.m1),
                     None => self.quadrature(o, cuts, acts, kinks, quad, SAMPLES),
                 };
@@ -1266,7 +1268,7 @@ impl Engine {
                 };
                 // Walk the envelope when the shapes allow it (constant cost in the grid size);
                 // else sum the tabulated grid.
-                if let Some(sum) = walk(out, env, cuts, lcuts, how, false, sum) {
+                if let Some(sum) = walk(out, env, cuts, lcuts, how, sum) {
                     (m0, m1) = (sum.m0, sum.m1);
                 } else {
                     let e = &mut buf[..g.n];
@@ -1290,7 +1292,7 @@ impl Engine {
             }
             (method, Integration::Exact) => {
                 pieces.clear();
-                walk(out, env, cuts, lcuts, how, true, &mut *pieces)?;
+                walk(out, env, cuts, lcuts, how, &mut *pieces)?;
                 exact_non_centroid(method, pieces)
             }
             (method, _) => {
@@ -1532,7 +1534,6 @@ fn walk<S: PieceSink>(
     cuts: &[f64],
     lcuts: Option<&[f64]>,
     how: Implication,
-    exact: bool,
     mut sink: S,
 ) -> Option<S> {
     if let Some(ew) = &out.equal_width {
@@ -1540,7 +1541,7 @@ fn walk<S: PieceSink>(
             Some(l) if out.lazy_cuts => Levels::Logs(l),
             _ => Levels::Cuts(cuts),
         };
-        return Some(ew.walk(env, levels, (out.lo, out.hi), exact, sink));
+        return Some(ew.walk(env, levels, (out.lo, out.hi), sink));
     }
     let segs = out.segments.as_ref()?;
     if !env.build(segs, cuts, how, out.lo, out.hi) {

@@ -279,6 +279,9 @@ impl Piece {
 
 /// Where an envelope walk hands its pieces: a list, or a running sum.
 pub trait PieceSink {
+    /// Whether the sink reads [`Piece::known`] (the walks skip computing it otherwise).
+    const KNOWN: bool = true;
+
     /// Takes the next piece (left to right).
     fn piece(&mut self, p: &Piece);
 

@@ -102,14 +102,13 @@ impl EqualWidth {
 
     /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
     /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
-    /// cut is exponentiated only when a piece needs its value. With `exact`, Gaussian pieces
-    /// carry their endpoint erf and exp values.
+    /// cut is exponentiated only when a piece needs its value. For sinks that take them
+    /// (`PieceSink::KNOWN`), Gaussian pieces carry their endpoint erf and exp values.
     pub fn walk<S: PieceSink>(
         &self,
         env: &mut Envelope,
         levels: Levels<'_>,
         (lo, hi): (f64, f64),
-        exact: bool,
         mut sink: S,
     ) -> S {
         let n = self.order.len();
@@ -200,7 +199,7 @@ impl EqualWidth {
             let tt = terms[p];
             // Endpoint values (v, g) of the term where known.
             let (mut ls, mut le) = ((f64::NAN, f64::NAN), (f64::NAN, f64::NAN));
-            if exact {
+            if S::KNOWN {
                 ls = if start <= lo {
                     tt.at_lo
                 } else {
@@ -233,7 +232,7 @@ impl EqualWidth {
             let w = w_unit * tc.h;
             let (pl, pr) = (mean - w, mean + w);
             let c = tc.cut();
-            let ew = if exact && (xs < pl || pr < xe) {
+            let ew = if S::KNOWN && (xs < pl || pr < xe) {
                 tc.edge_erfc()
             } else {
                 f64::NAN
@@ -368,13 +367,7 @@ mod tests {
                 }
             }
             let mut pieces = Vec::new();
-            ew.walk(
-                &mut env,
-                Levels::Cuts(&cuts),
-                (-6.0, 6.0),
-                true,
-                &mut pieces,
-            );
+            ew.walk(&mut env, Levels::Cuts(&cuts), (-6.0, 6.0), &mut pieces);
             std::println!("({e}, {ec}) cuts {cuts:?}");
             for p in &pieces {
                 std::println!(
