@@ -66,18 +66,34 @@ impl Dynamics {
         extra: f64,
     ) -> MassModel {
         let iw = s.r * self.ip * s.r.transpose();
-        let mut jv = SMatrix::<f64, 3, 5>::zeros();
-        jv[(0, 0)] = 1.0;
-        jv[(1, 1)] = 1.0;
-        jv[(2, 2)] = 1.0;
-        let m = jv.transpose() * jv * self.mp
-            + s.jw.transpose() * iw * s.jw
-            + s.j.transpose() * s.j * (self.ms + extra);
-        let w = s.jw * qd;
-        let gravity = Vector3::new(0.0, 0.0, -self.g);
-        let n = s.jw.transpose() * (iw * jwd_qd + w.cross(&(iw * w)))
-            - jv.transpose() * (gravity * self.mp)
-            + s.j.transpose() * (jd_qd + Sliders::from_element(self.g)) * self.ms;
+        // M = m_p Jv^T Jv + Jw^T Iw Jw + (m_s + extra) J^T J, with Jv = [I3 0] (the platform
+        // translates with q[0..3]). Symmetric: the upper triangle is summed, then mirrored,
+        // by dot products of columns (nalgebra's general products cost twice as much here).
+        let (j, jw) = (&s.j, &s.jw);
+        let iw_jw = iw * jw;
+        let ks = self.ms + extra;
+        // Column-major storage: column `a` of a 6 x 5 matrix is `[6a, 6a + 6)`.
+        let (jc, wc, bc) = (j.as_slice(), jw.as_slice(), iw_jw.as_slice());
+        let mut m = Matrix5::zeros();
+        for a in 0..5 {
+            for b in a..5 {
+                let (ja, jb) = (&jc[6 * a..6 * a + 6], &jc[6 * b..6 * b + 6]);
+                let (wa, bb) = (&wc[3 * a..3 * a + 3], &bc[3 * b..3 * b + 3]);
+                let legs: f64 = (0..6).map(|i| ja[i] * jb[i]).sum();
+                let spin: f64 = (0..3).map(|i| wa[i] * bb[i]).sum();
+                let v = ks * legs + spin;
+                m[(a, b)] = v;
+                m[(b, a)] = v;
+            }
+        }
+        for a in 0..3 {
+            m[(a, a)] += self.mp;
+        }
+        let w = jw * qd;
+        let mut n = jw.tr_mul(&(iw * jwd_qd + w.cross(&(iw * w))))
+            + j.tr_mul(&(jd_qd + Sliders::from_element(self.g))) * self.ms;
+        // -Jv^T (m_p g), g = (0, 0, -g).
+        n[2] += self.mp * self.g;
         MassModel { m, n }
     }
 
