@@ -1527,7 +1527,6 @@ impl Engine {
 /// Walks the envelope of the output's activated terms into `sink` and returns it, if their
 /// shapes allow it. `lcuts` are read instead of `cuts` for outputs with `lazy_cuts`.
 #[inline]
-#[allow(clippy::too_many_arguments)]
 fn walk<S: PieceSink>(
     out: &Output,
     env: &mut Envelope,
@@ -2188,6 +2187,48 @@ mod tests {
     }
 
     fn assert_send_sync<T: Send + Sync>() {}
+
+    /// A rule fires when its activation equals the firing threshold and not when it is one
+    /// ulp below it, whether the cuts stay logs (midpoint) or are exponentiated (trapezoid).
+    #[test]
+    fn the_firing_threshold_is_exact_on_both_cut_paths() {
+        let yaml = |threshold: f64, defuzzifier: &str| {
+            format!(
+                "name: t
+inputs:
+  - {{ name: a, range: [-3, 3], terms: [{{ name: A, type: gaussian, mean: 0, sigma: 0.7 }}] }}
+  - {{ name: b, range: [-3, 3], terms: [{{ name: B, type: gaussian, mean: 0, sigma: 0.7 }}] }}
+outputs:
+  - name: y
+    range: [-3, 3]
+    defuzzifier: {defuzzifier}
+    terms:
+      - {{ name: L, type: gaussian, mean: -1, sigma: 0.5 }}
+      - {{ name: R, type: gaussian, mean: 1, sigma: 0.5 }}
+rules:
+  firing_threshold: {threshold:e}
+  text: [\"if a is A and b is B then y is R\"]
+"
+            )
+        };
+        let a = 1.3;
+        let t = (a - 0.0) * (1.0 / 0.7);
+        let activation = crate::math::exp(-0.5 * t * t);
+        for defuzzifier in ["centroid-midpoint:100", "centroid-trapezoid:101"] {
+            let at = Engine::from_yaml_str(&yaml(activation, defuzzifier)).unwrap();
+            assert!(at.outputs[0].lazy_cuts == defuzzifier.contains("midpoint"));
+            assert!(
+                at.eval(&[a, 0.0]).is_ok(),
+                "{defuzzifier}: fires at the threshold"
+            );
+            let above = f64::from_bits(activation.to_bits() + 1);
+            let over = Engine::from_yaml_str(&yaml(above, defuzzifier)).unwrap();
+            assert!(
+                matches!(over.eval(&[a, 0.0]), Err(Error::NoRuleFired { .. })),
+                "{defuzzifier}: does not fire one ulp below the threshold"
+            );
+        }
+    }
 
     #[test]
     fn engine_and_scratch_are_send_and_sync() {
