@@ -10,8 +10,9 @@
 //!
 //! The erf and exp values the exact integrals need are known at every breakpoint: at midpoints
 //! and range ends they are tabulated when the engine is built, and at a plateau edge of cut `c`
-//! they are `erfc(sqrt(-ln c))` and `c`. One `ln`, `sqrt` and `erf` per visible clipped term is all
-//! an evaluation computes.
+//! they are `erfc(sqrt(-ln c))` and `c`. The walk decides on the logs of the cuts (which
+//! all-Gaussian rule bases hand it directly, without an `exp`): one `sqrt` per active term, and
+//! one `exp` (the cut) and `erfc` per visible clipped term, is all an evaluation computes.
 
 use crate::envelope::{Envelope, PieceSink, UNKNOWN, signed_erfc};
 use crate::math::{erfc, exp, fmax, fmin, ln_call, sqrt};
