@@ -2034,7 +2034,20 @@ impl Engine {
         let mut out = vec![0.0; self.outputs.len()];
         self.evaluate(inputs, &mut out, &mut s).ok()?;
         let nt = self.outputs[0].terms.len();
-        let cuts = s.cuts[..nt].to_vec();
+        let cuts: Vec<f64> = if self.outputs[0].lazy_cuts {
+            s.lcuts[..nt]
+                .iter()
+                .map(|&l| {
+                    if l >= crate::equal_width::LOG_TINY {
+                        crate::math::exp(l)
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        } else {
+            s.cuts[..nt].to_vec()
+        };
         let mut kinks = Vec::with_capacity(20_000);
         let (m0, m1) = self.quadrature(0, &cuts, &s.acts.clone(), &mut kinks, &mut s.quad, 4096);
         ratio(m1, m0)
@@ -2096,6 +2109,12 @@ mod tests {
 
     /// An engine whose cuts are the input memberships of `x`: rule k maps term k to term k.
     fn engine(outs: &[MembershipFunction], implication: TNorm) -> Engine {
+        engine_with(outs, implication, false)
+    }
+
+    /// With `pair`, every rule also asks `z is one` (a second Gaussian input), so that all rules
+    /// are pair rules and the cuts stay logs for the walk.
+    fn engine_with(outs: &[MembershipFunction], implication: TNorm, pair: bool) -> Engine {
         use crate::spec::*;
         let terms: Vec<TermSpec> = outs
             .iter()
@@ -2114,19 +2133,36 @@ mod tests {
                 },
             })
             .collect();
+        let and_z = if pair { " and z is one" } else { "" };
         let text = (0..outs.len())
-            .map(|i| format!("if x is t{i} then y is t{i}"))
+            .map(|i| format!("if x is t{i}{and_z} then y is t{i}"))
             .collect();
-        Engine::new(EngineSpec {
-            name: "t".into(),
-            description: String::new(),
-            inputs: vec![InputSpec {
-                name: "x".into(),
+        let mut inputs = vec![InputSpec {
+            name: "x".into(),
+            range: [-5.0, 5.0],
+            out_of_range: OutOfRange::AsGiven,
+            enabled: true,
+            terms: ins,
+        }];
+        if pair {
+            inputs.push(InputSpec {
+                name: "z".into(),
                 range: [-5.0, 5.0],
                 out_of_range: OutOfRange::AsGiven,
                 enabled: true,
-                terms: ins,
-            }],
+                terms: vec![TermSpec {
+                    name: "one".into(),
+                    function: MembershipFunction::Gaussian {
+                        mean: 0.0,
+                        sigma: 1.5,
+                    },
+                }],
+            });
+        }
+        Engine::new(EngineSpec {
+            name: "t".into(),
+            description: String::new(),
+            inputs,
             outputs: vec![OutputSpec {
                 name: "y".into(),
                 range: [-5.0, 5.0],
@@ -2183,6 +2219,23 @@ mod tests {
             let walked = e.eval(&[x]).unwrap()[0];
             let quad = e.centroid_by_quadrature(&[x]).unwrap();
             prop_assert!((walked - quad).abs() < 1e-9, "walk {walked} vs quadrature {quad}: {means:?}, sigma {sigma}, x = {x}");
+        }
+
+        /// The same with pair rules, whose cuts reach the walk as logs and are exponentiated
+        /// only where a piece needs them; `z` moves every cut below 1.
+        #[test]
+        fn equal_width_walk_from_logs_matches_quadrature(
+            means in prop::collection::vec(-5f64..5.0, 1..8),
+            sigma in 0.2f64..2.0,
+            x in -3f64..3.0,
+            z in -4f64..4.0,
+        ) {
+            let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian { mean, sigma }).collect();
+            let e = engine_with(&outs, TNorm::Minimum, true);
+            prop_assert!(e.outputs[0].lazy_cuts);
+            let walked = e.eval(&[x, z]).unwrap()[0];
+            let quad = e.centroid_by_quadrature(&[x, z]).unwrap();
+            prop_assert!((walked - quad).abs() < 1e-9, "walk {walked} vs quadrature {quad}: {means:?}, sigma {sigma}, x = {x}, z = {z}");
         }
     }
 
