@@ -146,8 +146,11 @@ impl Grid {
         } else if t >= self.n_f64 {
             self.n
         } else {
-            let f = t as i64;
-            (if (f as f64) < t { f + 1 } else { f }) as usize
+            // The nearest integer from the bits of t + 1.5 * 2^52 (exact for 0 < t < 2^51,
+            // cheaper than the saturating `as`), then up when below t.
+            const SHIFT: f64 = 6_755_399_441_055_744.0;
+            let k = ((t + SHIFT).to_bits() - SHIFT.to_bits()) as i64;
+            (if (k as f64) < t { k + 1 } else { k }) as usize
         }
     }
 }
@@ -162,18 +165,46 @@ struct GridSum<'a> {
     m1: f64,
 }
 
+impl GridSum<'_> {
+    /// The grid points below a piece's right end, `i0` at least.
+    #[inline(always)]
+    fn end(&self, hi: f64) -> usize {
+        if hi >= self.hi {
+            self.g.n
+        } else {
+            self.g.count_below(self.lo, hi).max(self.i0)
+        }
+    }
+}
+
 impl PieceSink for GridSum<'_> {
     const KNOWN: bool = false;
+
+    // The walks' two kinds of piece, summed without branches (an empty piece adds zeros).
+    #[inline(always)]
+    fn gauss(&mut self, term: u32, _: f64, _: f64, (_, hi): (f64, f64), _: [f64; 4]) {
+        let (i0, i1) = (self.i0, self.end(hi));
+        let g = self.g;
+        let base = term as usize * (g.n + 1);
+        self.m0 += g.p0[base + i1] - g.p0[base + i0];
+        self.m1 += g.p1[base + i1] - g.p1[base + i0];
+        self.i0 = i1;
+    }
+
+    #[inline(always)]
+    fn constant(&mut self, _: u32, c: f64, (_, hi): (f64, f64)) {
+        let (i0, i1) = (self.i0, self.end(hi));
+        let g = self.g;
+        self.m0 += c * (i1 - i0) as i64 as f64;
+        self.m1 += c * (g.px[i1] - g.px[i0]);
+        self.i0 = i1;
+    }
 
     #[inline(always)]
     fn piece(&mut self, p: &Piece) {
         let g = self.g;
         let n = g.n;
-        let i1 = if p.hi >= self.hi {
-            n
-        } else {
-            g.count_below(self.lo, p.hi).max(self.i0)
-        };
+        let i1 = self.end(p.hi);
         let i0 = self.i0;
         if i1 > i0 {
             match p.shape {
