@@ -113,37 +113,32 @@ impl EqualWidth {
         mut sink: S,
     ) -> S {
         let n = self.order.len();
-        let st = &mut env.cuts;
-        st.clear();
-        // Per centre position: the log of the cut and the plateau half-width in units of
-        // sigma sqrt 2, sqrt(-ln c) (0 for c >= 1). Inactive terms get a log of -inf.
         match levels {
-            Levels::Cuts(cuts) if cuts.len() >= n => {
-                st.extend(
-                    self.order
-                        .iter()
-                        .map(|&t| TermCut::from_cut(cuts[t as usize])),
-                );
-            }
-            Levels::Logs(lcuts) if lcuts.len() >= n => {
-                st.extend(
-                    self.order
-                        .iter()
-                        .map(|&t| TermCut::from_log(lcuts[t as usize])),
-                );
-            }
+            Levels::Cuts(l) | Levels::Logs(l) if l.len() >= n => {}
             _ => return sink,
         }
-        let st = &mut st[..n];
+        // Per centre position, written when the term is active: the log of the cut and the
+        // plateau half-width in units of sigma sqrt 2, sqrt(-ln c) (0 for c >= 1).
+        if env.cuts.len() != n {
+            env.cuts.clear();
+            env.cuts.resize(n, TermCut::default());
+        }
+        let st = &mut env.cuts[..n];
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         let stack = &mut env.stack;
         stack.clear();
         for k in 0..n {
-            let lk = st[k].lc;
+            let term = self.order[k] as usize;
+            let tk = match levels {
+                Levels::Cuts(cuts) => TermCut::from_cut(cuts[term]),
+                Levels::Logs(lcuts) => TermCut::from_log(lcuts[term]),
+            };
+            let lk = tk.lc;
             if lk == f64::NEG_INFINITY {
                 continue;
             }
+            st[k] = tk;
             let mk = terms[k].mean;
             loop {
                 let Some(&(t, start, _)) = stack.last() else {
