@@ -1569,7 +1569,8 @@ fn walk<S: PieceSink>(
     if let Some(ew) = &out.equal_width {
         let levels = match lcuts {
             Some(l) if out.lazy_cuts => Levels::Logs(l),
-            _ => Levels::Cuts(cuts),
+            Some(logs) => Levels::Both { cuts, logs },
+            None => Levels::Cuts(cuts),
         };
         return Some(ew.walk(env, levels, (out.lo, out.hi), sink));
     }

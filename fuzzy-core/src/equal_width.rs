@@ -101,39 +101,22 @@ impl EqualWidth {
         })
     }
 
-    /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
-    /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
-    /// cut is exponentiated only when a piece needs its value. For sinks that take them
-    /// (`PieceSink::KNOWN`), Gaussian pieces carry their endpoint erf and exp values.
-    pub fn walk<S: PieceSink>(
+    /// The stack walk: the visible terms in centre order, each with the point where it takes
+    /// over and how, into `stack`; `level(k)` is the cut at centre position `k`, and the active
+    /// terms' cuts are written into `st`.
+    #[inline]
+    fn visible(
         &self,
-        env: &mut Envelope,
-        levels: Levels<'_>,
-        (lo, hi): (f64, f64),
-        mut sink: S,
-    ) -> S {
-        let n = self.order.len();
-        match levels {
-            Levels::Cuts(l) | Levels::Logs(l) if l.len() >= n => {}
-            _ => return sink,
-        }
-        // Per centre position, written when the term is active: the log of the cut and the
-        // plateau half-width in units of sigma sqrt 2, sqrt(-ln c) (0 for c >= 1).
-        if env.cuts.len() != n {
-            env.cuts.clear();
-            env.cuts.resize(n, TermCut::default());
-        }
-        let st = &mut env.cuts[..n];
+        st: &mut [TermCut],
+        stack: &mut Vec<(u32, f64, u8)>,
+        level: impl Fn(usize) -> TermCut,
+    ) {
+        let n = st.len();
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
-        let stack = &mut env.stack;
         stack.clear();
         for k in 0..n {
-            let term = self.order[k] as usize;
-            let tk = match levels {
-                Levels::Cuts(cuts) => TermCut::from_cut(cuts[term]),
-                Levels::Logs(lcuts) => TermCut::from_log(lcuts[term]),
-            };
+            let tk = level(k);
             let lk = tk.lc;
             if lk == f64::NEG_INFINITY {
                 continue;
@@ -171,6 +154,46 @@ impl EqualWidth {
                 break;
             }
         }
+    }
+
+    /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
+    /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
+    /// cut is exponentiated only when a piece needs its value. For sinks that take them
+    /// (`PieceSink::KNOWN`), Gaussian pieces carry their endpoint erf and exp values.
+    pub fn walk<S: PieceSink>(
+        &self,
+        env: &mut Envelope,
+        levels: Levels<'_>,
+        (lo, hi): (f64, f64),
+        mut sink: S,
+    ) -> S {
+        let n = self.order.len();
+        // Per centre position, written when the term is active: the log of the cut and the
+        // plateau half-width in units of sigma sqrt 2, sqrt(-ln c) (0 for c >= 1).
+        if env.cuts.len() != n {
+            env.cuts.clear();
+            env.cuts.resize(n, TermCut::default());
+        }
+        let (st, stack) = (&mut env.cuts[..n], &mut env.stack);
+        let order = &self.order[..];
+        match levels {
+            Levels::Cuts(c) if c.len() >= n => {
+                self.visible(st, stack, |k| TermCut::from_cut(c[order[k] as usize]));
+            }
+            Levels::Logs(l) if l.len() >= n => {
+                self.visible(st, stack, |k| TermCut::from_log(l[order[k] as usize]));
+            }
+            Levels::Both { cuts, logs } if cuts.len() >= n && logs.len() >= n => {
+                self.visible(st, stack, |k| {
+                    let t = order[k] as usize;
+                    TermCut::from_both(cuts[t], logs[t])
+                });
+            }
+            _ => return sink,
+        }
+        let st = &mut env.cuts[..n];
+        let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
+        let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         let stack = &env.stack[..];
         let m = stack.len();
         let known = |a: (f64, f64), b: (f64, f64)| {
@@ -258,6 +281,13 @@ pub enum Levels<'a> {
     /// The logs of the cuts (`-inf`, or below the log of the least positive double, when
     /// inactive).
     Logs(&'a [f64]),
+    /// Both, as the all-Gaussian rule bases compute them when the cuts are needed too.
+    Both {
+        /// The cuts.
+        cuts: &'a [f64],
+        /// Their logs.
+        logs: &'a [f64],
+    },
 }
 
 /// Logs below this give a cut that `exp` rounds to zero.
@@ -299,6 +329,16 @@ impl TermCut {
             f64::NEG_INFINITY
         };
         TermCut::new(lc, f64::NAN)
+    }
+
+    /// From a cut and its log (active when the cut is positive).
+    #[inline]
+    fn from_both(c: f64, lc: f64) -> TermCut {
+        if !(c > 0.0) {
+            TermCut::new(f64::NEG_INFINITY, c)
+        } else {
+            TermCut::new(if c < 1.0 { lc } else { 0.0 }, c)
+        }
     }
 
     #[inline]
