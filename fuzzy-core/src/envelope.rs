@@ -340,6 +340,34 @@ impl PieceSink for MomentSum {
         self.m0 += a;
         self.m1 += b;
     }
+
+    // The walks' two kinds of piece in closed form, inline (the general `piece` is a call).
+    #[inline(always)]
+    fn gauss(&mut self, _: u32, mean: f64, sigma: f64, (lo, hi): (f64, f64), known: [f64; 4]) {
+        if known[0].is_nan() || known[2].is_nan() {
+            let shape = Shape::Gauss {
+                mean,
+                sigma,
+                scale: 1.0,
+            };
+            let (a, b) = shape.moments(lo, hi);
+            self.m0 += a;
+            self.m1 += b;
+            return;
+        }
+        const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
+        let [va, ga, vb, gb] = known;
+        let m0 = sigma * SQRT_HALF_PI * erf_gap(va, vb);
+        self.m0 += m0;
+        self.m1 += mean * m0 + sigma * sigma * (ga - gb);
+    }
+
+    #[inline(always)]
+    fn constant(&mut self, _: u32, c: f64, (lo, hi): (f64, f64)) {
+        let w = hi - lo;
+        self.m0 += c * w;
+        self.m1 += c * w * 0.5 * (lo + hi);
+    }
 }
 
 /// How a term's activation shapes its set.
