@@ -1750,7 +1750,7 @@ fn build_output(
 ) -> Result<Output> {
     let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
     let per_term = v.aggregation == SNorm::Maximum;
-    if v.defuzzifier.method.is_weighted() {
+    let (weighted, segments, grid, equal_width) = if v.defuzzifier.method.is_weighted() {
         let values = v
             .terms
             .iter()
@@ -1763,37 +1763,53 @@ fn build_output(
                 )
             })
             .collect::<Result<Vec<TermValue>>>()?;
-        return Ok(Output {
-            equal_width: None,
-            lazy_cuts: false,
-            name: Arc::from(v.name.as_str()),
-            lo: v.range[0],
-            hi: v.range[1],
-            default: v.default,
-            aggregation: v.aggregation,
-            defuzzifier: v.defuzzifier,
-            terms,
-            cut_offset,
-            per_term,
-            segments: None,
-            grid: None,
-            threshold,
-            weighted: Some(values),
-            lock_previous: v.lock_previous,
-            lock_range: v.lock_range,
-            enabled: v.enabled,
-        });
-    }
-    refuse_consequents(
-        path,
-        &v.terms,
-        "use `defuzzifier: weighted_average` (or weighted_sum)",
-    )?;
+        (Some(values), None, None, None)
+    } else {
+        refuse_consequents(
+            path,
+            &v.terms,
+            "use `defuzzifier: weighted_average` (or weighted_sum)",
+        )?;
+        let (segments, grid, equal_width) = mamdani_tables(path, v, &terms, per_term, implication)?;
+        (None, segments, grid, equal_width)
+    };
+    Ok(Output {
+        equal_width,
+        lazy_cuts: false,
+        name: Arc::from(v.name.as_str()),
+        lo: v.range[0],
+        hi: v.range[1],
+        default: v.default,
+        aggregation: v.aggregation,
+        defuzzifier: v.defuzzifier,
+        terms,
+        cut_offset,
+        per_term,
+        segments,
+        grid,
+        threshold,
+        weighted,
+        lock_previous: v.lock_previous,
+        lock_range: v.lock_range,
+        enabled: v.enabled,
+    })
+}
+
+/// What a Mamdani output's defuzzifier reads: the terms as segments (when the envelope can be
+/// walked exactly), the sampled grid (grid integrations), the equal-width walk's tables.
+#[allow(clippy::type_complexity)]
+fn mamdani_tables(
+    path: &str,
+    v: &crate::spec::OutputSpec,
+    terms: &[MembershipFunction],
+    per_term: bool,
+    implication: TNorm,
+) -> Result<(Option<Vec<Segments>>, Option<Grid>, Option<EqualWidth>)> {
     let mut segments = None;
     if per_term && matches!(implication, TNorm::Minimum | TNorm::Product) {
         let mut segs = Vec::with_capacity(terms.len());
         let (mut any_gauss, mut any_linear, mut all) = (false, false, true);
-        for t in &terms {
+        for t in terms {
             let mut s = Segments::default();
             if !t.segments(&mut s) {
                 all = false;
@@ -1828,7 +1844,7 @@ fn build_output(
                     ),
                 ));
             }
-            Some(build_grid(d.integration, v.range[0], v.range[1], n, &terms))
+            Some(build_grid(d.integration, v.range[0], v.range[1], n, terms))
         }
     };
     let equal_width = if segments.is_some() && implication == TNorm::Minimum {
@@ -1843,26 +1859,7 @@ fn build_output(
     } else {
         None
     };
-    Ok(Output {
-        equal_width,
-        lazy_cuts: false,
-        name: Arc::from(v.name.as_str()),
-        lo: v.range[0],
-        hi: v.range[1],
-        default: v.default,
-        aggregation: v.aggregation,
-        defuzzifier: d,
-        terms,
-        cut_offset,
-        per_term,
-        segments,
-        grid,
-        threshold,
-        weighted: None,
-        lock_previous: v.lock_previous,
-        lock_range: v.lock_range,
-        enabled: v.enabled,
-    })
+    Ok((segments, grid, equal_width))
 }
 
 fn build_grid(
