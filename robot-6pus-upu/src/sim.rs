@@ -7,6 +7,7 @@
 use crate::config::{Config, PositionLaw};
 use crate::dynamics::{self, Dynamics, Generalised};
 use crate::error::{Error, Result};
+use crate::friction;
 use crate::kinematics::{Kinematics, Pose, PoseState, Sliders};
 use crate::servo::CurrentLoop;
 use crate::trajectory::Trajectory;
@@ -319,10 +320,7 @@ impl Simulation {
         let rhod = s.j * qd;
         let mut force = Sliders::zeros();
         for k in 0..6 {
-            let x = rhod[k] / 1e-3;
-            // tanh is +-1 to the last bit beyond |x| = 19.1.
-            let fric = self.cfg.plant.coulomb_friction
-                * if x.abs() > 20.0 { x.signum() } else { x.tanh() };
+            let fric = friction::force(self.cfg.plant.coulomb_friction, rhod[k]);
             force[k] = sv.torque_constant * i[k] / ks
                 - self.cfg.plant.viscous_friction / (ks * ks) * rhod[k]
                 - ma * jd_qd[k]
