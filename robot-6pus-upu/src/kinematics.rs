@@ -33,13 +33,14 @@ pub struct Kinematics {
     pub link: f64,
 }
 
-fn rx_sc(s: f64, c: f64) -> Matrix3<f64> {
-    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
-}
-
-fn ry(t: f64) -> Matrix3<f64> {
-    let (s, c) = t.sin_cos();
-    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+/// `(sin theta1, cos theta1)` for `theta1 = atan2(-y, z)`, without trigonometry.
+fn theta1(y: f64, z: f64) -> (f64, f64) {
+    let rn = (y * y + z * z).sqrt();
+    if rn > 0.0 {
+        (-y / rn, z / rn)
+    } else {
+        (0.0, 1.0)
+    }
 }
 
 /// Everything about one pose the dynamics and controllers need.
@@ -88,36 +89,56 @@ impl Kinematics {
         Self::rotation_and_angular_jacobian(q).0
     }
 
-    /// `J_omega(q)` (robot-model.md section 2).
+    /// `J_omega(q)` (robot-model.md section 2). It does not depend on `alpha`.
     pub fn angular_jacobian(q: &Pose) -> AngularJacobian {
-        Self::rotation_and_angular_jacobian(q).1
+        let (s1, c1) = theta1(q[1], q[2]);
+        let (sb, cb) = q[4].sin_cos();
+        Self::angular_jacobian_with(q, s1, c1, sb, cb)
     }
 
-    /// `R(q)` and `J_omega(q)` together, sharing their trigonometry.
-    pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
+    /// `J_omega` from the sines and cosines of `theta1` and `beta`. With `A = Rx(theta1)`, its
+    /// columns are `0`, `(e_x - A Ry(beta) e_x) (-z, y) / (y^2 + z^2)`, `A Ry(beta) e_x`, `A e_y`.
+    fn angular_jacobian_with(q: &Pose, s1: f64, c1: f64, sb: f64, cb: f64) -> AngularJacobian {
         let (y, z) = (q[1], q[2]);
-        // theta1 = atan2(-y, z) without trigonometry: cos = z / r, sin = -y / r.
-        let rn = (y * y + z * z).sqrt();
-        let (s1, c1) = if rn > 0.0 {
-            (-y / rn, z / rn)
-        } else {
-            (0.0, 1.0)
-        };
-        let (sa, ca) = q[3].sin_cos();
-        let a = rx_sc(s1, c1);
-        let ab = a * ry(q[4]);
-        // alpha - theta1 by the difference formulas.
-        let r = ab * rx_sc(sa * c1 - ca * s1, ca * c1 + sa * s1);
-        let ex = Vector3::x();
-        let abx = ab * ex;
-        let w1 = ex - abx;
+        let abx = Vector3::new(cb, s1 * sb, -(c1 * sb));
+        let w1 = Vector3::x() - abx;
         let r2 = y * y + z * z;
         let mut jw = AngularJacobian::zeros();
         jw.set_column(1, &(w1 * (-z / r2)));
         jw.set_column(2, &(w1 * (y / r2)));
         jw.set_column(3, &abx);
-        jw.set_column(4, &(a * Vector3::y()));
-        (r, jw)
+        jw.set_column(4, &Vector3::new(0.0, c1, s1));
+        jw
+    }
+
+    /// `R(q)` and `J_omega(q)` together, sharing their trigonometry. The products of the three
+    /// elementary rotations are written out (each entry the same two products a general 3 x 3
+    /// product would sum).
+    pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
+        let (s1, c1) = theta1(q[1], q[2]);
+        let (sa, ca) = q[3].sin_cos();
+        let (sb, cb) = q[4].sin_cos();
+        // A Ry(beta), A = Rx(theta1).
+        let ab = Matrix3::new(
+            cb,
+            0.0,
+            sb,
+            s1 * sb,
+            c1,
+            -(s1 * cb),
+            -(c1 * sb),
+            s1,
+            c1 * cb,
+        );
+        // Times Rx(alpha - theta1), its sine and cosine by the difference formulas.
+        let (s, c) = (sa * c1 - ca * s1, ca * c1 + sa * s1);
+        let mut r = ab;
+        for i in 0..3 {
+            let (u, v) = (ab[(i, 1)], ab[(i, 2)]);
+            r[(i, 1)] = u * c + v * s;
+            r[(i, 2)] = v * c - u * s;
+        }
+        (r, Self::angular_jacobian_with(q, s1, c1, sb, cb))
     }
 
     /// Inverse kinematics: slider positions of pose `q`, or which leg cannot reach it.
