@@ -4,7 +4,7 @@
 //! `G f = F'` with `G = J_rho^T` (5 x 6), `F' = M(q) q'' + n(q, q')`, `f` the six screw thrusts.
 
 use crate::error::{Error, Result};
-use crate::kinematics::{Kinematics, Pose, PoseState, Sliders};
+use crate::kinematics::{Jacobian, Kinematics, Pose, PoseState, Sliders};
 use crate::params::RobotParams;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -72,7 +72,8 @@ impl Dynamics {
         let (j, jw) = (&s.j, &s.jw);
         let iw_jw = iw * jw;
         let ks = self.ms + extra;
-        // Column-major storage: column `a` of a 6 x 5 matrix is `[6a, 6a + 6)`.
+        // Column-major storage: column `a` of a 6 x 5 matrix is `[6a, 6a + 6)`. The legs' part
+        // is `gram(j, ks)`, fused here with the spin's (a separate pass costs 2.5%).
         let (jc, wc, bc) = (j.as_slice(), jw.as_slice(), iw_jw.as_slice());
         let mut m = Matrix5::zeros();
         for a in 0..5 {
@@ -116,27 +117,43 @@ pub fn min_norm(s: &PoseState, f_prime: &Generalised, weights: &[f64; 6]) -> Res
             "weights must be finite and > 0, got {weights:?}"
         )));
     }
-    let g = s.j.transpose();
-    let winv = SMatrix::<f64, 6, 6>::from_diagonal(&Sliders::from_fn(|i, _| 1.0 / weights[i]));
-    let gwg = g * winv * g.transpose();
+    let winv: [f64; 6] = core::array::from_fn(|i| 1.0 / weights[i]);
     // G W^-1 G^T is symmetric positive definite while G has full row rank.
-    let lambda = gwg
+    let lambda = gram(&s.j, &winv)
         .cholesky()
         .map(|c| c.solve(f_prime))
         .ok_or_else(|| Error::Singular {
             pose: [f64::NAN; 5],
             reason: "G W^-1 G^T is singular".into(),
         })?;
-    Ok(winv * g.transpose() * lambda)
+    let f = s.j * lambda;
+    Ok(Sliders::from_fn(|i, _| winv[i] * f[i]))
+}
+
+/// `J^T diag(w) J` (5 x 5), summed by dot products of the columns of `J` over the upper
+/// triangle and mirrored.
+pub fn gram(j: &Jacobian, w: &[f64; 6]) -> Matrix5 {
+    // Column-major storage: column `a` of a 6 x 5 matrix is `[6a, 6a + 6)`.
+    let jc = j.as_slice();
+    let mut m = Matrix5::zeros();
+    for a in 0..5 {
+        let ja = &jc[6 * a..6 * a + 6];
+        let wa: [f64; 6] = core::array::from_fn(|i| w[i] * ja[i]);
+        for b in a..5 {
+            let jb = &jc[6 * b..6 * b + 6];
+            let v: f64 = (0..6).map(|i| wa[i] * jb[i]).sum();
+            m[(a, b)] = v;
+            m[(b, a)] = v;
+        }
+    }
+    m
 }
 
 /// The internal-force index `|P_N f|`: the part of `f` in the null space of `J_rho^T` (0 for a
 /// minimum-norm set).
 pub fn internal_force(s: &PoseState, f: &Sliders) -> f64 {
-    let g = s.j.transpose();
-    let gg = g * g.transpose();
-    match gg.cholesky() {
-        Some(c) => (f - g.transpose() * c.solve(&(g * f))).norm(),
+    match gram(&s.j, &[1.0; 6]).cholesky() {
+        Some(c) => (f - s.j * c.solve(&s.j.tr_mul(f))).norm(),
         None => f64::NAN,
     }
 }
