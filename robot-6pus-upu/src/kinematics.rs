@@ -86,7 +86,8 @@ impl Kinematics {
 
     /// The platform rotation `R(q)`.
     pub fn rotation(q: &Pose) -> Matrix3<f64> {
-        Self::rotation_and_angular_jacobian(q).0
+        let (s1, c1) = theta1(q[1], q[2]);
+        Self::rotation_with(s1, c1, q[3].sin_cos(), q[4].sin_cos())
     }
 
     /// `J_omega(q)` (robot-model.md section 2). It does not depend on `alpha`.
@@ -111,13 +112,18 @@ impl Kinematics {
         jw
     }
 
-    /// `R(q)` and `J_omega(q)` together, sharing their trigonometry. The products of the three
-    /// elementary rotations are written out (each entry the same two products a general 3 x 3
-    /// product would sum).
+    /// `R(q)` and `J_omega(q)` together, sharing their trigonometry.
     pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
         let (s1, c1) = theta1(q[1], q[2]);
-        let (sa, ca) = q[3].sin_cos();
         let (sb, cb) = q[4].sin_cos();
+        let r = Self::rotation_with(s1, c1, q[3].sin_cos(), (sb, cb));
+        (r, Self::angular_jacobian_with(q, s1, c1, sb, cb))
+    }
+
+    /// `R = Rx(theta1) Ry(beta) Rx(alpha - theta1)` from the sines and cosines, the products
+    /// of the elementary rotations written out (each entry the same two products a general
+    /// 3 x 3 product would sum).
+    fn rotation_with(s1: f64, c1: f64, (sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> Matrix3<f64> {
         // A Ry(beta), A = Rx(theta1).
         let ab = Matrix3::new(
             cb,
@@ -138,7 +144,7 @@ impl Kinematics {
             r[(i, 1)] = u * c + v * s;
             r[(i, 2)] = v * c - u * s;
         }
-        (r, Self::angular_jacobian_with(q, s1, c1, sb, cb))
+        r
     }
 
     /// Inverse kinematics: slider positions of pose `q`, or which leg cannot reach it.
@@ -152,7 +158,23 @@ impl Kinematics {
         Ok(rho)
     }
 
+    /// The error of leg `i` out of reach (off the hot path: `leg` stays small enough to inline).
+    #[cold]
+    #[inline(never)]
+    fn unreachable(&self, i: usize, q: &Pose, dx: f64, dy: f64) -> Error {
+        Error::Unreachable {
+            leg: i + 1,
+            pose: pose_array(q),
+            reason: format!(
+                "the S joint is {:.4} m from the column, farther than the link ({} m)",
+                (dx * dx + dy * dy).sqrt(),
+                self.link
+            ),
+        }
+    }
+
     /// `(rho_i, u_i, R b_i)` of leg `i`.
+    #[inline]
     fn leg(
         &self,
         i: usize,
@@ -165,15 +187,7 @@ impl Kinematics {
         let (dx, dy) = (bi.x - self.a[i].x, bi.y - self.a[i].y);
         let h2 = self.link * self.link - dx * dx - dy * dy;
         if !(h2 > 0.0) {
-            return Err(Error::Unreachable {
-                leg: i + 1,
-                pose: q.as_slice().try_into().unwrap_or([f64::NAN; 5]),
-                reason: format!(
-                    "the S joint is {:.4} m from the column, farther than the link ({} m)",
-                    (dx * dx + dy * dy).sqrt(),
-                    self.link
-                ),
-            });
+            return Err(self.unreachable(i, q, dx, dy));
         }
         let h = h2.sqrt();
         let rho = bi.z - h;
@@ -203,29 +217,20 @@ impl Kinematics {
         for i in 0..6 {
             let (rho_i, u_i, rb) = self.leg(i, &p, &r, q)?;
             if u_i.z < MIN_LINK_COSINE {
-                return Err(Error::Singular {
-                    pose: [q[0], q[1], q[2], q[3], q[4]],
-                    reason: format!(
-                        "leg {} is {:.1} deg from vertical",
-                        i + 1,
-                        u_i.z.acos().to_degrees()
-                    ),
-                });
+                return Err(near_singular(i, q, u_i.z));
             }
             out.rho[i] = rho_i;
             out.u[i] = u_i;
             out.rb[i] = rb;
-            // rho_i' = [u^T, ((R b) x u)^T] / u_z . [p'; omega]
-            let m = rb.cross(&u_i);
-            let row_p = u_i / u_i.z;
-            let row_w = m / u_i.z;
-            let row = row_w.transpose() * jw;
-            for k in 0..3 {
-                out.j[(i, k)] = row_p[k] + row[k];
-            }
-            for k in 3..5 {
-                out.j[(i, k)] = row[k];
-            }
+            // rho_i' = [u^T, ((R b) x u)^T] / u_z . [p'; omega], with omega = J_omega q' and
+            // the first column of J_omega zero.
+            let inv = 1.0 / u_i.z;
+            let m = rb.cross(&u_i) * inv;
+            out.j[(i, 0)] = u_i.x * inv;
+            out.j[(i, 1)] = u_i.y * inv + m.dot(&jw.column(1));
+            out.j[(i, 2)] = 1.0 + m.dot(&jw.column(2));
+            out.j[(i, 3)] = m.dot(&jw.column(3));
+            out.j[(i, 4)] = m.dot(&jw.column(4));
         }
         out.r = r;
         out.jw = jw;
@@ -263,6 +268,19 @@ impl Kinematics {
         iterations: usize,
         out: &mut PoseState,
     ) -> Result<Pose> {
+        self.newton(rho_measured, guess, iterations, out)
+            .map(|(q, _)| q)
+    }
+
+    /// Newton's method for the forward kinematics; with the pose, the factored 5 x 5 slider
+    /// Jacobian of the state left in `out` when the last iteration computed it.
+    fn newton(
+        &self,
+        rho_measured: &[f64; 5],
+        guess: &Pose,
+        iterations: usize,
+        out: &mut PoseState,
+    ) -> Result<(Pose, Option<SliderLu>)> {
         let mut q = *guess;
         let mut residual = f64::INFINITY;
         for _ in 0..iterations.max(1) {
@@ -270,10 +288,10 @@ impl Kinematics {
             let f = SVector::<f64, 5>::from_fn(|i, _| out.rho[i] - rho_measured[i]);
             residual = f.amax();
             if residual < 1e-12 {
-                return Ok(q);
+                return Ok((q, None));
             }
-            let j5 = out.j.fixed_rows::<5>(0).into_owned();
-            let dq = j5.lu().solve(&f).ok_or_else(|| Error::Singular {
+            let lu = slider_lu(out);
+            let dq = lu.solve(&f).ok_or_else(|| Error::Singular {
                 pose: [q[0], q[1], q[2], q[3], q[4]],
                 reason: "the 5 x 5 slider Jacobian is singular".into(),
             })?;
@@ -282,7 +300,7 @@ impl Kinematics {
                 // Quadratic convergence: the step just taken leaves a residual below 1e-18 m.
                 // The state at the previous iterate is 1e-10 m off, well within what its
                 // Jacobian is used for.
-                return Ok(q);
+                return Ok((q, Some(lu)));
             }
         }
         self.state_into(&q, out)?;
@@ -292,13 +310,24 @@ impl Kinematics {
                 .fold(0.0, f64::max),
         );
         if residual < 1e-9 {
-            Ok(q)
+            Ok((q, None))
         } else {
             Err(Error::NoConvergence {
                 start: [guess[0], guess[1], guess[2], guess[3], guess[4]],
                 residual,
             })
         }
+    }
+
+    /// The slider positions of legs 1-5 at pose `q` (inverse kinematics without the Jacobians).
+    fn sliders5(&self, q: &Pose) -> Result<SVector<f64, 5>> {
+        let r = Self::rotation(q);
+        let p = Vector3::new(q[0], q[1], q[2]);
+        let mut rho = SVector::<f64, 5>::zeros();
+        for i in 0..5 {
+            rho[i] = self.leg(i, &p, &r, q)?.0;
+        }
+        Ok(rho)
     }
 
     /// `(J_rho' q', J_omega' q')` at a pose whose state is `s`: second-order kinematics of each
@@ -341,6 +370,110 @@ impl Kinematics {
         let sv = j.svd(false, false).singular_values;
         sv.max() / sv.min()
     }
+}
+
+/// The factored 5 x 5 Jacobian of sliders 1-5.
+type SliderLu = nalgebra::LU<f64, nalgebra::U5, nalgebra::U5>;
+
+fn slider_lu(s: &PoseState) -> SliderLu {
+    s.j.fixed_rows::<5>(0).into_owned().lu()
+}
+
+/// Forward kinematics for a pose that moves little between calls, as a controller's measured
+/// pose does at its sample rate. Each call starts from the extrapolation of the last two
+/// solutions, corrected by one chord step (the last solution's factored Jacobian, with the
+/// sliders alone at the extrapolation), and finishes by Newton: on a smooth motion one pose
+/// state and one factorisation per call, which also give the pose rate.
+#[derive(Clone, Debug)]
+pub struct PoseTracker {
+    last: Pose,
+    before: Option<Pose>,
+    lu: Option<SliderLu>,
+    iterations: usize,
+}
+
+impl PoseTracker {
+    /// Starts at `start`, with at most `iterations` Newton iterations per call.
+    pub fn new(start: Pose, iterations: usize) -> PoseTracker {
+        PoseTracker {
+            last: start,
+            before: None,
+            lu: None,
+            iterations,
+        }
+    }
+
+    /// The pose whose sliders 1-5 are `rho_measured`; `out` receives its state (to within
+    /// 1e-10 m of the pose).
+    ///
+    /// ```
+    /// use robot_6pus_upu::kinematics::{home, Kinematics, PoseState, PoseTracker};
+    /// use robot_6pus_upu::params::RobotParams;
+    /// let p = RobotParams::default_model().unwrap();
+    /// let k = Kinematics::new(&p);
+    /// let mut tracker = PoseTracker::new(home(&p), 4);
+    /// let mut out = PoseState::zeros();
+    /// for step in 0..5 {
+    ///     let mut q = home(&p);
+    ///     q[0] = 1e-4 * step as f64;
+    ///     let rho = k.sliders(&q).unwrap();
+    ///     let found = tracker
+    ///         .track(&k, &[rho[0], rho[1], rho[2], rho[3], rho[4]], &mut out)
+    ///         .unwrap();
+    ///     assert!((found - q).amax() < 1e-12);
+    /// }
+    /// ```
+    pub fn track(
+        &mut self,
+        kin: &Kinematics,
+        rho_measured: &[f64; 5],
+        out: &mut PoseState,
+    ) -> Result<Pose> {
+        let guess = match self.before {
+            Some(before) => self.last * 2.0 - before,
+            None => self.last,
+        };
+        let start = match &self.lu {
+            Some(lu) => {
+                let f = kin.sliders5(&guess)? - SVector::<f64, 5>::from(*rho_measured);
+                lu.solve(&f).map_or(guess, |dq| guess - dq)
+            }
+            None => guess,
+        };
+        self.lu = None;
+        let (q, lu) = kin.newton(rho_measured, &start, self.iterations, out)?;
+        self.lu = Some(lu.unwrap_or_else(|| slider_lu(out)));
+        self.before = Some(self.last);
+        self.last = q;
+        Ok(q)
+    }
+
+    /// The pose rate `q'` for slider rates `rhod` of legs 1-5 at the last pose tracked (zero
+    /// before the first call or at a singular Jacobian).
+    pub fn rate(&self, rhod: &[f64; 5]) -> Pose {
+        self.lu
+            .as_ref()
+            .and_then(|lu| lu.solve(&SVector::<f64, 5>::from(*rhod)))
+            .unwrap_or_else(Pose::zeros)
+    }
+}
+
+/// The error of leg `i` too far from vertical (cold: off the hot path).
+#[cold]
+#[inline(never)]
+fn near_singular(i: usize, q: &Pose, cosine: f64) -> Error {
+    Error::Singular {
+        pose: pose_array(q),
+        reason: format!(
+            "leg {} is {:.1} deg from vertical",
+            i + 1,
+            cosine.acos().to_degrees()
+        ),
+    }
+}
+
+fn pose_array(q: &Pose) -> [f64; 5] {
+    [q[0], q[1], q[2], q[3], q[4]]
 }
 
 /// The home pose `(0, 0, home_height, 0, 0)`.

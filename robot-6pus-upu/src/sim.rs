@@ -8,7 +8,7 @@ use crate::config::{Config, PositionLaw};
 use crate::dynamics::{self, Dynamics, Generalised};
 use crate::error::{Error, Result};
 use crate::friction;
-use crate::kinematics::{Kinematics, Pose, PoseState, Sliders};
+use crate::kinematics::{Kinematics, Pose, PoseState, PoseTracker, Sliders};
 use crate::servo::CurrentLoop;
 use crate::trajectory::Trajectory;
 use fuzzy_pi::{Controller, ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Limits, Pi, Rate};
@@ -82,9 +82,8 @@ pub struct Simulation {
     pid_integral: [f64; 5],
     pid_prev: [f64; 5],
     i_ref: [f64; 6],
-    fk_guess: Pose,
-    /// The estimate before `fk_guess`: the forward kinematics start from their extrapolation.
-    fk_prev: Option<Pose>,
+    /// The forward kinematics of the measured sliders.
+    tracker: PoseTracker,
     /// The desired pose's state at time `desired_t` (NaN: none), from the end of the last step
     /// (the next controller tick needs the same one).
     desired_state: PoseState,
@@ -203,8 +202,7 @@ impl Simulation {
             pid_integral: [0.0; 5],
             pid_prev: [0.0; 5],
             i_ref: [0.0; 6],
-            fk_guess: q0,
-            fk_prev: None,
+            tracker: PoseTracker::new(q0, 4),
             desired_state: PoseState::zeros(),
             desired_t: f64::NAN,
             fk_state: PoseState::zeros(),
@@ -381,21 +379,11 @@ impl Simulation {
         }
         // Branch 6: the reference thrust from the minimum-norm split at the measured pose.
         let meas = [rho[0], rho[1], rho[2], rho[3], rho[4]];
-        // Newton from the estimate extrapolated over the last tick (its error is second order
-        // in the tick, so one or two iterations suffice).
-        let guess = match self.fk_prev {
-            Some(prev) => self.fk_guess * 2.0 - prev,
-            None => self.fk_guess,
-        };
-        let qm = self
-            .kin
-            .forward_into(&meas, &guess, 4, &mut self.fk_state)?;
-        self.fk_prev = Some(self.fk_guess);
-        self.fk_guess = qm;
+        let qm = self.tracker.track(&self.kin, &meas, &mut self.fk_state)?;
         let sm = &self.fk_state;
-        let j5 = sm.j.fixed_rows::<5>(0).into_owned();
-        let rhod5 = nalgebra::SVector::<f64, 5>::from_fn(|i, _| rhod[i]);
-        let qdm = j5.lu().solve(&rhod5).unwrap_or_else(Pose::zeros);
+        let qdm = self
+            .tracker
+            .rate(&[rhod[0], rhod[1], rhod[2], rhod[3], rhod[4]]);
         // The measured pose is within a picometre of the state the rates were taken at when the
         // encoders are exact; otherwise take the rates afresh.
         let (jd_qd, jwd_qd) = if (qm - self.q).amax() < 1e-9 && (qdm - self.qd).amax() < 1e-9 {

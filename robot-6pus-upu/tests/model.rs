@@ -138,6 +138,42 @@ proptest! {
     }
 }
 
+/// The tracker follows a smooth motion (one chord step and Newton per call) and recovers from
+/// a jump; its pose rate inverts the slider rates.
+#[test]
+fn the_pose_tracker_follows_the_measured_sliders() {
+    let (p, k, _) = model();
+    let mut tracker = kinematics::PoseTracker::new(kinematics::home(&p), 4);
+    let mut out = kinematics::PoseState::zeros();
+    let path = |t: f64| {
+        Pose::from([
+            0.05 * (3.0 * t).sin(),
+            -0.04 * (2.0 * t).sin(),
+            0.928 + 0.01 * t.sin(),
+            0.05 * (4.0 * t).sin(),
+            -0.03 * (5.0 * t).cos(),
+        ])
+    };
+    let mut check = |q: Pose| {
+        let rho = k.sliders(&q).unwrap();
+        let found = tracker
+            .track(&k, &[rho[0], rho[1], rho[2], rho[3], rho[4]], &mut out)
+            .unwrap();
+        assert!((found - q).amax() < 1e-12, "{found} vs {q}");
+        assert!((out.rho - rho).amax() < 1e-9);
+        let qd = Pose::from([0.1, -0.2, 0.05, 0.3, -0.1]);
+        let rhod = out.j * qd;
+        let back = tracker.rate(&[rhod[0], rhod[1], rhod[2], rhod[3], rhod[4]]);
+        assert!((back - qd).amax() < 1e-9, "{back} vs {qd}");
+    };
+    for n in 0..2000 {
+        check(path(n as f64 * 5e-4));
+    }
+    // A jump of 6 cm and 0.1 rad: the extrapolation and the chord are far off.
+    check(path(0.0) + Pose::from([0.06, 0.0, 0.0, 0.1, 0.0]));
+    check(path(1.0));
+}
+
 #[test]
 fn unreachable_poses_name_the_leg() {
     let (_, k, _) = model();
