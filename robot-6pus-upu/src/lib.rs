@@ -17,10 +17,18 @@
 //!
 //! ## Where the implementation departs from robot-model.md, and why
 //!
-//! - The Jacobian rates `J_rho' q'`, `J_omega' q'` are taken at the start and the middle of each
-//!   0.5 ms step and shared by its RK4 stages; `J_rho' q'` comes from each leg's second-order
-//!   kinematics (`rho'' = (d'.d' + d.a_B)/d_z`), `J_omega' q'` from a central difference of
-//!   `J_omega` alone. Both are checked against central differences of the Jacobians.
+//! - The Jacobian rates `J_rho' q'`, `J_omega' q'` come from each leg's second-order kinematics
+//!   (`rho'' = (d'.d' + d.a_B)/d_z`) and a central difference of `J_omega` alone, checked
+//!   against central differences of the Jacobians.
+//! - RK4's third stage shares the second's pose state, Jacobian rates and mass model (`J_rho`,
+//!   `M`, `n`): its pose differs from the second's by `h^2 q'' / 4`, tens of nanometres, while
+//!   its velocity, and so the friction, is its own. The end of a step (the next one's first
+//!   stage) takes the fourth stage's rates, `O(h^2)` away. The unforced frictionless plant
+//!   keeps its kinetic energy to 1.1e-10 over 0.25 s (tested). The third stage's sharing alone
+//!   moves the figures of merit by at most 1.5e-7 (relative). Halving the step (the loops still
+//!   at 2 kHz) moves the clean scenarios' force-error RMS by 3e-5 to 7e-5 and their peaks and
+//!   internal-force index by 1e-6 to 1e-5 (the PI's peak by 2.7e-4); before these two changes
+//!   (full RK4, the fourth stage with the middle's rates) 6e-6 to 2.3e-4.
 //! - Over one step the motor torque is the mean current's (the reduced current lag integrated
 //!   exactly, or the full loop sub-stepped at 10 us with the motor speed held).
 //! - The encoders are exact, so the "measured" pose is the forward kinematics of exact slider

@@ -1,5 +1,6 @@
 //! The closed-loop simulation (robot-model.md sections 5.3, 7, 8): the plant ODE with rotor
-//! inertia, friction and interference, integrated by RK4; branches 1-5 under cascade position
+//! inertia, friction and interference, integrated by RK4 (the third stage sharing the second's
+//! pose state and mass model, see the crate docs); branches 1-5 under cascade position
 //! control; branch 6 under force control (PI, fuzzy PI, or feedforward only) with its reference
 //! from the minimum-norm distribution at the measured pose. Controllers run on their own sample
 //! clock with a zero-order hold. Same seed, same bits.
@@ -409,6 +410,38 @@ impl Simulation {
         Ok(())
     }
 
+    /// One RK4 step of the plant ODE from the current state (whose pose state and rates are
+    /// `here_state`, `rates0`), for motor currents `i_mean` and interference `d` held over it;
+    /// returns the Jacobian rates of its fourth stage, which serve the step's end (the next
+    /// step's first stage) too: the two states differ by `O(h^2)`.
+    fn integrate(&mut self, i_mean: &[f64; 6], d: f64, rates0: &Rates) -> Result<Rates> {
+        let h = self.cfg.simulation.step;
+        // RK4 on (q, q'); the Jacobian rates are the second stage's for the third, their own for
+        // the fourth.
+        let (q, v) = (self.q, self.qd);
+        // The first stage's mass model is the one the last step ended with.
+        let a1 = match self.here_dynamics.take() {
+            Some(mass) => self.acceleration_with(&mass, &self.here_state, &v, i_mean, d, rates0),
+            None => self.acceleration_at(&self.here_state, &q, &v, i_mean, d, rates0)?,
+        };
+        let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
+        self.kin.state_into(&q2, &mut self.stage)?;
+        let rates = self.kin.rates(&self.stage, &q2, &v2);
+        let mass2 = self.mass_at(&self.stage, &q2, &v2, &rates)?;
+        let a2 = self.acceleration_with(&mass2, &self.stage, &v2, i_mean, d, &rates);
+        // The third stage's pose is the second's to h^2/4 q'' (tens of nanometres): it shares
+        // the second's pose state and mass model; its velocity (and so the friction) is its own.
+        let v3 = v + a2 * (h / 2.0);
+        let a3 = self.acceleration_with(&mass2, &self.stage, &v3, i_mean, d, &rates);
+        let (q4, v4) = (q + v3 * h, v + a3 * h);
+        self.kin.state_into(&q4, &mut self.stage)?;
+        let rates4 = self.kin.rates(&self.stage, &q4, &v4);
+        let a4 = self.acceleration_at(&self.stage, &q4, &v4, i_mean, d, &rates4)?;
+        self.q = q + (v + v2 * 2.0 + v3 * 2.0 + v4) * (h / 6.0);
+        self.qd = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
+        Ok(rates4)
+    }
+
     /// One integration step; returns the sample at its end.
     pub fn step(&mut self) -> Result<Sample> {
         let h = self.cfg.simulation.step;
@@ -434,31 +467,11 @@ impl Simulation {
         } else {
             0.0
         };
-        // RK4 on (q, q'), the Jacobian rates taken at the middle of the step.
-        let (q, v) = (self.q, self.qd);
-        // The first stage's mass model is the one the last step ended with.
-        let a1 = match self.here_dynamics.take() {
-            Some(mass) => self.acceleration_with(&mass, &self.here_state, &v, &i_mean, d, &rates0),
-            None => self.acceleration_at(&self.here_state, &q, &v, &i_mean, d, &rates0)?,
-        };
-        let (q2, v2) = (q + v * (h / 2.0), v + a1 * (h / 2.0));
-        self.kin.state_into(&q2, &mut self.stage)?;
-        let rates = self.kin.rates(&self.stage, &q2, &v2);
-        let a2 = self.acceleration_at(&self.stage, &q2, &v2, &i_mean, d, &rates)?;
-        let mid_rates = rates;
-        let (q3, v3) = (q + v2 * (h / 2.0), v + a2 * (h / 2.0));
-        self.kin.state_into(&q3, &mut self.stage)?;
-        let a3 = self.acceleration_at(&self.stage, &q3, &v3, &i_mean, d, &rates)?;
-        let (q4, v4) = (q + v3 * h, v + a3 * h);
-        self.kin.state_into(&q4, &mut self.stage)?;
-        let a4 = self.acceleration_at(&self.stage, &q4, &v4, &i_mean, d, &rates)?;
-        self.q = q + (v + v2 * 2.0 + v3 * 2.0 + v4) * (h / 6.0);
-        self.qd = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (h / 6.0);
+        let end_rates = self.integrate(&i_mean, d, &rates0)?;
         self.t += h;
         // Thrusts at the nuts (what a load cell reads) at the new state.
         let currents: [f64; 6] = core::array::from_fn(|k| self.loops[k].i);
-        // The rates of the step's middle serve its end too (they change little over a step).
-        let rates = mid_rates;
+        let rates = end_rates;
         // The end state is the next step's start: written in place.
         self.here_valid = false;
         self.kin.state_into(&self.q, &mut self.here_state)?;
@@ -534,4 +547,51 @@ fn cfg_err(e: impl std::fmt::Display) -> Error {
 
 fn pose_array(q: &Pose) -> [f64; 5] {
     [q[0], q[1], q[2], q[3], q[4]]
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+    use super::*;
+
+    /// The simulation's own integrator (the third RK4 stage sharing the second's mass model,
+    /// the step's end the fourth's Jacobian rates) conserves the kinetic energy, rotors
+    /// included, of the unforced frictionless plant without gravity: 1.1e-10 over 0.25 s. (With
+    /// the rates of the step's middle for the fourth stage and the end, as before, 6e-6.)
+    #[test]
+    fn the_integrator_conserves_energy() {
+        let mut cfg = Config::default_config().unwrap();
+        cfg.robot.masses.gravity = 0.0;
+        cfg.plant.coulomb_friction = 0.0;
+        cfg.plant.viscous_friction = 0.0;
+        let mut sim = Simulation::new(&cfg, ForceLaw::Feedforward, false, 1, None).unwrap();
+        sim.q = Pose::from([0.01, -0.02, 0.93, 0.02, -0.01]);
+        sim.qd = Pose::from([0.05, 0.04, -0.03, 0.3, -0.2]);
+        let energy = |sim: &Simulation| {
+            let s = sim.kin.state(&sim.q).unwrap();
+            let sv = &sim.cfg.servo;
+            let ma = sv.rotor_inertia / (sv.screw_ratio * sv.screw_ratio);
+            let zero = (Sliders::zeros(), nalgebra::Vector3::zeros());
+            let m = sim
+                .plant
+                .model_with_reflected(&s, &sim.qd, &zero.0, &zero.1, ma)
+                .m;
+            0.5 * sim.qd.dot(&(m * sim.qd))
+        };
+        let e0 = energy(&sim);
+        // 0.25 s at the default 0.5 ms step.
+        // As `step` does: each step starts from the last one's end rates.
+        sim.ensure_here().unwrap();
+        let mut rates = sim.here_rates;
+        for _ in 0..500 {
+            sim.here_dynamics = None;
+            let q = sim.q;
+            sim.kin.state_into(&q, &mut sim.here_state).unwrap();
+            rates = sim.integrate(&[0.0; 6], 0.0, &rates).unwrap();
+        }
+        let e1 = energy(&sim);
+        let drift = (e1 - e0).abs() / e0;
+        println!("kinetic energy {e0:.12e} -> {e1:.12e} (relative drift {drift:.2e})");
+        assert!(drift < 1e-8, "{e0} -> {e1}");
+    }
 }
