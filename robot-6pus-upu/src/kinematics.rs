@@ -365,10 +365,17 @@ impl Kinematics {
         Ok((jd * qd, jwd * qd))
     }
 
-    /// The condition number of `J_rho` (ratio of extreme singular values).
+    /// The condition number of `J_rho` (ratio of extreme singular values), from the eigenvalues
+    /// of `J^T J` (the 5 x 5 symmetric eigenproblem costs half the 6 x 5 SVD); `inf` for a
+    /// rank-deficient `J`.
     pub fn condition(j: &Jacobian) -> f64 {
-        let sv = j.svd(false, false).singular_values;
-        sv.max() / sv.min()
+        let ev = crate::dynamics::gram(j, &[1.0; 6]).symmetric_eigenvalues();
+        let (lo, hi) = (ev.min(), ev.max());
+        if lo > 0.0 {
+            (hi / lo).sqrt()
+        } else {
+            f64::INFINITY
+        }
     }
 }
 
