@@ -18,7 +18,8 @@ pub type Generalised = SVector<f64, 5>;
 pub struct Dynamics {
     mp: f64,
     ms: f64,
-    ip: Matrix3<f64>,
+    /// Principal moments of inertia of the platform, in {B}.
+    ip: [f64; 3],
     g: f64,
 }
 
@@ -38,7 +39,7 @@ impl Dynamics {
         Dynamics {
             mp: m.platform_effective(),
             ms: m.slider_effective(),
-            ip: Matrix3::from_diagonal(&Vector3::from(m.platform_inertia)),
+            ip: m.platform_inertia,
             g: m.gravity,
         }
     }
@@ -65,7 +66,17 @@ impl Dynamics {
         jwd_qd: &Vector3<f64>,
         extra: f64,
     ) -> MassModel {
-        let iw = s.r * self.ip * s.r.transpose();
+        // I_w = R diag(I_p) R^T, symmetric: six entries.
+        let r = &s.r;
+        let mut iw = Matrix3::zeros();
+        for a in 0..3 {
+            let ra: [f64; 3] = core::array::from_fn(|k| r[(a, k)] * self.ip[k]);
+            for b in a..3 {
+                let v = ra[0] * r[(b, 0)] + ra[1] * r[(b, 1)] + ra[2] * r[(b, 2)];
+                iw[(a, b)] = v;
+                iw[(b, a)] = v;
+            }
+        }
         // M = m_p Jv^T Jv + Jw^T Iw Jw + (m_s + extra) J^T J, with Jv = [I3 0] (the platform
         // translates with q[0..3]). Symmetric: the upper triangle is summed, then mirrored,
         // by dot products of columns (nalgebra's general products cost twice as much here).
