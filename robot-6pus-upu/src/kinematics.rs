@@ -6,6 +6,7 @@
 //! `theta1 = atan2(-y, z)`: level for `alpha = beta = 0` at every position, and no spin about the
 //! UPU leg (its constraint couple does no work, so it leaves the 5-coordinate equations).
 
+use crate::elementary::sin_cos;
 use crate::error::{Error, Result};
 use crate::params::RobotParams;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -87,13 +88,13 @@ impl Kinematics {
     /// The platform rotation `R(q)`.
     pub fn rotation(q: &Pose) -> Matrix3<f64> {
         let (s1, c1) = theta1(q[1], q[2]);
-        Self::rotation_with(s1, c1, q[3].sin_cos(), q[4].sin_cos())
+        Self::rotation_with(s1, c1, sin_cos(q[3]), sin_cos(q[4]))
     }
 
     /// `J_omega(q)` (robot-model.md section 2). It does not depend on `alpha`.
     pub fn angular_jacobian(q: &Pose) -> AngularJacobian {
         let (s1, c1) = theta1(q[1], q[2]);
-        let (sb, cb) = q[4].sin_cos();
+        let (sb, cb) = sin_cos(q[4]);
         Self::angular_jacobian_with(q, s1, c1, sb, cb)
     }
 
@@ -115,8 +116,8 @@ impl Kinematics {
     /// `R(q)` and `J_omega(q)` together, sharing their trigonometry.
     pub fn rotation_and_angular_jacobian(q: &Pose) -> (Matrix3<f64>, AngularJacobian) {
         let (s1, c1) = theta1(q[1], q[2]);
-        let (sb, cb) = q[4].sin_cos();
-        let r = Self::rotation_with(s1, c1, q[3].sin_cos(), (sb, cb));
+        let (sb, cb) = sin_cos(q[4]);
+        let r = Self::rotation_with(s1, c1, sin_cos(q[3]), (sb, cb));
         (r, Self::angular_jacobian_with(q, s1, c1, sb, cb))
     }
 

@@ -7,7 +7,7 @@
 //! - [`kinematics`]: the UPU constraint as five generalised coordinates, closed-form inverse
 //!   kinematics, analytic Jacobians, Newton forward kinematics;
 //! - [`dynamics`]: `M(q)`, `n(q, q')`, the weighted minimum-norm force distribution;
-//! - [`friction`]: the plant's guide friction (an inline `tanh`);
+//! - [`friction`]: the plant's guide friction; [`elementary`]: inline `tanh` and `sin_cos`;
 //! - [`servo`]: PMSM + inverter + current loop, reduced or full;
 //! - [`sim`]: the hybrid position/force control loop (branches 1-5 cascade position control,
 //!   branch 6 force control by PI, fuzzy PI or feedforward only) on the plant ODE;
@@ -43,6 +43,7 @@
 
 pub mod config;
 pub mod dynamics;
+pub mod elementary;
 pub mod error;
 pub mod friction;
 pub mod kinematics;
