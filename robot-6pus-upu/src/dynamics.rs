@@ -5,6 +5,7 @@
 
 use crate::error::{Error, Result};
 use crate::kinematics::{Jacobian, Kinematics, Pose, PoseState, Sliders};
+use crate::linalg5::Cholesky5;
 use crate::params::RobotParams;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -130,8 +131,7 @@ pub fn min_norm(s: &PoseState, f_prime: &Generalised, weights: &[f64; 6]) -> Res
     }
     let winv: [f64; 6] = core::array::from_fn(|i| 1.0 / weights[i]);
     // G W^-1 G^T is symmetric positive definite while G has full row rank.
-    let lambda = gram(&s.j, &winv)
-        .cholesky()
+    let lambda = Cholesky5::new(&gram(&s.j, &winv))
         .map(|c| c.solve(f_prime))
         .ok_or_else(|| Error::Singular {
             pose: [f64::NAN; 5],
@@ -163,7 +163,7 @@ pub fn gram(j: &Jacobian, w: &[f64; 6]) -> Matrix5 {
 /// The internal-force index `|P_N f|`: the part of `f` in the null space of `J_rho^T` (0 for a
 /// minimum-norm set).
 pub fn internal_force(s: &PoseState, f: &Sliders) -> f64 {
-    match gram(&s.j, &[1.0; 6]).cholesky() {
+    match Cholesky5::new(&gram(&s.j, &[1.0; 6])) {
         Some(c) => (f - s.j * c.solve(&s.j.tr_mul(f))).norm(),
         None => f64::NAN,
     }

@@ -6,7 +6,8 @@
 //! - [`config`] / [`params`]: every number, shipped as `config/robot.yaml` (copy and edit);
 //! - [`kinematics`]: the UPU constraint as five generalised coordinates, closed-form inverse
 //!   kinematics, analytic Jacobians, Newton forward kinematics;
-//! - [`dynamics`]: `M(q)`, `n(q, q')`, the weighted minimum-norm force distribution;
+//! - [`dynamics`]: `M(q)`, `n(q, q')`, the weighted minimum-norm force distribution; [`linalg5`]:
+//!   the Cholesky factorisation of the hot path's 5 x 5 matrices;
 //! - [`friction`]: the plant's guide friction; [`elementary`]: inline `tanh` and `sin_cos`;
 //! - [`servo`]: PMSM + inverter + current loop, reduced or full;
 //! - [`sim`]: the hybrid position/force control loop (branches 1-5 cascade position control,
@@ -47,6 +48,7 @@ pub mod elementary;
 pub mod error;
 pub mod friction;
 pub mod kinematics;
+pub mod linalg5;
 pub mod params;
 pub mod report;
 pub mod scenario;

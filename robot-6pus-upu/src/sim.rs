@@ -10,6 +10,7 @@ use crate::dynamics::{self, Dynamics, Generalised};
 use crate::error::{Error, Result};
 use crate::friction;
 use crate::kinematics::{Kinematics, Pose, PoseState, PoseTracker, Sliders};
+use crate::linalg5::Cholesky5;
 use crate::servo::CurrentLoop;
 use crate::trajectory::Trajectory;
 use fuzzy_pi::{Controller, ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Limits, Pi, Rate};
@@ -95,7 +96,7 @@ pub struct Simulation {
     stage: PoseState,
     /// The plant's mass matrix (factored) and bias forces at `here`, from the end of the last
     /// step: the next step's first stage has the same state and rates.
-    here_dynamics: Option<(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised)>,
+    here_dynamics: Option<(Cholesky5, Generalised)>,
     disturbance: f64,
     f_true: Sliders,
     f6_ref: f64,
@@ -287,13 +288,13 @@ impl Simulation {
         q: &Pose,
         qd: &Pose,
         rates: &Rates,
-    ) -> Result<(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised)> {
+    ) -> Result<(Cholesky5, Generalised)> {
         let (jd_qd, jwd_qd) = *rates;
         let sv = &self.cfg.servo;
         let ma = sv.rotor_inertia / (sv.screw_ratio * sv.screw_ratio);
         let mm = self.plant.model_with_reflected(s, qd, &jd_qd, &jwd_qd, ma);
         // The mass matrix is symmetric positive definite.
-        match mm.m.cholesky() {
+        match Cholesky5::new(&mm.m) {
             Some(ch) => Ok((ch, mm.n)),
             None => Err(Error::Singular {
                 pose: pose_array(q),
@@ -305,7 +306,7 @@ impl Simulation {
     /// The acceleration for motor currents `i` and interference `d`, the mass model known.
     fn acceleration_with(
         &self,
-        (ch, n): &(nalgebra::Cholesky<f64, nalgebra::U5>, Generalised),
+        (ch, n): &(Cholesky5, Generalised),
         s: &PoseState,
         qd: &Pose,
         i: &[f64; 6],
