@@ -15,5 +15,6 @@ pub const SPEED_SCALE: f64 = 1e-3;
 /// ```
 #[inline]
 pub fn force(coulomb: f64, speed: f64) -> f64 {
-    coulomb * crate::elementary::tanh(speed / SPEED_SCALE)
+    // 1 / SPEED_SCALE is 1000 exactly: a product instead of a division.
+    coulomb * crate::elementary::tanh(speed * (1.0 / SPEED_SCALE))
 }

@@ -32,6 +32,8 @@ pub struct Kinematics {
     pub b: [Vector3<f64>; 6],
     /// Link length.
     pub link: f64,
+    /// `1 / link`.
+    inv_link: f64,
 }
 
 /// `(sin theta1, cos theta1)` for `theta1 = atan2(-y, z)`, without trigonometry.
@@ -82,6 +84,7 @@ impl Kinematics {
             a: p.column_points(),
             b: p.joint_points(),
             link: p.geometry.link_length,
+            inv_link: 1.0 / p.geometry.link_length,
         }
     }
 
@@ -192,7 +195,7 @@ impl Kinematics {
         }
         let h = h2.sqrt();
         let rho = bi.z - h;
-        let u = Vector3::new(dx, dy, h) / self.link;
+        let u = Vector3::new(dx, dy, h) * self.inv_link;
         Ok((rho, u, rb))
     }
 
@@ -336,10 +339,10 @@ impl Kinematics {
     /// difference of the cheap `J_omega` alone for the second.
     pub fn rates(&self, s: &PoseState, q: &Pose, qd: &Pose) -> (Sliders, Vector3<f64>) {
         let eps = 1e-6;
-        let jwd = (Self::angular_jacobian(&(q + qd * eps))
+        let jwd_qd = (Self::angular_jacobian(&(q + qd * eps))
             - Self::angular_jacobian(&(q - qd * eps)))
-            / (2.0 * eps);
-        let jwd_qd = jwd * qd;
+            * qd
+            * (0.5 / eps);
         let w = s.jw * qd;
         let pd = Vector3::new(qd[0], qd[1], qd[2]);
         let rhod = s.j * qd;

@@ -317,17 +317,18 @@ impl Simulation {
         let sv = &self.cfg.servo;
         let (ks, jm) = (sv.screw_ratio, sv.rotor_inertia);
         let ma = jm / (ks * ks);
+        let (thrust_per_amp, viscous) = (
+            sv.torque_constant / ks,
+            self.cfg.plant.viscous_friction / (ks * ks),
+        );
         let rhod = s.j * qd;
         let mut force = Sliders::zeros();
         for k in 0..6 {
             let fric = friction::force(self.cfg.plant.coulomb_friction, rhod[k]);
-            force[k] = sv.torque_constant * i[k] / ks
-                - self.cfg.plant.viscous_friction / (ks * ks) * rhod[k]
-                - ma * jd_qd[k]
-                - fric;
+            force[k] = thrust_per_amp * i[k] - viscous * rhod[k] - ma * jd_qd[k] - fric;
         }
         force[5] += d;
-        let rhs = s.j.transpose() * force - n;
+        let rhs = s.j.tr_mul(&force) - n;
         ch.solve(&rhs)
     }
 
