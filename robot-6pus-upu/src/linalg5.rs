@@ -41,7 +41,9 @@ impl Cholesky5 {
             for k in 0..j {
                 d -= l[j][k] * l[j][k];
             }
-            if !(d > 0.0) {
+            // Every L_jk computed so far enters a later pivot, squared: a NaN or an infinity
+            // anywhere in the lower triangle ends here.
+            if !(d > 0.0 && d < f64::INFINITY) {
                 return None;
             }
             let r = 1.0 / d.sqrt();
@@ -54,11 +56,7 @@ impl Cholesky5 {
                 l[i][j] = s * r;
             }
         }
-        if inv.iter().all(|r| r.is_finite()) && l.iter().flatten().all(|v| v.is_finite()) {
-            Some(Cholesky5 { l, inv })
-        } else {
-            None
-        }
+        Some(Cholesky5 { l, inv })
     }
 
     /// `M^-1 b`.
@@ -113,7 +111,14 @@ mod tests {
         m[(3, 3)] = f64::NAN;
         assert!(Cholesky5::new(&m).is_none());
         m[(3, 3)] = 1.0;
-        m[(4, 3)] = f64::INFINITY;
+        for (i, j) in [(4, 3), (1, 0), (4, 0), (2, 1)] {
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                let mut m = Matrix5::identity();
+                m[(i, j)] = bad;
+                assert!(Cholesky5::new(&m).is_none(), "{bad} at ({i}, {j})");
+            }
+        }
+        m[(0, 0)] = f64::INFINITY;
         assert!(Cholesky5::new(&m).is_none());
         // Indefinite: [[1, 2], [2, 1]] in the corner.
         let mut m = Matrix5::identity();
