@@ -444,12 +444,15 @@ impl PoseTracker {
             Some(before) => self.last * 2.0 - before,
             None => self.last,
         };
-        let start = match &self.lu {
-            Some(lu) => {
-                let f = kin.sliders5(&guess)? - SVector::<f64, 5>::from(*rho_measured);
+        let start = match (&self.lu, kin.sliders5(&guess)) {
+            (Some(lu), Ok(rho)) => {
+                let f = rho - SVector::<f64, 5>::from(*rho_measured);
                 lu.solve(&f).map_or(guess, |dq| guess - dq)
             }
-            None => guess,
+            (None, Ok(_)) => guess,
+            // The extrapolation leaves the workspace (a sharp turn at a boundary): start from
+            // the last solution instead.
+            (_, Err(_)) => self.last,
         };
         self.lu = None;
         let (q, lu) = kin.newton(rho_measured, &start, self.iterations, out)?;

@@ -172,6 +172,13 @@ fn the_pose_tracker_follows_the_measured_sliders() {
     // A jump of 6 cm and 0.1 rad: the extrapolation and the chord are far off.
     check(path(0.0) + Pose::from([0.06, 0.0, 0.0, 0.1, 0.0]));
     check(path(1.0));
+    // Two poses whose extrapolation leaves the workspace: the tracker restarts from the last
+    // solution.
+    let shift = |x: f64| kinematics::home(&p) + Pose::from([x, 0.0, 0.0, 0.0, 0.0]);
+    check(shift(-0.1));
+    check(shift(0.15));
+    assert!(k.sliders(&(shift(0.15) * 2.0 - shift(-0.1))).is_err());
+    check(shift(0.12));
 }
 
 #[test]
