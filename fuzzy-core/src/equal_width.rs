@@ -102,7 +102,7 @@ impl EqualWidth {
     }
 
     /// The stack walk: the visible terms in centre order, each with the point where it takes
-    /// over and how, into `stack`; `level(k)` is the cut at centre position `k`, and the active
+    /// over and how, into `stack`; `level(k)` is the cut at centre position `k`, and the
     /// terms' cuts are written into `st`.
     #[inline]
     fn visible(
@@ -115,13 +115,16 @@ impl EqualWidth {
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         stack.clear();
+        // Every term's cut first, in a loop without branches: their square roots overlap,
+        // where inside the walk each would wait behind its branches (3% of an evaluation).
+        for (k, t) in st.iter_mut().enumerate() {
+            *t = level(k);
+        }
         for k in 0..n {
-            let tk = level(k);
-            let lk = tk.lc;
+            let lk = st[k].lc;
             if lk == f64::NEG_INFINITY {
                 continue;
             }
-            st[k] = tk;
             let mk = terms[k].mean;
             loop {
                 let Some(&(t, start, _)) = stack.last() else {
