@@ -5,7 +5,8 @@
 //!
 //! - [`config`] / [`params`]: every number, shipped as `config/robot.yaml` (copy and edit);
 //! - [`kinematics`]: the UPU constraint as five generalised coordinates, closed-form inverse
-//!   kinematics, analytic Jacobians, Newton forward kinematics;
+//!   kinematics, analytic Jacobians, Newton forward kinematics and the controller's
+//!   `PoseTracker`;
 //! - [`dynamics`]: `M(q)`, `n(q, q')`, the weighted minimum-norm force distribution; [`linalg5`]:
 //!   the Cholesky factorisation of the hot path's 5 x 5 matrices;
 //! - [`friction`]: the plant's guide friction; [`elementary`]: inline `tanh` and `sin_cos`;
@@ -28,8 +29,9 @@
 //!   keeps its kinetic energy to 1.1e-10 over 0.25 s (tested). The third stage's sharing alone
 //!   moves the figures of merit by at most 1.5e-7 (relative). Halving the step (the loops still
 //!   at 2 kHz) moves the clean scenarios' force-error RMS by 3e-5 to 7e-5 and their peaks and
-//!   internal-force index by 1e-6 to 1e-5 (the PI's peak by 2.7e-4); before these two changes
-//!   (full RK4, the fourth stage with the middle's rates) 6e-6 to 2.3e-4.
+//!   internal-force index by 1e-6 to 1e-5 (the PI's peak by 2.7e-4); with the step's middle
+//!   rates for the fourth stage and the step's end, as before, by 6e-6 to 2.3e-4 (and the
+//!   energy drifted by 6e-6).
 //! - Over one step the motor torque is the mean current's (the reduced current lag integrated
 //!   exactly, or the full loop sub-stepped at 10 us with the motor speed held).
 //! - The encoders are exact, so the "measured" pose is the forward kinematics of exact slider
