@@ -37,6 +37,7 @@ pub mod engine;
 mod envelope;
 mod equal_width;
 mod erf;
+mod erfcx;
 pub mod error;
 mod exp;
 pub mod expression;
