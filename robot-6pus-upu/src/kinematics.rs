@@ -20,6 +20,9 @@ pub type Jacobian = SMatrix<f64, 6, 5>;
 /// The 3 x 5 angular-velocity Jacobian.
 pub type AngularJacobian = SMatrix<f64, 3, 5>;
 
+/// How many times the forward kinematics halve a Newton step that leaves the workspace.
+const MAX_HALVINGS: usize = 30;
+
 /// Below this link direction cosine a leg counts as near-singular (robot-model.md section 3).
 pub const MIN_LINK_COSINE: f64 = 0.3;
 
@@ -241,7 +244,9 @@ impl Kinematics {
         Ok(())
     }
 
-    /// Forward kinematics from the sliders of legs 1-5 by Newton, starting from `guess`.
+    /// Forward kinematics from the sliders of legs 1-5 by Newton, starting from `guess`; a step
+    /// that leaves the workspace (or tilts a leg past `MIN_LINK_COSINE`) is halved until it
+    /// does not.
     pub fn forward(
         &self,
         rho_measured: &[f64; 5],
@@ -287,8 +292,26 @@ impl Kinematics {
     ) -> Result<(Pose, Option<SliderLu>)> {
         let mut q = *guess;
         let mut residual = f64::INFINITY;
-        for _ in 0..iterations.max(1) {
-            self.state_into(&q, out)?;
+        // The last iterate whose state was valid and the step taken from it: a step that
+        // leaves the workspace (or tilts a leg too far) is halved from there.
+        let mut back: Option<(Pose, Pose)> = None;
+        let mut halvings = 0;
+        let mut done = 0;
+        while done < iterations.max(1) {
+            if let Err(e) = self.state_into(&q, out) {
+                match back {
+                    Some((from, step)) if halvings < MAX_HALVINGS => {
+                        let half = step * 0.5;
+                        q = from - half;
+                        back = Some((from, half));
+                        halvings += 1;
+                        continue;
+                    }
+                    _ => return Err(e),
+                }
+            }
+            halvings = 0;
+            done += 1;
             let f = SVector::<f64, 5>::from_fn(|i, _| out.rho[i] - rho_measured[i]);
             residual = f.amax();
             if residual < 1e-12 {
@@ -299,6 +322,7 @@ impl Kinematics {
                 pose: [q[0], q[1], q[2], q[3], q[4]],
                 reason: "the 5 x 5 slider Jacobian is singular".into(),
             })?;
+            back = Some((q, dq));
             q -= dq;
             if dq.amax() < 1e-10 {
                 // Quadratic convergence: the step just taken leaves a residual below 1e-18 m.

@@ -181,6 +181,23 @@ fn the_pose_tracker_follows_the_measured_sliders() {
     check(shift(0.12));
 }
 
+/// From home, Newton's first steps towards these poses leave the workspace: the forward
+/// kinematics halve them and still converge.
+#[test]
+fn forward_kinematics_damps_steps_that_leave_the_workspace() {
+    let (p, k, _) = model();
+    let home = kinematics::home(&p);
+    for (axis, offset) in [(0, 0.2), (1, 0.22), (1, 0.24)] {
+        let mut q = home;
+        q[axis] += offset;
+        let rho = k.sliders(&q).unwrap();
+        let back = k
+            .forward(&[rho[0], rho[1], rho[2], rho[3], rho[4]], &home, 30)
+            .unwrap();
+        assert!((back - q).amax() < 1e-10, "{back} vs {q}");
+    }
+}
+
 #[test]
 fn unreachable_poses_name_the_leg() {
     let (_, k, _) = model();
