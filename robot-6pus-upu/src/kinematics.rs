@@ -347,17 +347,6 @@ impl Kinematics {
         }
     }
 
-    /// The slider positions of legs 1-5 at pose `q` (inverse kinematics without the Jacobians).
-    fn sliders5(&self, q: &Pose) -> Result<SVector<f64, 5>> {
-        let r = Self::rotation(q);
-        let p = Vector3::new(q[0], q[1], q[2]);
-        let mut rho = SVector::<f64, 5>::zeros();
-        for i in 0..5 {
-            rho[i] = self.leg(i, &p, &r, q)?.0;
-        }
-        Ok(rho)
-    }
-
     /// `(J_rho' q', J_omega' q')` at a pose whose state is `s`: second-order kinematics of each
     /// leg for the first (from `|d|^2 = L^2`: `rho'' = (d'.d' + d.a_B) / d_z`), a central
     /// difference of the cheap `J_omega` alone for the second.
@@ -468,9 +457,9 @@ impl PoseTracker {
             Some(before) => self.last * 2.0 - before,
             None => self.last,
         };
-        let start = match (&self.lu, kin.sliders5(&guess)) {
+        let start = match (&self.lu, kin.sliders(&guess)) {
             (Some(lu), Ok(rho)) => {
-                let f = rho - SVector::<f64, 5>::from(*rho_measured);
+                let f = rho.fixed_rows::<5>(0) - SVector::<f64, 5>::from(*rho_measured);
                 lu.solve(&f).map_or(guess, |dq| guess - dq)
             }
             (None, Ok(_)) => guess,
