@@ -146,10 +146,8 @@ impl Grid {
         } else if t >= self.n_f64 {
             self.n
         } else {
-            // The nearest integer from the bits of t + 1.5 * 2^52 (exact for 0 < t < 2^51,
-            // cheaper than the saturating `as`), then up when below t.
-            const SHIFT: f64 = 6_755_399_441_055_744.0;
-            let k = ((t + SHIFT).to_bits() - SHIFT.to_bits()) as i64;
+            // The nearest integer, then up when below t.
+            let k = crate::math::round_small(t).0 as i64;
             (if (k as f64) < t { k + 1 } else { k }) as usize
         }
     }

@@ -17,13 +17,10 @@ pub fn erfcx_below_8(h: f64) -> Option<f64> {
     if !(s >= 0.0 && s < table::PIECES as f64) {
         return None;
     }
-    // The piece from the bits of s - 1/2 + 1.5 * 2^52 (round to nearest: the nearest centre),
-    // which also gives the centre as a double without a conversion.
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let kd = (s - 0.5) + SHIFT;
-    let k = (kd.to_bits() - SHIFT.to_bits()) as usize;
+    // The piece whose centre is nearest, as an index and as a double.
+    let (k, kf) = crate::math::round_small(s - 0.5);
     let a = table::COEFFS.get(k)?;
-    let t = h - ((kd - SHIFT) + 0.5) * 0.125;
+    let t = h - (kf + 0.5) * 0.125;
     let (t2, t4) = (t * t, t * t * (t * t));
     let p01 = a[0] + a[1] * t;
     let p23 = a[2] + a[3] * t;

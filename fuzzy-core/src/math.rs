@@ -59,6 +59,19 @@ pub fn ln_call(x: f64) -> f64 {
     ln(x)
 }
 
+/// The nearest integer to `x`, for `-0.5 <= x < 2^51`, as an integer and as a double, from the
+/// bits of `x + 1.5 * 2^52` (ties to even): no conversion instructions, unlike `as` and its
+/// saturation checks.
+#[inline]
+pub fn round_small(x: f64) -> (usize, f64) {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let kd = x + SHIFT;
+    (
+        kd.to_bits().wrapping_sub(SHIFT.to_bits()) as usize,
+        kd - SHIFT,
+    )
+}
+
 /// The error function (no platform version exists in `std`).
 #[inline]
 pub fn erf(x: f64) -> f64 {
