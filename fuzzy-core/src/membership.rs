@@ -375,95 +375,45 @@ impl MembershipFunction {
     /// is not a fixed list of numbers (discrete, linear, function, scaled). The file formats map
     /// their own names and parameter orders onto this one form.
     pub fn from_params(kind: &str, p: &[f64]) -> Option<MembershipFunction> {
-        let n = match kind {
-            "constant" => 1,
-            "gaussian" | "sigmoid" | "s_shape" | "z_shape" | "rectangle" | "ramp" | "concave"
-            | "cosine" | "spike" => 2,
-            "triangle" | "bell" => 3,
-            "gaussian2" | "trapezoid" | "diff_sigmoid" | "prod_sigmoid" | "pi_shape" => 4,
+        // One row per shape: its name, its parameters (the slice pattern fixes how many).
+        Some(match (kind, p) {
+            ("constant", &[value]) => Self::Constant { value },
+            ("gaussian", &[mean, sigma]) => Self::Gaussian { mean, sigma },
+            ("sigmoid", &[slope, center]) => Self::Sigmoid { slope, center },
+            ("s_shape", &[start, end]) => Self::SShape { start, end },
+            ("z_shape", &[start, end]) => Self::ZShape { start, end },
+            ("rectangle", &[start, end]) => Self::Rectangle { start, end },
+            ("ramp", &[start, end]) => Self::Ramp { start, end },
+            ("concave", &[inflection, end]) => Self::Concave { inflection, end },
+            ("cosine", &[center, width]) => Self::Cosine { center, width },
+            ("spike", &[center, width]) => Self::Spike { center, width },
+            ("triangle", &[a, b, c]) => Self::Triangle { a, b, c },
+            ("bell", &[width, slope, center]) => Self::Bell {
+                width,
+                slope,
+                center,
+            },
+            ("gaussian2", &[mean1, sigma1, mean2, sigma2]) => Self::Gaussian2 {
+                mean1,
+                sigma1,
+                mean2,
+                sigma2,
+            },
+            ("trapezoid", &[a, b, c, d]) => Self::Trapezoid { a, b, c, d },
+            ("diff_sigmoid", &[slope1, center1, slope2, center2]) => Self::DiffSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            },
+            ("prod_sigmoid", &[slope1, center1, slope2, center2]) => Self::ProdSigmoid {
+                slope1,
+                center1,
+                slope2,
+                center2,
+            },
+            ("pi_shape", &[a, b, c, d]) => Self::PiShape { a, b, c, d },
             _ => return None,
-        };
-        if p.len() != n {
-            return None;
-        }
-        Some(match kind {
-            "constant" => Self::Constant { value: p[0] },
-            "gaussian" => Self::Gaussian {
-                mean: p[0],
-                sigma: p[1],
-            },
-            "sigmoid" => Self::Sigmoid {
-                slope: p[0],
-                center: p[1],
-            },
-            "s_shape" => Self::SShape {
-                start: p[0],
-                end: p[1],
-            },
-            "z_shape" => Self::ZShape {
-                start: p[0],
-                end: p[1],
-            },
-            "rectangle" => Self::Rectangle {
-                start: p[0],
-                end: p[1],
-            },
-            "ramp" => Self::Ramp {
-                start: p[0],
-                end: p[1],
-            },
-            "concave" => Self::Concave {
-                inflection: p[0],
-                end: p[1],
-            },
-            "cosine" => Self::Cosine {
-                center: p[0],
-                width: p[1],
-            },
-            "spike" => Self::Spike {
-                center: p[0],
-                width: p[1],
-            },
-            "triangle" => Self::Triangle {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-            },
-            "bell" => Self::Bell {
-                width: p[0],
-                slope: p[1],
-                center: p[2],
-            },
-            "gaussian2" => Self::Gaussian2 {
-                mean1: p[0],
-                sigma1: p[1],
-                mean2: p[2],
-                sigma2: p[3],
-            },
-            "trapezoid" => Self::Trapezoid {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            },
-            "diff_sigmoid" => Self::DiffSigmoid {
-                slope1: p[0],
-                center1: p[1],
-                slope2: p[2],
-                center2: p[3],
-            },
-            "prod_sigmoid" => Self::ProdSigmoid {
-                slope1: p[0],
-                center1: p[1],
-                slope2: p[2],
-                center2: p[3],
-            },
-            _ => Self::PiShape {
-                a: p[0],
-                b: p[1],
-                c: p[2],
-                d: p[3],
-            },
         })
     }
 
