@@ -103,22 +103,19 @@ impl EqualWidth {
     }
 
     /// The stack walk: the visible terms in centre order, each with the point where it takes
-    /// over and how, into `stack[..m]`, and returns `m`; `level(k)` is the cut at centre
-    /// position `k`, and the terms' cuts are written into `st`. `stack` holds one entry per
-    /// term (each is pushed at most once).
+    /// over and how, into `stack`; `level(k)` is the cut at centre position `k`, and the
+    /// terms' cuts are written into `st`.
     #[inline]
     fn visible(
         &self,
         st: &mut [TermCut],
-        stack: &mut [(u32, f64, u8)],
+        stack: &mut Vec<(u32, f64, u8)>,
         level: impl Fn(usize) -> TermCut,
-    ) -> usize {
+    ) {
         let n = st.len();
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
-        let stack = &mut stack[..n];
-        // The stack's length, in a register rather than in a `Vec`.
-        let mut m = 0;
+        stack.clear();
         // Every term's cut first, in a loop without branches: their square roots overlap,
         // where inside the walk each would wait behind its branches (3% of an evaluation).
         for (k, t) in st.iter_mut().enumerate() {
@@ -131,19 +128,17 @@ impl EqualWidth {
             }
             let mk = terms[k].mean;
             loop {
-                if m == 0 {
-                    stack[0] = (k as u32, f64::NEG_INFINITY, START);
-                    m = 1;
+                let Some(&(t, start, _)) = stack.last() else {
+                    stack.push((k as u32, f64::NEG_INFINITY, START));
                     break;
-                }
-                let (t, start, _) = stack[m - 1];
+                };
                 let t = t as usize;
                 let (mt, lt) = (terms[t].mean, st[t].lc);
                 if mt == mk {
                     if lk <= lt {
                         break;
                     }
-                    m -= 1;
+                    stack.pop();
                     continue;
                 }
                 // Where k (centred right of t) overtakes t: the midpoint of the centres when
@@ -156,17 +151,13 @@ impl EqualWidth {
                     (mt + w_unit * st[k].h, RIGHT_PLATEAU)
                 };
                 if x <= start {
-                    m -= 1;
+                    stack.pop();
                     continue;
                 }
-                if let Some(e) = stack.get_mut(m) {
-                    *e = (k as u32, x, kind);
-                    m += 1;
-                }
+                stack.push((k as u32, x, kind));
                 break;
             }
         }
-        m
     }
 
     /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
@@ -187,30 +178,28 @@ impl EqualWidth {
             env.cuts.clear();
             env.cuts.resize(n, TermCut::default());
         }
-        if env.stack.len() < n {
-            env.stack.resize(n, (0, 0.0, START));
-        }
-        let (st, stack) = (&mut env.cuts[..n], &mut env.stack[..]);
+        let (st, stack) = (&mut env.cuts[..n], &mut env.stack);
         let order = &self.order[..];
-        let m = match levels {
+        match levels {
             Levels::Cuts(c) if c.len() >= n => {
-                self.visible(st, stack, |k| TermCut::from_cut(c[order[k] as usize]))
+                self.visible(st, stack, |k| TermCut::from_cut(c[order[k] as usize]));
             }
             Levels::Logs(l) if l.len() >= n => {
-                self.visible(st, stack, |k| TermCut::from_log(l[order[k] as usize]))
+                self.visible(st, stack, |k| TermCut::from_log(l[order[k] as usize]));
             }
             Levels::Both { cuts, logs } if cuts.len() >= n && logs.len() >= n => {
                 self.visible(st, stack, |k| {
                     let t = order[k] as usize;
                     TermCut::from_both(cuts[t], logs[t])
-                })
+                });
             }
             _ => return sink,
-        };
+        }
         let st = &mut env.cuts[..n];
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
-        let stack = &env.stack[..m];
+        let stack = &env.stack[..];
+        let m = stack.len();
         let known = |a: (f64, f64), b: (f64, f64)| {
             if a.0.is_nan() || b.0.is_nan() {
                 UNKNOWN
