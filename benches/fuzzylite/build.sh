@@ -8,7 +8,7 @@ set -euo pipefail
 src=${1:?usage: $0 FUZZYLITE_SOURCE_DIR [OUT_DIR]}
 out=${2:-target/fuzzylite}
 here=$(cd "$(dirname "$0")" && pwd)
-mkdir -p "$out/obj"
+rm -rf "$out/obj" && mkdir -p "$out/obj"   # no objects of an earlier source linger
 find "$src/src" -name '*.cpp' ! -name main.cpp -print0 |
     xargs -0 -P "$(nproc)" -I{} sh -c \
         'g++ -O3 -DNDEBUG -std=c++11 -I"$1" -c "$2" -o "$3/obj/$(echo "$2" | tr / _).o"' \
