@@ -8,7 +8,7 @@
 
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
-use crate::equal_width::{EqualWidth, Levels};
+use crate::equal_width::{EqualWidth, Levels, VisibleTerm};
 use crate::error::{Error, Result};
 use crate::expression::Expression;
 use crate::math::{fmax, fmin};
@@ -136,20 +136,28 @@ struct Grid {
 }
 
 impl Grid {
+    /// `sum_{j < i} mu_term(x_j)` for `i` in `0..=n`.
+    #[inline(always)]
+    fn p0_of(&self, term: u32) -> &[f64] {
+        let base = term as usize * (self.n + 1);
+        &self.p0[base..base + self.n + 1]
+    }
+
+    /// `sum_{j < i} x_j mu_term(x_j)` for `i` in `0..=n`.
+    #[inline(always)]
+    fn p1_of(&self, term: u32) -> &[f64] {
+        let base = term as usize * (self.n + 1);
+        &self.p1[base..base + self.n + 1]
+    }
+
     /// How many grid points lie strictly left of `x`.
     #[inline]
     fn count_below(&self, lo: f64, x: f64) -> usize {
-        // Signed conversions: x86 has no fast unsigned <-> f64 conversion.
-        let t = (x - lo) * self.inv_dx - self.offset;
-        if !(t > 0.0) {
-            0
-        } else if t >= self.n_f64 {
-            self.n
-        } else {
-            // The nearest integer, then up when below t.
-            let k = crate::math::round_small(t).0 as i64;
-            (if (k as f64) < t { k + 1 } else { k }) as usize
-        }
+        // Clamped into [0, n] (NaN to 0), then the nearest integer, and up when below: no
+        // branches, as piece ends fall anywhere.
+        let t = fmin(fmax((x - lo) * self.inv_dx - self.offset, 0.0), self.n_f64);
+        let (k, kf) = crate::math::round_small(t);
+        k + usize::from(kf < t)
     }
 }
 
@@ -164,45 +172,47 @@ struct GridSum<'a> {
 }
 
 impl GridSum<'_> {
-    /// The grid points below a piece's right end, `i0` at least.
+    /// The grid points below `x`, all of them from the range's end on (it belongs to the last
+    /// piece).
     #[inline(always)]
-    fn end(&self, hi: f64) -> usize {
-        if hi >= self.hi {
+    fn below(&self, x: f64) -> usize {
+        if x >= self.hi {
             self.g.n
         } else {
-            self.g.count_below(self.lo, hi).max(self.i0)
+            self.g.count_below(self.lo, x)
         }
+    }
+
+    /// A visible term of an equal-width walk: flank, plateau, flank, summed without branches
+    /// (an empty part adds zeros). Its ends are ordered, and so are their indices, from `i0`
+    /// (the previous term's end) on.
+    #[inline(always)]
+    fn term(&mut self, v: VisibleTerm) {
+        let g = self.g;
+        let i0 = self.i0;
+        let (ib, ic, ie) = (
+            self.below(v.plateau.0),
+            self.below(v.plateau.1),
+            self.below(v.hi),
+        );
+        let (p0, p1) = (g.p0_of(v.term), g.p1_of(v.term));
+        self.m0 += p0[ib] - p0[i0];
+        self.m1 += p1[ib] - p1[i0];
+        self.m0 += v.cut * (ic - ib) as i64 as f64;
+        self.m1 += v.cut * (g.px[ic] - g.px[ib]);
+        self.m0 += p0[ie] - p0[ic];
+        self.m1 += p1[ie] - p1[ic];
+        self.i0 = ie;
     }
 }
 
 impl PieceSink for GridSum<'_> {
     const KNOWN: bool = false;
 
-    // The walks' two kinds of piece, summed without branches (an empty piece adds zeros).
-    #[inline(always)]
-    fn gauss(&mut self, term: u32, _: f64, _: f64, (_, hi): (f64, f64), _: [f64; 4]) {
-        let (i0, i1) = (self.i0, self.end(hi));
-        let g = self.g;
-        let base = term as usize * (g.n + 1);
-        self.m0 += g.p0[base + i1] - g.p0[base + i0];
-        self.m1 += g.p1[base + i1] - g.p1[base + i0];
-        self.i0 = i1;
-    }
-
-    #[inline(always)]
-    fn constant(&mut self, _: u32, c: f64, (_, hi): (f64, f64)) {
-        let (i0, i1) = (self.i0, self.end(hi));
-        let g = self.g;
-        self.m0 += c * (i1 - i0) as i64 as f64;
-        self.m1 += c * (g.px[i1] - g.px[i0]);
-        self.i0 = i1;
-    }
-
     #[inline(always)]
     fn piece(&mut self, p: &Piece) {
         let g = self.g;
-        let n = g.n;
-        let i1 = self.end(p.hi);
+        let i1 = self.below(p.hi).max(self.i0);
         let i0 = self.i0;
         if i1 > i0 {
             match p.shape {
@@ -211,9 +221,9 @@ impl PieceSink for GridSum<'_> {
                     self.m1 += v * (g.px[i1] - g.px[i0]);
                 }
                 _ => {
-                    let base = p.term as usize * (n + 1);
-                    self.m0 += p.factor * (g.p0[base + i1] - g.p0[base + i0]);
-                    self.m1 += p.factor * (g.p1[base + i1] - g.p1[base + i0]);
+                    let (p0, p1) = (g.p0_of(p.term), g.p1_of(p.term));
+                    self.m0 += p.factor * (p0[i1] - p0[i0]);
+                    self.m1 += p.factor * (p1[i1] - p1[i0]);
                 }
             }
         }
@@ -299,6 +309,8 @@ struct PairRule {
 struct PairGroup {
     start: u32,
     end: u32,
+    /// Its entries of `Engine::pair_index`, `ceil((end - start) / 2)`.
+    twos: u32,
     cut: u32,
     threshold: f64,
     /// `ln threshold` (`-inf` for 0), for outputs with `lazy_cuts`.
@@ -352,8 +364,10 @@ pub struct Engine {
     rules: Vec<CompiledRule>,
     pair_rules: Vec<PairRule>,
     pair_groups: Vec<PairGroup>,
-    /// `[a, b]` of each pair rule as `u8` (when `log_cuts`), compact and check-free.
-    pair_index: Vec<[u8; 2]>,
+    /// `[a0, b0, a1, b1]`: two pair rules of a group as `u8` (when `log_cuts`), compact and
+    /// check-free, group after group; a group of odd size repeats its last rule (max is
+    /// idempotent), so that its two running maxima need no remainder.
+    pair_index: Vec<[u8; 4]>,
     ops: Vec<Op>,
     loads: Vec<u32>,
     consequents: Vec<(u32, u32)>,
@@ -714,6 +728,7 @@ impl Engine {
                 _ => pair_groups.push(PairGroup {
                     start: i as u32,
                     end: i as u32 + 1,
+                    twos: 0,
                     cut: r.cut,
                     threshold: r.threshold,
                     ln_threshold: if r.threshold > 0.0 {
@@ -725,10 +740,16 @@ impl Engine {
                 }),
             }
         }
-        let pair_index = pair_rules
-            .iter()
-            .map(|r| [r.a.min(255) as u8, r.b.min(255) as u8])
-            .collect();
+        let mut pair_index = Vec::new();
+        for g in &mut pair_groups {
+            let rules = &pair_rules[g.start as usize..g.end as usize];
+            let ab = |r: &PairRule| [r.a.min(255) as u8, r.b.min(255) as u8];
+            for two in rules.chunks(2) {
+                let ([a0, b0], [a1, b1]) = (ab(&two[0]), ab(&two[two.len() - 1]));
+                pair_index.push([a0, b0, a1, b1]);
+            }
+            g.twos = rules.len().div_ceil(2) as u32;
+        }
         let shape = ScratchShape {
             n_mu,
             n_cuts,
@@ -1009,19 +1030,19 @@ impl Engine {
             (&s.lmu, &mut s.cuts, &mut s.lcuts);
         lcuts.fill(f64::NEG_INFINITY);
         if self.log_cuts {
+            let mut rest = &self.pair_index[..];
             for g in &self.pair_groups {
                 // exp is monotone: the max of the mins of the logs is the log of the cut. A
                 // rule below the threshold never decides the max unless every rule is below it.
-                let pairs = &self.pair_index[g.start as usize..g.end as usize];
+                let Some((pairs, tail)) = rest.split_at_checked(g.twos as usize) else {
+                    break;
+                };
+                rest = tail;
                 // Two running maxima, to halve the chain of dependent max instructions.
                 let (mut l0, mut l1) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
-                let mut twos = pairs.chunks_exact(2);
-                for p in &mut twos {
-                    l0 = fmax(l0, fmin(lmu[p[0][0] as usize], lmu[p[0][1] as usize]));
-                    l1 = fmax(l1, fmin(lmu[p[1][0] as usize], lmu[p[1][1] as usize]));
-                }
-                for &[a, b] in twos.remainder() {
-                    l0 = fmax(l0, fmin(lmu[a as usize], lmu[b as usize]));
+                for &[a0, b0, a1, b1] in pairs {
+                    l0 = fmax(l0, fmin(lmu[a0 as usize], lmu[b0 as usize]));
+                    l1 = fmax(l1, fmin(lmu[a1 as usize], lmu[b1 as usize]));
                 }
                 let lbest = fmax(l0, l1);
                 let cut = g.cut as usize;
@@ -1297,7 +1318,12 @@ impl Engine {
                 };
                 // Walk the envelope when the shapes allow it (constant cost in the grid size);
                 // else sum the tabulated grid.
-                if let Some(sum) = walk(out, env, cuts, lcuts, how, sum) {
+                if let Some(ew) = &out.equal_width {
+                    let mut sum = sum;
+                    let levels = levels(out, cuts, lcuts);
+                    ew.visible_terms(env, levels, (out.lo, out.hi), |v| sum.term(v));
+                    (m0, m1) = (sum.m0, sum.m1);
+                } else if let Some(sum) = walk(out, env, cuts, lcuts, how, sum) {
                     (m0, m1) = (sum.m0, sum.m1);
                 } else {
                     let e = &mut buf[..g.n];
@@ -1565,12 +1591,7 @@ fn walk<S: PieceSink>(
     mut sink: S,
 ) -> Option<S> {
     if let Some(ew) = &out.equal_width {
-        let levels = match lcuts {
-            Some(l) if out.lazy_cuts => Levels::Logs(l),
-            Some(logs) => Levels::Both { cuts, logs },
-            None => Levels::Cuts(cuts),
-        };
-        return Some(ew.walk(env, levels, (out.lo, out.hi), sink));
+        return Some(ew.walk(env, levels(out, cuts, lcuts), (out.lo, out.hi), sink));
     }
     let segs = out.segments.as_ref()?;
     if !env.build(segs, cuts, how, out.lo, out.hi) {
@@ -1580,6 +1601,15 @@ fn walk<S: PieceSink>(
         sink.piece(p);
     }
     Some(sink)
+}
+
+/// The levels an equal-width walk reads: the cuts, their logs, or both.
+fn levels<'a>(out: &Output, cuts: &'a [f64], lcuts: Option<&'a [f64]>) -> Levels<'a> {
+    match lcuts {
+        Some(l) if out.lazy_cuts => Levels::Logs(l),
+        Some(logs) => Levels::Both { cuts, logs },
+        None => Levels::Cuts(cuts),
+    }
 }
 
 fn ratio(m1: f64, m0: f64) -> Option<f64> {

@@ -160,17 +160,10 @@ impl EqualWidth {
         }
     }
 
-    /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
-    /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
-    /// cut is exponentiated only when a piece needs its value. For sinks that take them
-    /// (`PieceSink::KNOWN`), Gaussian pieces carry their endpoint erf and exp values.
-    pub fn walk<S: PieceSink>(
-        &self,
-        env: &mut Envelope,
-        levels: Levels<'_>,
-        (lo, hi): (f64, f64),
-        mut sink: S,
-    ) -> S {
+    /// Runs the stack walk for `levels` into `env` (cuts and stack); `false` when `levels`
+    /// are too short (nothing is visible then).
+    #[inline]
+    fn prepare(&self, env: &mut Envelope, levels: Levels<'_>) -> bool {
         let n = self.order.len();
         // Per centre position, written when the term is active: the log of the cut and the
         // plateau half-width in units of sigma sqrt 2, sqrt(-ln c) (0 for c >= 1).
@@ -193,8 +186,64 @@ impl EqualWidth {
                     TermCut::from_both(cuts[t], logs[t])
                 });
             }
-            _ => return sink,
+            _ => return false,
         }
+        true
+    }
+
+    /// The visible terms of the envelope of `min(c_k, mu_k)` over `[lo, hi]`, left to right,
+    /// each whole (see [`VisibleTerm`]): for sums that take a clipped term in one step.
+    #[inline]
+    pub fn visible_terms(
+        &self,
+        env: &mut Envelope,
+        levels: Levels<'_>,
+        (lo, hi): (f64, f64),
+        mut f: impl FnMut(VisibleTerm),
+    ) {
+        if !self.prepare(env, levels) {
+            return;
+        }
+        let n = self.order.len();
+        let st = &mut env.cuts[..n];
+        let terms = &self.terms[..n];
+        let w_unit = core::f64::consts::SQRT_2 * self.sigma;
+        let stack = &env.stack[..];
+        for (i, &(p, start, _)) in stack.iter().enumerate() {
+            let end = stack.get(i + 1).map_or(f64::INFINITY, |s| s.1);
+            let (xs, xe) = (fmax(start, lo), fmin(end, hi));
+            if !(xe > xs) {
+                continue;
+            }
+            let p = p as usize;
+            let tc = &st[p];
+            // h = 0 for a term that is not clipped: an empty plateau at its centre.
+            let (mean, w) = (terms[p].mean, w_unit * tc.h);
+            let clamp = |x: f64| fmin(fmax(x, xs), xe);
+            f(VisibleTerm {
+                term: self.order[p],
+                hi: xe,
+                plateau: (clamp(mean - w), clamp(mean + w)),
+                cut: if tc.c.is_nan() { exp(tc.lc) } else { tc.c },
+            });
+        }
+    }
+
+    /// Walks the envelope of `min(c_k, mu_k)` over `[lo, hi]`, handing each piece to `sink`,
+    /// left to right, and returns the sink. `levels` are the cuts or their logs; from logs a
+    /// cut is exponentiated only when a piece needs its value. For sinks that take them
+    /// (`PieceSink::KNOWN`), Gaussian pieces carry their endpoint erf and exp values.
+    pub fn walk<S: PieceSink>(
+        &self,
+        env: &mut Envelope,
+        levels: Levels<'_>,
+        (lo, hi): (f64, f64),
+        mut sink: S,
+    ) -> S {
+        if !self.prepare(env, levels) {
+            return sink;
+        }
+        let n = self.order.len();
         let st = &mut env.cuts[..n];
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
@@ -275,6 +324,21 @@ impl EqualWidth {
         }
         sink
     }
+}
+
+/// A visible term of the envelope on `[lo, hi)`, from the previous term's right end (or the
+/// range's left end) to `hi`, where the envelope is `min(cut, mu_term)`: the cut on `plateau`
+/// (within `[lo, hi]`; empty when the term is not clipped) and the term itself on either side.
+#[derive(Clone, Copy, Debug)]
+pub struct VisibleTerm {
+    /// The output term.
+    pub term: u32,
+    /// Right end.
+    pub hi: f64,
+    /// Where the term is clipped, `lo <= plateau.0 <= plateau.1 <= hi`.
+    pub plateau: (f64, f64),
+    /// The cut.
+    pub cut: f64,
 }
 
 /// The activation levels of an output's terms, as given or as their logs.

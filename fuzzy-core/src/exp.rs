@@ -86,7 +86,9 @@ static TABLE: [u64; 2 * N as usize] = [
 ];
 
 /// `e^x`. Arguments outside `2^-54 <= |x| < 512` (and NaN, infinities) go to `slow`.
-#[inline]
+///
+/// Always inline: in the grid walk's loop a call spills its registers (5% of an evaluation).
+#[inline(always)]
 pub fn exp(x: f64, slow: fn(f64) -> f64) -> f64 {
     let top = ((x.to_bits() >> 52) & 0x7ff) as u32;
     // 0x3c9 is the exponent of 2^-54, 0x408 that of 512.
