@@ -123,12 +123,11 @@ struct Grid {
     xs: Vec<f64>,
     /// `tab[k * n + i] = mu_k(x_i)`.
     tab: Vec<f64>,
-    /// `p0[k * (n + 1) + i] = sum_{j < i} mu_k(x_j)`.
-    p0: Vec<f64>,
-    /// `p1[k * (n + 1) + i] = sum_{j < i} x_j mu_k(x_j)`.
-    p1: Vec<f64>,
-    /// `px[i] = sum_{j < i} x_j`.
-    px: Vec<f64>,
+    /// `prefix[k * (n + 1) + i] = [sum_{j < i} mu_k(x_j), sum_{j < i} x_j mu_k(x_j)]`, the two
+    /// side by side (a piece's two sums are one vector operation).
+    prefix: Vec<[f64; 2]>,
+    /// `ones[i] = [i, sum_{j < i} x_j]`, the same sums for the constant 1.
+    ones: Vec<[f64; 2]>,
     /// `x_i = lo + (i + offset) / inv_dx`.
     inv_dx: f64,
     offset: f64,
@@ -136,18 +135,11 @@ struct Grid {
 }
 
 impl Grid {
-    /// `sum_{j < i} mu_term(x_j)` for `i` in `0..=n`.
+    /// `[sum_{j < i} mu_term(x_j), sum_{j < i} x_j mu_term(x_j)]` for `i` in `0..=n`.
     #[inline(always)]
-    fn p0_of(&self, term: u32) -> &[f64] {
+    fn prefix_of(&self, term: u32) -> &[[f64; 2]] {
         let base = term as usize * (self.n + 1);
-        &self.p0[base..base + self.n + 1]
-    }
-
-    /// `sum_{j < i} x_j mu_term(x_j)` for `i` in `0..=n`.
-    #[inline(always)]
-    fn p1_of(&self, term: u32) -> &[f64] {
-        let base = term as usize * (self.n + 1);
-        &self.p1[base..base + self.n + 1]
+        &self.prefix[base..base + self.n + 1]
     }
 
     /// How many grid points lie strictly left of `x`.
@@ -195,13 +187,15 @@ impl GridSum<'_> {
             self.below(v.plateau.1),
             self.below(v.hi),
         );
-        let (p0, p1) = (g.p0_of(v.term), g.p1_of(v.term));
-        self.m0 += p0[ib] - p0[i0];
-        self.m1 += p1[ib] - p1[i0];
-        self.m0 += v.cut * (ic - ib) as i64 as f64;
-        self.m1 += v.cut * (g.px[ic] - g.px[ib]);
-        self.m0 += p0[ie] - p0[ic];
-        self.m1 += p1[ie] - p1[ic];
+        let (p, ones, c) = (g.prefix_of(v.term), &g.ones, v.cut);
+        let (b, a, q) = (p[ib], p[i0], (ones[ic], ones[ib]));
+        self.m0 += b[0] - a[0];
+        self.m1 += b[1] - a[1];
+        self.m0 += c * (q.0[0] - q.1[0]);
+        self.m1 += c * (q.0[1] - q.1[1]);
+        let (e, d) = (p[ie], p[ic]);
+        self.m0 += e[0] - d[0];
+        self.m1 += e[1] - d[1];
         self.i0 = ie;
     }
 }
@@ -217,13 +211,15 @@ impl PieceSink for GridSum<'_> {
         if i1 > i0 {
             match p.shape {
                 Shape::Const(v) => {
-                    self.m0 += v * (i1 - i0) as i64 as f64;
-                    self.m1 += v * (g.px[i1] - g.px[i0]);
+                    let (b, a) = (g.ones[i1], g.ones[i0]);
+                    self.m0 += v * (b[0] - a[0]);
+                    self.m1 += v * (b[1] - a[1]);
                 }
                 _ => {
-                    let (p0, p1) = (g.p0_of(p.term), g.p1_of(p.term));
-                    self.m0 += p.factor * (p0[i1] - p0[i0]);
-                    self.m1 += p.factor * (p1[i1] - p1[i0]);
+                    let q = g.prefix_of(p.term);
+                    let (b, a) = (q[i1], q[i0]);
+                    self.m0 += p.factor * (b[0] - a[0]);
+                    self.m1 += p.factor * (b[1] - a[1]);
                 }
             }
         }
@@ -1899,39 +1895,35 @@ fn build_grid(
 ) -> Grid {
     let xs: Vec<f64> = (0..n).map(|i| integration.abscissa(lo, hi, i)).collect();
     let mut tab = Vec::with_capacity(n * terms.len());
-    let mut p0 = Vec::with_capacity((n + 1) * terms.len());
-    let mut p1 = Vec::with_capacity((n + 1) * terms.len());
+    let mut prefix = Vec::with_capacity((n + 1) * terms.len());
     for t in terms {
         let (mut s0, mut s1) = (0.0, 0.0);
-        p0.push(0.0);
-        p1.push(0.0);
+        prefix.push([0.0, 0.0]);
         for &x in &xs {
             let m = t.degree(x);
             tab.push(m);
             s0 += m;
             s1 += x * m;
-            p0.push(s0);
-            p1.push(s1);
+            prefix.push([s0, s1]);
         }
     }
     let (inv_dx, offset) = match integration {
         Integration::Midpoint { cells } => (cells as f64 / (hi - lo), 0.5),
         _ => ((n.max(2) - 1) as f64 / (hi - lo), 0.0),
     };
-    let mut px = Vec::with_capacity(n + 1);
+    let mut ones = Vec::with_capacity(n + 1);
     let mut s = 0.0;
-    px.push(0.0);
-    for &x in &xs {
+    ones.push([0.0, 0.0]);
+    for (i, &x) in xs.iter().enumerate() {
         s += x;
-        px.push(s);
+        ones.push([(i + 1) as f64, s]);
     }
     Grid {
         n,
         xs,
         tab,
-        p0,
-        p1,
-        px,
+        prefix,
+        ones,
         inv_dx,
         offset,
         n_f64: n as f64,
