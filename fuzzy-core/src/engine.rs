@@ -42,9 +42,33 @@ struct Input {
     offset: usize,
     terms: Vec<MembershipFunction>,
     partition: Option<GaussianPartition>,
-    /// `(means, 1/sigmas)` of the terms when all are Gaussian: their logs are then exact and
-    /// free.
-    gaussian: Option<(Vec<f64>, Vec<f64>)>,
+    /// The terms' means and `1/sigma`s when all are Gaussian (their logs are then exact and
+    /// free), in blocks of [`GAUSS_BLOCK`] padded with zeros, so that the logs are computed a
+    /// whole block at a time (the padding's logs land in the next input's slots before they
+    /// are written, or in the spare slots of `Scratch::lmu`).
+    gaussian: Option<Vec<GaussBlock>>,
+}
+
+/// Gaussian input terms are fuzzified this many at a time.
+const GAUSS_BLOCK: usize = 8;
+
+/// Up to [`GAUSS_BLOCK`] Gaussian terms (padded with zeros).
+#[derive(Clone, Copy, Debug, Default)]
+struct GaussBlock {
+    means: [f64; GAUSS_BLOCK],
+    inv_sigmas: [f64; GAUSS_BLOCK],
+}
+
+impl GaussBlock {
+    /// `ln mu = -((x - mean) / sigma)^2 / 2` of each term: a fixed-size loop, which compiles
+    /// to a few vector instructions.
+    #[inline]
+    fn logs(&self, x: f64) -> [f64; GAUSS_BLOCK] {
+        core::array::from_fn(|k| {
+            let t = (x - self.means[k]) * self.inv_sigmas[k];
+            -0.5 * t * t
+        })
+    }
 }
 
 /// Gaussians of one width at equally spaced centres `m0 + k delta`: their degrees follow from
@@ -400,8 +424,8 @@ pub struct Scratch {
     shape: ScratchShape,
     mu: Vec<f64>,
     /// `ln mu`, kept for Gaussian inputs when `Engine::log_cuts` (at most 256 terms, so that a
-    /// `u8` index needs no bounds check in the rule loop).
-    lmu: Box<[f64; 256]>,
+    /// `u8` index needs no bounds check in the rule loop; then room for a block's padding).
+    lmu: Box<[f64; 256 + GAUSS_BLOCK]>,
     stack: Vec<f64>,
     cuts: Vec<f64>,
     /// `ln cuts`, when `Engine::log_cuts`.
@@ -553,7 +577,17 @@ impl Engine {
                         _ => None,
                     })
                     .collect::<Option<Vec<(f64, f64)>>>()
-                    .map(|g| g.into_iter().unzip());
+                    .map(|g| {
+                        g.chunks(GAUSS_BLOCK)
+                            .map(|c| {
+                                let mut b = GaussBlock::default();
+                                for (k, &(m, inv)) in c.iter().enumerate() {
+                                    (b.means[k], b.inv_sigmas[k]) = (m, inv);
+                                }
+                                b
+                            })
+                            .collect()
+                    });
             }
             n_mu += v.terms.len();
         }
@@ -881,7 +915,7 @@ impl Engine {
         Scratch {
             shape: self.shape,
             mu: vec![0.0; n_mu],
-            lmu: Box::new([0.0; 256]),
+            lmu: Box::new([0.0; 256 + GAUSS_BLOCK]),
             lcuts: vec![0.0; n_cuts],
             stack: Vec::with_capacity(max_stack + 1),
             cuts: vec![0.0; n_cuts],
@@ -954,12 +988,13 @@ impl Engine {
             if self.log_cuts {
                 // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
                 // work on them, and only the cuts are exponentiated.
-                if let Some((means, invs)) = &v.gaussian {
-                    let n = means.len().min(invs.len());
-                    let lmu = &mut s.lmu[v.offset..v.offset + n];
-                    for ((l, &mean), &inv) in lmu.iter_mut().zip(&means[..n]).zip(&invs[..n]) {
-                        let t = (x - mean) * inv;
-                        *l = -0.5 * t * t;
+                if let Some(blocks) = &v.gaussian {
+                    for (b, block) in blocks.iter().enumerate() {
+                        let at = v.offset + b * GAUSS_BLOCK;
+                        let Some(out) = s.lmu.get_mut(at..at + GAUSS_BLOCK) else {
+                            break;
+                        };
+                        out.copy_from_slice(&block.logs(x));
                     }
                 }
                 continue;
@@ -1022,7 +1057,7 @@ impl Engine {
         s.acts.clear();
         let mu: &[f64] = &s.mu;
         // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
-        let (lmu, cuts, lcuts): (&[f64; 256], &mut [f64], &mut [f64]) =
+        let (lmu, cuts, lcuts): (&[f64; 256 + GAUSS_BLOCK], &mut [f64], &mut [f64]) =
             (&s.lmu, &mut s.cuts, &mut s.lcuts);
         lcuts.fill(f64::NEG_INFINITY);
         if self.log_cuts {
