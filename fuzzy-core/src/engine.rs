@@ -401,6 +401,9 @@ pub struct Engine {
     /// Every input is Gaussian and every rule a pair rule: the logs of the cuts come free from
     /// the logs of the memberships, and the envelope walk needs no `ln`.
     log_cuts: bool,
+    /// Every rule is a pair rule and every output term has one: activation writes every cut
+    /// (and, with `log_cuts`, its log), so nothing needs clearing first.
+    sets_every_cut: bool,
     shape: ScratchShape,
 }
 
@@ -797,6 +800,7 @@ impl Engine {
         };
         Ok(Engine {
             log_cuts,
+            sets_every_cut: rules.is_empty() && pair_groups.len() == n_cuts,
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
             conjunction: spec.rules.conjunction,
@@ -1053,13 +1057,15 @@ impl Engine {
     }
 
     fn activate(&self, s: &mut Scratch) {
-        s.cuts.fill(0.0);
+        if !self.sets_every_cut {
+            s.cuts.fill(0.0);
+            s.lcuts.fill(f64::NEG_INFINITY);
+        }
         s.acts.clear();
         let mu: &[f64] = &s.mu;
         // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
         let (lmu, cuts, lcuts): (&[f64; 256 + GAUSS_BLOCK], &mut [f64], &mut [f64]) =
             (&s.lmu, &mut s.cuts, &mut s.lcuts);
-        lcuts.fill(f64::NEG_INFINITY);
         if self.log_cuts {
             let mut rest = &self.pair_index[..];
             for g in &self.pair_groups {
