@@ -150,6 +150,10 @@ struct Grid {
     /// `prefix[k * (n + 1) + i] = [sum_{j < i} mu_k(x_j), sum_{j < i} x_j mu_k(x_j)]`, the two
     /// side by side (a piece's two sums are one vector operation).
     prefix: Vec<[f64; 2]>,
+    /// The same from the right, `sum_{j >= i}`: a falling flank's sum is a difference of these,
+    /// each dominated by the flank's own largest values (a difference of prefix sums would
+    /// lose a far tail below the rounding of the peak before it).
+    suffix: Vec<[f64; 2]>,
     /// `ones[i] = [i, sum_{j < i} x_j]`, the same sums for the constant 1.
     ones: Vec<[f64; 2]>,
     /// `x_i = lo + (i + offset) / inv_dx`.
@@ -164,6 +168,13 @@ impl Grid {
     fn prefix_of(&self, term: u32) -> &[[f64; 2]] {
         let base = term as usize * (self.n + 1);
         &self.prefix[base..base + self.n + 1]
+    }
+
+    /// `[sum_{j >= i} mu_term(x_j), sum_{j >= i} x_j mu_term(x_j)]` for `i` in `0..=n`.
+    #[inline(always)]
+    fn suffix_of(&self, term: u32) -> &[[f64; 2]] {
+        let base = term as usize * (self.n + 1);
+        &self.suffix[base..base + self.n + 1]
     }
 
     /// How many grid points lie strictly left of `x`.
@@ -211,15 +222,16 @@ impl GridSum<'_> {
             self.below(v.plateau.1),
             self.below(v.hi),
         );
-        let (p, ones, c) = (g.prefix_of(v.term), &g.ones, v.cut);
+        // The rising flank from the left, the falling one from the right.
+        let (p, r, ones, c) = (g.prefix_of(v.term), g.suffix_of(v.term), &g.ones, v.cut);
         let (b, a, q) = (p[ib], p[i0], (ones[ic], ones[ib]));
         self.m0 += b[0] - a[0];
         self.m1 += b[1] - a[1];
         self.m0 += c * (q.0[0] - q.1[0]);
         self.m1 += c * (q.0[1] - q.1[1]);
-        let (e, d) = (p[ie], p[ic]);
-        self.m0 += e[0] - d[0];
-        self.m1 += e[1] - d[1];
+        let (d, e) = (r[ic], r[ie]);
+        self.m0 += d[0] - e[0];
+        self.m1 += d[1] - e[1];
         self.i0 = ie;
     }
 }
@@ -239,9 +251,20 @@ impl PieceSink for GridSum<'_> {
                     self.m0 += v * (b[0] - a[0]);
                     self.m1 += v * (b[1] - a[1]);
                 }
-                _ => {
-                    let q = g.prefix_of(p.term);
-                    let (b, a) = (q[i1], q[i0]);
+                shape => {
+                    // A falling piece from the right (see `Grid::suffix`).
+                    let falling = match shape {
+                        Shape::Gauss { mean, .. } => p.lo >= mean,
+                        Shape::Linear { slope, .. } => slope < 0.0,
+                        Shape::Const(_) => false,
+                    };
+                    let (b, a) = if falling {
+                        let q = g.suffix_of(p.term);
+                        (q[i0], q[i1])
+                    } else {
+                        let q = g.prefix_of(p.term);
+                        (q[i1], q[i0])
+                    };
                     self.m0 += p.factor * (b[0] - a[0]);
                     self.m1 += p.factor * (b[1] - a[1]);
                 }
@@ -1948,6 +1971,16 @@ fn build_grid(
             prefix.push([s0, s1]);
         }
     }
+    let mut suffix = vec![[0.0, 0.0]; (n + 1) * terms.len()];
+    for k in 0..terms.len() {
+        let (mut s0, mut s1) = (0.0, 0.0);
+        for i in (0..n).rev() {
+            let (x, m) = (xs[i], tab[k * n + i]);
+            s0 += m;
+            s1 += x * m;
+            suffix[k * (n + 1) + i] = [s0, s1];
+        }
+    }
     let (inv_dx, offset) = match integration {
         Integration::Midpoint { cells } => (cells as f64 / (hi - lo), 0.5),
         _ => ((n.max(2) - 1) as f64 / (hi - lo), 0.0),
@@ -1964,6 +1997,7 @@ fn build_grid(
         xs,
         tab,
         prefix,
+        suffix,
         ones,
         inv_dx,
         offset,
