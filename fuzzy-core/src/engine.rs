@@ -163,18 +163,28 @@ struct Grid {
 }
 
 impl Grid {
-    /// `[sum_{j < i} mu_term(x_j), sum_{j < i} x_j mu_term(x_j)]` for `i` in `0..=n`.
+    /// `[sum mu, sum x mu]` of `term` over the points `a..b` of a rising stretch, from the
+    /// left's running sums.
     #[inline(always)]
-    fn prefix_of(&self, term: u32) -> &[[f64; 2]] {
+    fn rising(&self, term: u32, a: usize, b: usize) -> [f64; 2] {
         let base = term as usize * (self.n + 1);
-        &self.prefix[base..base + self.n + 1]
+        let (p, q) = (self.prefix[base + b], self.prefix[base + a]);
+        [p[0] - q[0], p[1] - q[1]]
     }
 
-    /// `[sum_{j >= i} mu_term(x_j), sum_{j >= i} x_j mu_term(x_j)]` for `i` in `0..=n`.
+    /// The same over a falling stretch, from the right's running sums (see `Grid::suffix`).
     #[inline(always)]
-    fn suffix_of(&self, term: u32) -> &[[f64; 2]] {
+    fn falling(&self, term: u32, a: usize, b: usize) -> [f64; 2] {
         let base = term as usize * (self.n + 1);
-        &self.suffix[base..base + self.n + 1]
+        let (p, q) = (self.suffix[base + a], self.suffix[base + b]);
+        [p[0] - q[0], p[1] - q[1]]
+    }
+
+    /// `[count, sum x]` over the points `a..b`, the sums of the constant 1.
+    #[inline(always)]
+    fn constant(&self, a: usize, b: usize) -> [f64; 2] {
+        let (p, q) = (self.ones[b], self.ones[a]);
+        [p[0] - q[0], p[1] - q[1]]
     }
 
     /// How many grid points lie strictly left of `x`.
@@ -210,6 +220,13 @@ impl GridSum<'_> {
         }
     }
 
+    /// Adds `w` times the sums `[sum mu, sum x mu]` of a stretch.
+    #[inline(always)]
+    fn add(&mut self, w: f64, [s0, s1]: [f64; 2]) {
+        self.m0 += w * s0;
+        self.m1 += w * s1;
+    }
+
     /// A visible term of an equal-width walk: flank, plateau, flank, summed without branches
     /// (an empty part adds zeros). Its ends are ordered, and so are their indices, from `i0`
     /// (the previous term's end) on.
@@ -222,16 +239,9 @@ impl GridSum<'_> {
             self.below(v.plateau.1),
             self.below(v.hi),
         );
-        // The rising flank from the left, the falling one from the right.
-        let (p, r, ones, c) = (g.prefix_of(v.term), g.suffix_of(v.term), &g.ones, v.cut);
-        let (b, a, q) = (p[ib], p[i0], (ones[ic], ones[ib]));
-        self.m0 += b[0] - a[0];
-        self.m1 += b[1] - a[1];
-        self.m0 += c * (q.0[0] - q.1[0]);
-        self.m1 += c * (q.0[1] - q.1[1]);
-        let (d, e) = (r[ic], r[ie]);
-        self.m0 += d[0] - e[0];
-        self.m1 += d[1] - e[1];
+        self.add(1.0, g.rising(v.term, i0, ib));
+        self.add(v.cut, g.constant(ib, ic));
+        self.add(1.0, g.falling(v.term, ic, ie));
         self.i0 = ie;
     }
 }
@@ -245,30 +255,13 @@ impl PieceSink for GridSum<'_> {
         let i1 = self.below(p.hi).max(self.i0);
         let i0 = self.i0;
         if i1 > i0 {
-            match p.shape {
-                Shape::Const(v) => {
-                    let (b, a) = (g.ones[i1], g.ones[i0]);
-                    self.m0 += v * (b[0] - a[0]);
-                    self.m1 += v * (b[1] - a[1]);
-                }
-                shape => {
-                    // A falling piece from the right (see `Grid::suffix`).
-                    let falling = match shape {
-                        Shape::Gauss { mean, .. } => p.lo >= mean,
-                        Shape::Linear { slope, .. } => slope < 0.0,
-                        Shape::Const(_) => false,
-                    };
-                    let (b, a) = if falling {
-                        let q = g.suffix_of(p.term);
-                        (q[i0], q[i1])
-                    } else {
-                        let q = g.prefix_of(p.term);
-                        (q[i1], q[i0])
-                    };
-                    self.m0 += p.factor * (b[0] - a[0]);
-                    self.m1 += p.factor * (b[1] - a[1]);
-                }
-            }
+            let (w, sums) = match p.shape {
+                Shape::Const(v) => (v, g.constant(i0, i1)),
+                Shape::Gauss { mean, .. } if p.lo >= mean => (p.factor, g.falling(p.term, i0, i1)),
+                Shape::Linear { slope, .. } if slope < 0.0 => (p.factor, g.falling(p.term, i0, i1)),
+                _ => (p.factor, g.rising(p.term, i0, i1)),
+            };
+            self.add(w, sums);
         }
         self.i0 = i1;
     }

@@ -209,13 +209,10 @@ impl EqualWidth {
         let terms = &self.terms[..n];
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         let stack = &env.stack[..];
-        for (i, &(p, start, _)) in stack.iter().enumerate() {
-            let end = stack.get(i + 1).map_or(f64::INFINITY, |s| s.1);
-            let (xs, xe) = (fmax(start, lo), fmin(end, hi));
-            if !(xe > xs) {
+        for i in 0..stack.len() {
+            let Some(Span { p, xs, xe, .. }) = span(stack, i, (lo, hi)) else {
                 continue;
-            }
-            let p = p as usize;
+            };
             let tc = &st[p];
             // h = 0 for a term that is not clipped: an empty plateau at its centre.
             let (mean, w) = (terms[p].mean, w_unit * tc.h);
@@ -248,7 +245,6 @@ impl EqualWidth {
         let (terms, pairs) = (&self.terms[..n], &self.pairs[..n * n]);
         let w_unit = core::f64::consts::SQRT_2 * self.sigma;
         let stack = &env.stack[..];
-        let m = stack.len();
         let known = |a: (f64, f64), b: (f64, f64)| {
             if a.0.is_nan() || b.0.is_nan() {
                 UNKNOWN
@@ -256,18 +252,19 @@ impl EqualWidth {
                 [a.0, a.1, b.0, b.1]
             }
         };
-        for i in 0..m {
-            let (p, start, kind) = stack[i];
-            let end = if i + 1 < m {
-                stack[i + 1].1
-            } else {
-                f64::INFINITY
-            };
-            let (xs, xe) = (fmax(start, lo), fmin(end, hi));
-            if !(xe > xs) {
+        for i in 0..stack.len() {
+            let Some(Span {
+                p,
+                kind,
+                start,
+                end,
+                xs,
+                xe,
+                ..
+            }) = span(stack, i, (lo, hi))
+            else {
                 continue;
-            }
-            let p = p as usize;
+            };
             let tt = terms[p];
             // Endpoint values (v, g) of the term where known.
             let (mut ls, mut le) = ((f64::NAN, f64::NAN), (f64::NAN, f64::NAN));
@@ -324,6 +321,36 @@ impl EqualWidth {
         }
         sink
     }
+}
+
+/// One entry of the walk's stack that shows on `[lo, hi]`.
+struct Span {
+    /// Its term's centre position.
+    p: usize,
+    /// How it takes over from the entry before.
+    kind: u8,
+    /// Where it takes over, and where the next entry does (`-inf`, `inf` at the ends).
+    start: f64,
+    end: f64,
+    /// `[start, end]` within `[lo, hi]`, `xs < xe`.
+    xs: f64,
+    xe: f64,
+}
+
+/// Entry `i` of `stack` where it shows on `[lo, hi]`, or `None`.
+#[inline(always)]
+fn span(stack: &[(u32, f64, u8)], i: usize, (lo, hi): (f64, f64)) -> Option<Span> {
+    let (p, start, kind) = *stack.get(i)?;
+    let end = stack.get(i + 1).map_or(f64::INFINITY, |s| s.1);
+    let (xs, xe) = (fmax(start, lo), fmin(end, hi));
+    (xe > xs).then_some(Span {
+        p: p as usize,
+        kind,
+        start,
+        end,
+        xs,
+        xe,
+    })
 }
 
 /// A visible term of the envelope on `[lo, hi)`, from the previous term's right end (or the
