@@ -13,7 +13,7 @@
 //! they are `erfc(sqrt(-ln c))` and `c`. The walk decides on the logs of the cuts (which
 //! all-Gaussian rule bases hand it directly, without an `exp`): one `sqrt` per active term, and
 //! one `exp` (the cut) and `erfc` per visible clipped term, is all an evaluation computes; that
-//! `erfc` is `c erfcx(h)`, a tabulated polynomial (`crate::erfcx`).
+//! `erfc` is `c erfcx(h)`, a tabulated polynomial (`crate::math::erfcx`).
 
 use crate::envelope::{Envelope, PieceSink, UNKNOWN, signed_erfc};
 use crate::math::{erfc, exp, fmax, fmin, ln_call, sqrt};
@@ -461,7 +461,7 @@ impl TermCut {
     fn edge_erfc(&mut self) -> f64 {
         if self.e.is_nan() {
             // erfc(h) = c erfcx(h), the cut c = exp(-h^2) known (or needed) anyway.
-            self.e = match crate::erfcx::erfcx_below_8(self.h) {
+            self.e = match crate::math::erfcx::erfcx_below_8(self.h) {
                 Some(x) => self.cut() * x,
                 None => erfc(self.h),
             };

@@ -36,14 +36,11 @@ pub mod defuzz;
 pub mod engine;
 mod envelope;
 mod equal_width;
-mod erf;
-mod erfcx;
 pub mod error;
-mod exp;
 pub mod expression;
 #[cfg(feature = "std")]
 pub mod io;
-mod math;
+pub mod math;
 pub mod membership;
 pub mod norm;
 #[cfg(feature = "plot")]
@@ -55,20 +52,6 @@ pub mod surface;
 
 pub use defuzz::{Defuzzifier, Integration, Method};
 
-/// `e^x` as the engine computes it: the table method of ARM's optimized-routines (the one glibc
-/// uses, 0.51 ulp), inlined, with the platform's (or, without `std`, the `libm` crate's) `exp`
-/// for the far arguments (`|x| >= 512`, tiny, NaN, infinities). Public for applications whose
-/// hot loops sit beside the engine's: the platform's `exp` is as accurate but is a call.
-///
-/// ```
-/// let x = 0.75_f64;
-/// assert!((fuzzy_core::exp(x) - x.exp()).abs() <= f64::EPSILON * x.exp());
-/// assert_eq!(fuzzy_core::exp(f64::NEG_INFINITY), 0.0);
-/// ```
-#[inline]
-pub fn exp(x: f64) -> f64 {
-    math::exp(x)
-}
 pub use engine::{Engine, Scratch};
 pub use error::{Error, Result};
 pub use membership::MembershipFunction;

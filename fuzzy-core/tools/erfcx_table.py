@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates fuzzy-core/src/erfcx_table.rs: erfcx(h) = exp(h^2) erfc(h) on [0, 8) as 64 pieces
+"""Generates fuzzy-core/src/math/erfcx_table.rs: erfcx(h) = exp(h^2) erfc(h) on [0, 8) as 64 pieces
 of width 1/8, each a degree-9 polynomial in t = h - centre (|t| <= 1/16), from the Chebyshev
 interpolant at 10 nodes in 50-digit arithmetic (mpmath). Run: python3 tools/erfcx_table.py."""
 import mpmath as mp

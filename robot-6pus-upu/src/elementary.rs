@@ -7,7 +7,7 @@ const P: [f64; 3] = [-0.9643991794250523, -99.28772310019185, -1614.687684417084
 const Q: [f64; 3] = [112.81167849163293, 2235.4883906010045, 4844.063053251255];
 
 /// `tanh(x)` within 2 ulp of the platform's: Cephes' rational below `|x| = 0.625`,
-/// `1 - 2 / (e^(2|x|) + 1)` with the inlined [`fuzzy_core::exp`] up to 20, and `+-1` beyond
+/// `1 - 2 / (e^(2|x|) + 1)` with the inlined [`fuzzy_core::math::exp`] up to 20, and `+-1` beyond
 /// (where `tanh` rounds to it); NaN stays NaN.
 #[inline]
 pub fn tanh(x: f64) -> f64 {
@@ -19,7 +19,7 @@ pub fn tanh(x: f64) -> f64 {
         let s = x * x;
         x + x * s * ((P[0] * s + P[1]) * s + P[2]) / (((s + Q[0]) * s + Q[1]) * s + Q[2])
     } else if z < 20.0 {
-        let e = fuzzy_core::exp(2.0 * z);
+        let e = fuzzy_core::math::exp(2.0 * z);
         (1.0 - 2.0 / (e + 1.0)).copysign(x)
     } else if z.is_nan() {
         x

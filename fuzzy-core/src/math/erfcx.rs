@@ -60,7 +60,7 @@ mod tests {
         for i in 0..80_000 {
             let h = i as f64 * 1e-4;
             let ours = (-h * h).exp() * erfcx_below_8(h).unwrap_or(f64::NAN);
-            let theirs = crate::erf::erfc(h);
+            let theirs = crate::math::erfc(h);
             // Both carry the rounding of h^2 (relative 2 h^2 eps), and a few ulp.
             let rel = (ours / theirs - 1.0).abs() / (1.0 + 2.0 * h * h);
             worst = worst.max(rel);
