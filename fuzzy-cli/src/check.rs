@@ -1,7 +1,7 @@
 //! `fuzzy check`: validate an engine and describe it, with the terms no rule uses and the rules
 //! that can never fire.
 
-use fuzzy_core::rule::{Antecedent, Hedge, parse_rule};
+use fuzzy_core::{Antecedent, Hedge};
 use fuzzy_core::{Engine, EngineSpec, MembershipFunction};
 use std::fmt::Write as _;
 
@@ -142,12 +142,10 @@ pub fn report(engine: &Engine) -> Result<String, String> {
             names.join(" ")
         );
     }
-    let texts = fuzzy_core::engine::expanded_rules(spec).map_err(|e| e.to_string())?;
-    let _ = writeln!(s, "rules: {}", texts.len());
+    let _ = writeln!(s, "rules: {}", engine.rule_count());
     let mut used: Vec<(String, String)> = Vec::new();
     let mut never = Vec::new();
-    for (i, t) in texts.iter().enumerate() {
-        let rule = parse_rule(t).map_err(|(p, m)| format!("rule {i} `{t}` at {p}: {m}"))?;
+    for (i, (t, rule)) in engine.rules().enumerate() {
         used_terms(&rule.antecedent, &mut used);
         used.extend(rule.consequents.iter().cloned());
         let (_, hi) = bounds(&rule.antecedent, spec);

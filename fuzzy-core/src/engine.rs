@@ -15,7 +15,8 @@ use crate::math::{fmax, fmin};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
 use crate::quad;
-use crate::rule::{self, Names, Offsets, Op};
+use crate::rule::program::{Names, Offsets, Op, Program, ProgramRule, RuleCode};
+use crate::rule::{self, Rule, expanded_rules};
 use crate::spec::{Activation, EngineSpec, OutOfRange};
 use alloc::boxed::Box;
 use alloc::format;
@@ -322,14 +323,6 @@ enum Slot {
     Constant(f64),
 }
 
-#[derive(Clone, Copy, Debug)]
-enum Body {
-    /// A conjunction of plain propositions: `loads[start..start + len]`.
-    Conjunction { start: u32, len: u32 },
-    /// A general expression: `ops[start..start + len]`.
-    Program { start: u32, len: u32 },
-}
-
 /// The common rule `if A is a and B is b then O is o` (weight 1, min conjunction, max
 /// aggregation): two membership indices and the flat index of the cut it raises.
 #[derive(Clone, Copy, Debug)]
@@ -353,14 +346,6 @@ struct PairGroup {
     ln_threshold: f64,
     /// The output's `lazy_cuts`.
     lazy: bool,
-}
-
-#[derive(Clone, Copy, Debug)]
-struct CompiledRule {
-    body: Body,
-    weight: f64,
-    cons_start: u32,
-    cons_len: u32,
 }
 
 /// A validated, compiled fuzzy inference engine. Immutable, `Send + Sync`, cheap to share.
@@ -397,18 +382,16 @@ pub struct Engine {
     spec: EngineSpec,
     inputs: Vec<Input>,
     outputs: Vec<Output>,
-    rules: Vec<CompiledRule>,
+    /// Every rule as written (table cells as the text rules they stand for) and as parsed.
+    rules: Vec<(String, Rule)>,
+    /// The rules that run one by one (all but the pair rules).
+    program: Program,
     pair_rules: Vec<PairRule>,
     pair_groups: Vec<PairGroup>,
     /// `[a0, b0, a1, b1]`: two pair rules of a group as `u8` (when `log_cuts`), compact and
     /// check-free, group after group; a group of odd size repeats its last rule (max is
     /// idempotent), so that its two running maxima need no remainder.
     pair_index: Vec<[u8; 4]>,
-    ops: Vec<Op>,
-    loads: Vec<u32>,
-    consequents: Vec<(u32, u32)>,
-    /// The hedges of each consequent (parallel to `consequents`; mostly empty).
-    consequent_hedges: Vec<Vec<rule::Hedge>>,
     conjunction: TNorm,
     disjunction: SNorm,
     implication: TNorm,
@@ -510,9 +493,7 @@ fn check_name(path: &str, name: &str) -> Result<()> {
             .chars()
             .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
         && !name.chars().next().is_some_and(|c| c.is_ascii_digit())
-        && !["if", "then", "and", "or", "is", "with", "not"]
-            .iter()
-            .any(|k| name.eq_ignore_ascii_case(k));
+        && !rule::is_reserved(name);
     if ok {
         Ok(())
     } else {
@@ -681,39 +662,34 @@ impl Engine {
         if texts.is_empty() {
             return Err(param("rules".into(), "the rule base has no rules"));
         }
-        let mut rules = Vec::new();
+        let mut program = Program::new();
         let mut pair_rules = Vec::new();
-        let mut ops = Vec::new();
-        let mut loads = Vec::new();
-        let mut consequents = Vec::new();
-        let mut max_stack = 1;
         let mut compiled = Vec::with_capacity(texts.len());
-        for (index, text) in texts.iter().enumerate() {
-            let parsed =
-                rule::parse_rule(text).map_err(|(position, message)| Error::RuleSyntax {
-                    index,
-                    rule: text.clone(),
-                    position,
-                    message,
-                })?;
-            let (prog, cons, hedges) = rule::compile_rule(index, text, &parsed, &names, &offsets)?;
-            compiled.push((parsed.weight, prog, cons, hedges));
+        let mut rules = Vec::with_capacity(texts.len());
+        for (index, text) in texts.into_iter().enumerate() {
+            let parsed = rule::parse_rule(&text).map_err(|e| Error::RuleSyntax {
+                index,
+                rule: text.clone(),
+                position: e.position,
+                message: e.message,
+            })?;
+            compiled.push(RuleCode::new(index, &text, &parsed, &names, &offsets)?);
+            rules.push((text, parsed));
         }
         // Rules that read outputs, and activation methods other than `general`, need the rules
         // evaluated one by one in their order.
         let ordered = spec.rules.activation != Activation::General
-            || compiled
-                .iter()
-                .any(|(_, prog, ..)| prog.iter().any(|op| matches!(op, Op::LoadCut(_))));
-        let mut consequent_hedges = Vec::new();
-        for (weight, prog, cons, hedges) in compiled {
+            || compiled.iter().any(RuleCode::reads_outputs);
+        for code in compiled {
             // `L L And` into a per-term output: the pair fast path.
-            let plain = hedges.iter().all(Vec::is_empty);
-            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false, true) =
-                (prog.as_slice(), cons.as_slice(), ordered, plain)
-            {
+            if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false, true) = (
+                code.ops.as_slice(),
+                code.consequents.as_slice(),
+                ordered,
+                code.plain(),
+            ) {
                 let out = &outputs[*o as usize];
-                if weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum {
+                if code.weight == 1.0 && out.per_term && spec.rules.conjunction == TNorm::Minimum {
                     pair_rules.push(PairRule {
                         a: *a,
                         b: *b,
@@ -723,40 +699,10 @@ impl Engine {
                     continue;
                 }
             }
-            // A chain `L L And L And ...` is a flat conjunction; anything else runs as a program.
-            let flat = is_left_chain(&prog);
-            let body = if flat {
-                let start = loads.len() as u32;
-                for op in &prog {
-                    if let Op::Load(i) = op {
-                        loads.push(*i);
-                    }
-                }
-                Body::Conjunction {
-                    start,
-                    len: loads.len() as u32 - start,
-                }
-            } else {
-                max_stack = max_stack.max(stack_depth(&prog));
-                let start = ops.len() as u32;
-                ops.extend_from_slice(&prog);
-                Body::Program {
-                    start,
-                    len: prog.len() as u32,
-                }
-            };
-            let cons_start = consequents.len() as u32;
-            consequents.extend_from_slice(&cons);
-            consequent_hedges.extend(hedges);
-            rules.push(CompiledRule {
-                body,
-                weight,
-                cons_start,
-                cons_len: cons.len() as u32,
-            });
+            program.push(code);
         }
         let log_cuts =
-            rules.is_empty() && n_mu <= 256 && inputs.iter().all(|i| i.gaussian.is_some());
+            program.rules.is_empty() && n_mu <= 256 && inputs.iter().all(|i| i.gaussian.is_some());
         for out in &mut outputs {
             out.lazy_cuts = log_cuts
                 && out.equal_width.is_some()
@@ -808,15 +754,15 @@ impl Engine {
                 .filter_map(|o| o.grid.as_ref().map(|g| g.n))
                 .max()
                 .unwrap_or(0),
-            max_stack,
-            n_consequents: consequents.len(),
+            max_stack: program.max_stack,
+            n_consequents: program.consequent_count(),
             n_inputs: inputs.len(),
             n_outputs: outputs.len(),
-            n_rules: rules.len(),
+            n_rules: program.rules.len(),
         };
         Ok(Engine {
             log_cuts,
-            sets_every_cut: rules.is_empty() && pair_groups.len() == n_cuts,
+            sets_every_cut: program.rules.is_empty() && pair_groups.len() == n_cuts,
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
             conjunction: spec.rules.conjunction,
@@ -826,14 +772,11 @@ impl Engine {
             inputs,
             outputs,
             rules,
+            program,
             pair_rules,
             pair_groups,
             pair_index,
             shape,
-            ops,
-            loads,
-            consequents,
-            consequent_hedges,
         })
     }
 
@@ -869,7 +812,13 @@ impl Engine {
 
     /// The number of rules, table cells included.
     pub fn rule_count(&self) -> usize {
-        self.rules.len() + self.pair_rules.len()
+        self.rules.len()
+    }
+
+    /// Every rule in the rule base's order, table cells included (as the text rules they stand
+    /// for, row by row after the text rules): its text and its parsed form.
+    pub fn rules(&self) -> impl ExactSizeIterator<Item = (&str, &Rule)> {
+        self.rules.iter().map(|(t, r)| (t.as_str(), r))
     }
 
     /// The range `[lo, hi]` of input `i`.
@@ -1131,26 +1080,26 @@ impl Engine {
         }
         match self.activation {
             Activation::General => {
-                for r in &self.rules {
+                for r in &self.program.rules {
                     let a = self.rule_activation(r, s);
                     self.trigger(r, a, s);
                 }
             }
             Activation::Proportional => {
                 let mut sum = 0.0;
-                for (i, r) in self.rules.iter().enumerate() {
+                for (i, r) in self.program.rules.iter().enumerate() {
                     let a = self.rule_activation(r, s);
                     s.rule_acts[i] = a;
                     sum += a;
                 }
                 if sum > 0.0 {
-                    for (i, r) in self.rules.iter().enumerate() {
+                    for (i, r) in self.program.rules.iter().enumerate() {
                         self.trigger(r, s.rule_acts[i] / sum, s);
                     }
                 }
             }
             Activation::Threshold { comparison, value } => {
-                for r in &self.rules {
+                for r in &self.program.rules {
                     let a = self.rule_activation(r, s);
                     if comparison.holds(a, value) {
                         self.trigger(r, a, s);
@@ -1160,9 +1109,9 @@ impl Engine {
             Activation::First { rules, threshold } | Activation::Last { rules, threshold } => {
                 let mut fired = 0;
                 let first = matches!(self.activation, Activation::First { .. });
-                let n = self.rules.len();
+                let n = self.program.rules.len();
                 for k in 0..n {
-                    let r = &self.rules[if first { k } else { n - 1 - k }];
+                    let r = &self.program.rules[if first { k } else { n - 1 - k }];
                     let a = self.rule_activation(r, s);
                     if fired < rules && self.fires(a) && a >= threshold {
                         self.trigger(r, a, s);
@@ -1172,7 +1121,7 @@ impl Engine {
             }
             Activation::Highest { rules } | Activation::Lowest { rules } => {
                 let highest = matches!(self.activation, Activation::Highest { .. });
-                for (i, r) in self.rules.iter().enumerate() {
+                for (i, r) in self.program.rules.iter().enumerate() {
                     s.rule_acts[i] = self.rule_activation(r, s);
                 }
                 for _ in 0..rules {
@@ -1193,7 +1142,7 @@ impl Engine {
                     let Some(p) = pick else { break };
                     let a = s.rule_acts[p];
                     s.rule_acts[p] = f64::NAN;
-                    self.trigger(&self.rules[p], a, s);
+                    self.trigger(&self.program.rules[p], a, s);
                 }
             }
         }
@@ -1207,49 +1156,25 @@ impl Engine {
 
     /// A rule's activation: its antecedent times its weight.
     #[inline]
-    fn rule_activation(&self, r: &CompiledRule, s: &mut Scratch) -> f64 {
-        let mu: &[f64] = &s.mu;
-        (match r.body {
-            Body::Conjunction { start, len } => {
-                let idx = &self.loads[start as usize..(start + len) as usize];
-                let mut acc = mu[idx[0] as usize];
-                match self.conjunction {
-                    TNorm::Minimum => {
-                        for &i in &idx[1..] {
-                            acc = fmin(acc, mu[i as usize]);
-                        }
-                    }
-                    t => {
-                        for &i in &idx[1..] {
-                            acc = t.apply(acc, mu[i as usize]);
-                        }
-                    }
-                }
-                acc
-            }
-            Body::Program { start, len } => run_program(
-                &self.ops[start as usize..(start + len) as usize],
-                mu,
-                &s.cuts,
-                &mut s.stack,
-                self.conjunction,
-                self.disjunction,
-            ),
-        }) * r.weight
+    fn rule_activation(&self, r: &ProgramRule, s: &mut Scratch) -> f64 {
+        self.program.activation(
+            r,
+            &s.mu,
+            &s.cuts,
+            &mut s.stack,
+            self.conjunction,
+            self.disjunction,
+        )
     }
 
     /// Fires a rule with activation `a` into its consequents' cuts (and, for aggregations other
     /// than max, into the list of activated terms).
     #[inline]
-    fn trigger(&self, r: &CompiledRule, a: f64, s: &mut Scratch) {
+    fn trigger(&self, r: &ProgramRule, a: f64, s: &mut Scratch) {
         if !(a > 0.0) {
             return;
         }
-        let range = r.cons_start as usize..(r.cons_start + r.cons_len) as usize;
-        for (&(o, t), hedges) in self.consequents[range.clone()]
-            .iter()
-            .zip(&self.consequent_hedges[range])
-        {
+        for (&(o, t), hedges) in self.program.consequents(r) {
             let out = &self.outputs[o as usize];
             // Consequent hedges change the activation the term receives (as fuzzylite).
             let a = hedges.iter().rev().fold(a, |v, h| h.apply(v));
@@ -1669,71 +1594,6 @@ fn ratio(m1: f64, m0: f64) -> Option<f64> {
     if m0 > 0.0 { Some(m1 / m0) } else { None }
 }
 
-fn is_left_chain(prog: &[Op]) -> bool {
-    // L (L And)*
-    if prog.is_empty() || !matches!(prog[0], Op::Load(_)) {
-        return false;
-    }
-    let rest = &prog[1..];
-    rest.len() % 2 == 0
-        && rest
-            .chunks(2)
-            .all(|c| matches!(c[0], Op::Load(_)) && matches!(c[1], Op::And))
-}
-
-fn stack_depth(prog: &[Op]) -> usize {
-    let mut d: usize = 0;
-    let mut max = 0;
-    for op in prog {
-        match op {
-            Op::Load(_) | Op::LoadCut(_) | Op::Zero => d += 1,
-            Op::And | Op::Or => d = d.saturating_sub(1),
-            Op::Hedge(_) | Op::Not => {}
-        }
-        max = max.max(d);
-    }
-    max
-}
-
-fn run_program(
-    ops: &[Op],
-    mu: &[f64],
-    cuts: &[f64],
-    stack: &mut Vec<f64>,
-    and: TNorm,
-    or: SNorm,
-) -> f64 {
-    stack.clear();
-    for op in ops {
-        match *op {
-            Op::Load(i) => stack.push(mu[i as usize]),
-            Op::LoadCut(i) => stack.push(cuts[i as usize]),
-            Op::Zero => stack.push(0.0),
-            Op::Hedge(h) => {
-                if let Some(t) = stack.last_mut() {
-                    *t = h.apply(*t);
-                }
-            }
-            Op::Not => {
-                if let Some(t) = stack.last_mut() {
-                    *t = 1.0 - *t;
-                }
-            }
-            Op::And | Op::Or => {
-                let b = stack.pop().unwrap_or(0.0);
-                if let Some(a) = stack.last_mut() {
-                    *a = if matches!(op, Op::And) {
-                        and.apply(*a, b)
-                    } else {
-                        or.apply(*a, b)
-                    };
-                }
-            }
-        }
-    }
-    stack.last().copied().unwrap_or(0.0)
-}
-
 /// An error for the first Takagi-Sugeno consequent (linear, formula) among `terms`, which may
 /// only stand in the outputs of a weighted defuzzifier.
 fn refuse_consequents(path: &str, terms: &[crate::spec::TermSpec], hint: &str) -> Result<()> {
@@ -1751,19 +1611,6 @@ fn refuse_consequents(path: &str, terms: &[crate::spec::TermSpec], hint: &str) -
         )),
         None => Ok(()),
     }
-}
-
-/// The rule base as text rules: the text rules, then every table's cells row by row.
-pub fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
-    let mut texts: Vec<String> = spec.rules.text.clone();
-    for (t, table) in spec.rules.tables.iter().enumerate() {
-        let terms_of = |name: &str| -> Option<Vec<String>> {
-            spec.variable(name)
-                .map(|v| v.terms.iter().map(|t| t.name.clone()).collect())
-        };
-        texts.extend(rule::expand_table(table, t, &terms_of)?);
-    }
-    Ok(texts)
 }
 
 /// The value a Takagi-Sugeno output's term contributes, its names resolved.
@@ -2404,22 +2251,5 @@ rules:
     fn engine_and_scratch_are_send_and_sync() {
         assert_send_sync::<Engine>();
         assert_send_sync::<Scratch>();
-    }
-
-    #[test]
-    fn chains() {
-        assert!(is_left_chain(&[Op::Load(0)]));
-        assert!(is_left_chain(&[
-            Op::Load(0),
-            Op::Load(1),
-            Op::And,
-            Op::Load(2),
-            Op::And
-        ]));
-        assert!(!is_left_chain(&[Op::Load(0), Op::Load(1), Op::Or]));
-        assert!(!is_left_chain(&[
-            Op::Load(0),
-            Op::Hedge(crate::rule::Hedge::Very)
-        ]));
     }
 }

@@ -102,3 +102,26 @@ fn location_prefix(line: Option<usize>, column: Option<usize>) -> String {
 
 /// The crate's result type.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
+
+/// A text that does not follow its grammar (a rule, a formula, a defuzzifier or activation
+/// name): where, as a 0-based character offset, and what was expected. The inner parsers return
+/// it; the caller places it into an [`Error`] with its context (the rule's index and text, the
+/// term's path). It displays as its message alone.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct SyntaxError {
+    /// 0-based character offset of the problem.
+    pub position: usize,
+    /// What is wrong, or what was expected.
+    pub message: String,
+}
+
+impl SyntaxError {
+    /// A syntax error at `position`.
+    pub fn new(position: usize, message: impl Into<String>) -> SyntaxError {
+        SyntaxError {
+            position,
+            message: message.into(),
+        }
+    }
+}

@@ -38,6 +38,7 @@ mod envelope;
 mod equal_width;
 pub mod error;
 pub mod expression;
+mod hedge;
 #[cfg(feature = "std")]
 pub mod io;
 pub mod math;
@@ -46,7 +47,7 @@ pub mod norm;
 #[cfg(feature = "plot")]
 pub mod plot;
 mod quad;
-pub mod rule;
+mod rule;
 pub mod spec;
 pub mod surface;
 
@@ -54,9 +55,10 @@ pub use defuzz::{Defuzzifier, Integration, Method};
 
 pub use engine::{Engine, Scratch};
 pub use error::{Error, Result};
+pub use hedge::Hedge;
 pub use membership::MembershipFunction;
 pub use norm::{SNorm, TNorm};
-pub use rule::Hedge;
+pub use rule::{Antecedent, Rule, parse_rule};
 pub use spec::{
     Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec,
     RuleTableSpec, TermSpec, Variable,

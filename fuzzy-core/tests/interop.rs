@@ -7,7 +7,6 @@
 mod common;
 use common::*;
 use fuzzy_core::io::{Format, fis, fll, yaml};
-use fuzzy_core::rule::parse_rule;
 use fuzzy_core::{Engine, EngineSpec};
 use proptest::prelude::*;
 
@@ -33,19 +32,11 @@ fn canonical(spec: &EngineSpec) -> String {
         "{:?} {:?} {:?}\n",
         r.conjunction, r.disjunction, r.implication
     );
-    let engine_rules = Engine::new(spec.clone()).unwrap();
-    let mut rules: Vec<String> = expanded(spec)
-        .iter()
-        .map(|t| parse_rule(t).unwrap().to_string())
-        .collect();
+    let engine = Engine::new(spec.clone()).unwrap();
+    let mut rules: Vec<String> = engine.rules().map(|(_, r)| r.to_string()).collect();
     rules.sort();
-    assert_eq!(rules.len(), engine_rules.rule_count());
+    assert_eq!(rules.len(), engine.rule_count());
     s + &rules.join("\n")
-}
-
-/// The rule texts, tables expanded.
-fn expanded(spec: &EngineSpec) -> Vec<String> {
-    fuzzy_core::engine::expanded_rules(spec).unwrap()
 }
 
 fn paper_spec() -> EngineSpec {

@@ -336,6 +336,39 @@ RuleBlock: r
     assert!(fuzzy_core::io::fis::write(&spec).is_err());
 }
 
+/// A consequent into a disabled output is skipped, and the consequents after it keep their own
+/// hedges (fuzzylite's `Consequent::modify` hedges each enabled proposition by its own).
+#[test]
+fn consequents_after_a_disabled_output_keep_their_hedges() {
+    let fll = "Engine: d
+InputVariable: a
+  range: 0 1
+  term: x Triangle -1 0 1
+OutputVariable: off
+  enabled: false
+  range: 0 1
+  defuzzifier: WeightedAverage
+  aggregation: none
+  default: 7
+  term: q Constant 1
+OutputVariable: o
+  range: 0 1
+  defuzzifier: WeightedAverage TakagiSugeno
+  aggregation: none
+  default: -1
+  term: z Constant 0.5
+  term: w Constant 0.25
+RuleBlock: r
+  rule: if a is x then off is q and o is very z
+  rule: if a is not x then o is w
+";
+    let e = Engine::new(fuzzy_core::io::fll::parse(fll).unwrap()).unwrap();
+    // a = 0.5: x = 0.5, so z receives very 0.5 = 0.25 (not 0.5) and w receives 0.5.
+    let out = e.eval(&[0.5]).unwrap();
+    assert!(out[0].is_nan());
+    close(out[1], (0.25 * 0.5 + 0.5 * 0.25) / (0.25 + 0.5));
+}
+
 #[test]
 fn term_heights_as_fuzzylite() {
     let fll = "Engine: h

@@ -26,9 +26,10 @@
 use super::{ShapeName, located, shape_from, shape_to};
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
+use crate::hedge::Hedge;
 use crate::membership::MembershipFunction as M;
 use crate::norm::{SNorm, TNorm};
-use crate::rule::{Antecedent, Hedge};
+use crate::rule::Antecedent;
 use crate::spec::{
     Activation, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
 };
@@ -609,11 +610,11 @@ fn mf_text(f: &M) -> Option<(&'static str, Vec<f64>)> {
 /// A rule as index lists: `(inputs, outputs, weight, connection)`.
 fn rule_indices(spec: &EngineSpec, text: &str) -> Result<(Vec<String>, Vec<String>, f64, u8)> {
     let unsupported = |m: &str| Error::Unsupported(format!("rule `{text}`: {m} in .fis"));
-    let rule = crate::rule::parse_rule(text).map_err(|(position, message)| Error::RuleSyntax {
+    let rule = crate::rule::parse_rule(text).map_err(|e| Error::RuleSyntax {
         index: 0,
         rule: text.into(),
-        position,
-        message,
+        position: e.position,
+        message: e.message,
     })?;
     let mut props = Vec::new();
     let mut connection = 0u8;
@@ -716,7 +717,7 @@ fn rule_indices(spec: &EngineSpec, text: &str) -> Result<(Vec<String>, Vec<Strin
 /// written as the rules they stand for. Errors for what `.fis` cannot express (see the module
 /// documentation); [`notes`] lists what it expresses differently.
 pub fn write(spec: &EngineSpec) -> Result<String> {
-    let rules = crate::engine::expanded_rules(spec)?;
+    let rules = crate::rule::expanded_rules(spec)?;
     let r = &spec.rules;
     if spec.inputs.iter().any(|v| !v.enabled) || spec.outputs.iter().any(|v| !v.enabled) {
         return Err(Error::Unsupported(

@@ -659,7 +659,7 @@ fn activation_text(a: Activation) -> String {
 /// Writes an engine as `.fll`. Rule tables are written as the text rules they stand for.
 /// Errors for what fuzzylite cannot express (see the module documentation).
 pub fn write(spec: &EngineSpec) -> Result<String> {
-    let rules = crate::engine::expanded_rules(spec)?;
+    let rules = crate::rule::expanded_rules(spec)?;
     let mut s = String::new();
     let _ = writeln!(s, "Engine: {}", spec.name);
     if !spec.description.is_empty() {

@@ -1,0 +1,82 @@
+//! Rule tables (the paper's Table 1 and every controller textbook's matrix), expanded into the
+//! text rules they stand for.
+
+use crate::error::{Error, Result};
+use crate::spec::{EngineSpec, RuleTableSpec};
+use alloc::format;
+use alloc::string::String;
+use alloc::vec::Vec;
+
+/// The rule base as text rules: the text rules, then every table's cells row by row.
+pub(crate) fn expanded_rules(spec: &EngineSpec) -> Result<Vec<String>> {
+    let mut texts: Vec<String> = spec.rules.text.clone();
+    for (t, table) in spec.rules.tables.iter().enumerate() {
+        let terms_of = |name: &str| -> Option<Vec<String>> {
+            spec.variable(name)
+                .map(|v| v.terms.iter().map(|t| t.name.clone()).collect())
+        };
+        texts.extend(expand_table(table, t, &terms_of)?);
+    }
+    Ok(texts)
+}
+
+/// Expands a rule table into text rules, row by row. `terms_of(name)` lists a variable's terms.
+fn expand_table(
+    table: &RuleTableSpec,
+    index: usize,
+    terms_of: &dyn Fn(&str) -> Option<Vec<String>>,
+) -> Result<Vec<String>> {
+    let path = format!("rules.tables[{index}]");
+    let lookup = |name: &str, what: &str| {
+        terms_of(name).ok_or_else(|| Error::Parameter {
+            path: format!("{path}.{what}"),
+            message: format!("no variable named `{name}`"),
+        })
+    };
+    let rows = match &table.row_terms {
+        Some(r) => r.clone(),
+        None => lookup(&table.rows, "rows")?,
+    };
+    let cols = match &table.column_terms {
+        Some(c) => c.clone(),
+        None => lookup(&table.columns, "columns")?,
+    };
+    lookup(&table.output, "output")?;
+    if table.cells.len() != rows.len() {
+        return Err(Error::Parameter {
+            path: format!("{path}.cells"),
+            message: format!(
+                "has {} rows, but `{}` has {} row terms",
+                table.cells.len(),
+                table.rows,
+                rows.len()
+            ),
+        });
+    }
+    let mut out = Vec::new();
+    for (r, row) in table.cells.iter().enumerate() {
+        if row.len() != cols.len() {
+            return Err(Error::Parameter {
+                path: format!("{path}.cells[{r}]"),
+                message: format!(
+                    "row `{}` has {} cells, but `{}` has {} column terms",
+                    rows[r],
+                    row.len(),
+                    table.columns,
+                    cols.len()
+                ),
+            });
+        }
+        for (c, cell) in row.iter().enumerate() {
+            let cell = cell.trim();
+            if cell.is_empty() || cell == "-" || cell == "~" {
+                continue;
+            }
+            out.push(format!(
+                "if {} is {} and {} is {} then {} is {}",
+                table.columns, cols[c], table.rows, rows[r], table.output, cell
+            ));
+        }
+    }
+    Ok(out)
+}
