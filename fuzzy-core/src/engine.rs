@@ -6,6 +6,7 @@
 //! defuzzification of each output. The tables a grid integration needs (the terms sampled on the
 //! grid and their prefix sums) are built here, once.
 
+use crate::activation::{Activation, Rules};
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
 use crate::equal_width::{EqualWidth, Levels, VisibleTerm};
@@ -17,7 +18,7 @@ use crate::norm::{SNorm, TNorm};
 use crate::quad;
 use crate::rule::program::{Names, Offsets, Op, Program, ProgramRule, RuleCode};
 use crate::rule::{self, Rule, expanded_rules};
-use crate::spec::{Activation, EngineSpec, OutOfRange};
+use crate::spec::{EngineSpec, OutOfRange};
 use alloc::boxed::Box;
 use alloc::format;
 use alloc::string::{String, ToString};
@@ -633,31 +634,7 @@ impl Engine {
             inputs: &input_offsets,
             outputs: &output_offsets,
         };
-        if let Activation::First { rules: 0, .. }
-        | Activation::Last { rules: 0, .. }
-        | Activation::Highest { rules: 0 }
-        | Activation::Lowest { rules: 0 } = spec.rules.activation
-        {
-            return Err(param(
-                "rules.activation".into(),
-                "must let at least one rule fire (rules >= 1)",
-            ));
-        }
-        if let Activation::Threshold { value, .. }
-        | Activation::First {
-            threshold: value, ..
-        }
-        | Activation::Last {
-            threshold: value, ..
-        } = spec.rules.activation
-        {
-            if !value.is_finite() {
-                return Err(param(
-                    "rules.activation".into(),
-                    format!("the threshold must be finite, got {value}"),
-                ));
-            }
-        }
+        spec.rules.activation.validate()?;
         let texts = expanded_rules(&spec)?;
         if texts.is_empty() {
             return Err(param("rules".into(), "the rule base has no rules"));
@@ -678,8 +655,8 @@ impl Engine {
         }
         // Rules that read outputs, and activation methods other than `general`, need the rules
         // evaluated one by one in their order.
-        let ordered = spec.rules.activation != Activation::General
-            || compiled.iter().any(RuleCode::reads_outputs);
+        let ordered =
+            spec.rules.activation.is_ordered() || compiled.iter().any(RuleCode::reads_outputs);
         for code in compiled {
             // `L L And` into a per-term output: the pair fast path.
             if let ([Op::Load(a), Op::Load(b), Op::And], [(o, t)], false, true) = (
@@ -1078,80 +1055,11 @@ impl Engine {
                 cuts[g.cut as usize] = best;
             }
         }
-        match self.activation {
-            Activation::General => {
-                for r in &self.program.rules {
-                    let a = self.rule_activation(r, s);
-                    self.trigger(r, a, s);
-                }
-            }
-            Activation::Proportional => {
-                let mut sum = 0.0;
-                for (i, r) in self.program.rules.iter().enumerate() {
-                    let a = self.rule_activation(r, s);
-                    s.rule_acts[i] = a;
-                    sum += a;
-                }
-                if sum > 0.0 {
-                    for (i, r) in self.program.rules.iter().enumerate() {
-                        self.trigger(r, s.rule_acts[i] / sum, s);
-                    }
-                }
-            }
-            Activation::Threshold { comparison, value } => {
-                for r in &self.program.rules {
-                    let a = self.rule_activation(r, s);
-                    if comparison.holds(a, value) {
-                        self.trigger(r, a, s);
-                    }
-                }
-            }
-            Activation::First { rules, threshold } | Activation::Last { rules, threshold } => {
-                let mut fired = 0;
-                let first = matches!(self.activation, Activation::First { .. });
-                let n = self.program.rules.len();
-                for k in 0..n {
-                    let r = &self.program.rules[if first { k } else { n - 1 - k }];
-                    let a = self.rule_activation(r, s);
-                    if fired < rules && self.fires(a) && a >= threshold {
-                        self.trigger(r, a, s);
-                        fired += 1;
-                    }
-                }
-            }
-            Activation::Highest { rules } | Activation::Lowest { rules } => {
-                let highest = matches!(self.activation, Activation::Highest { .. });
-                for (i, r) in self.program.rules.iter().enumerate() {
-                    s.rule_acts[i] = self.rule_activation(r, s);
-                }
-                for _ in 0..rules {
-                    let mut pick: Option<usize> = None;
-                    for (i, &a) in s.rule_acts.iter().enumerate() {
-                        if !self.fires(a) {
-                            continue;
-                        }
-                        let better = match pick {
-                            None => true,
-                            Some(p) if highest => a > s.rule_acts[p],
-                            Some(p) => a < s.rule_acts[p],
-                        };
-                        if better {
-                            pick = Some(i);
-                        }
-                    }
-                    let Some(p) = pick else { break };
-                    let a = s.rule_acts[p];
-                    s.rule_acts[p] = f64::NAN;
-                    self.trigger(&self.program.rules[p], a, s);
-                }
-            }
-        }
-    }
-
-    /// Whether an activation is enough for a rule to fire.
-    #[inline]
-    fn fires(&self, a: f64) -> bool {
-        a > 0.0 && a >= self.firing_threshold
+        let threshold = self.firing_threshold;
+        self.activation
+            .run(&mut EngineRules { engine: self, s }, |a| {
+                a > 0.0 && a >= threshold
+            });
     }
 
     /// A rule's activation: its antecedent times its weight.
@@ -1554,6 +1462,33 @@ impl Engine {
             }
         }
         (m0, m1)
+    }
+}
+
+/// The engine's rules over one evaluation's scratch, as the activation methods run them.
+struct EngineRules<'a> {
+    engine: &'a Engine,
+    s: &'a mut Scratch,
+}
+
+impl Rules for EngineRules<'_> {
+    #[inline]
+    fn len(&self) -> usize {
+        self.engine.program.rules.len()
+    }
+    #[inline]
+    fn activation(&mut self, i: usize) -> f64 {
+        self.engine
+            .rule_activation(&self.engine.program.rules[i], self.s)
+    }
+    #[inline]
+    fn fire(&mut self, i: usize, a: f64) {
+        self.engine
+            .trigger(&self.engine.program.rules[i], a, self.s)
+    }
+    #[inline]
+    fn memo(&mut self) -> &mut [f64] {
+        &mut self.s.rule_acts
     }
 }
 

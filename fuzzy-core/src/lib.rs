@@ -32,6 +32,7 @@
 
 extern crate alloc;
 
+mod activation;
 pub mod defuzz;
 pub mod engine;
 mod envelope;
@@ -53,6 +54,7 @@ pub mod surface;
 
 pub use defuzz::{Defuzzifier, Integration, Method};
 
+pub use activation::{Activation, Comparison};
 pub use engine::{Engine, Scratch};
 pub use error::{Error, Result};
 pub use hedge::Hedge;
@@ -60,8 +62,7 @@ pub use membership::MembershipFunction;
 pub use norm::{SNorm, TNorm};
 pub use rule::{Antecedent, Rule, parse_rule};
 pub use spec::{
-    Activation, Comparison, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec,
-    RuleTableSpec, TermSpec, Variable,
+    EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec, TermSpec, Variable,
 };
 pub use surface::Surface;
 

@@ -24,15 +24,14 @@
 //! clamped inputs, defaults, lock-previous).
 
 use super::{ShapeName, located, shape_from, shape_to};
+use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::hedge::Hedge;
 use crate::membership::MembershipFunction as M;
 use crate::norm::{SNorm, TNorm};
 use crate::rule::Antecedent;
-use crate::spec::{
-    Activation, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
-};
+use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;

@@ -18,13 +18,12 @@
 //! when nothing fires"), and the firing threshold is fuzzylite's own whatever the engine's.
 
 use super::{ShapeName, located, shape_arity, shape_from, shape_to};
+use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction as M;
 use crate::norm::{SNorm, TNorm};
-use crate::spec::{
-    Activation, EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
-};
+use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -294,7 +293,9 @@ fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
     if value.is_empty() || value == "none" {
         return Ok(Activation::General);
     }
-    value.parse().map_err(|m: String| located(line, col, m))
+    value
+        .parse()
+        .map_err(|e: crate::error::SyntaxError| located(line, col, e.message))
 }
 
 /// Parses a `.fll` engine. Errors carry the line and column.

@@ -370,6 +370,7 @@ fn stack_depth(prog: &[Op]) -> usize {
 }
 
 /// The interpreter: runs `ops` on `stack` and returns the top.
+#[inline]
 fn run(ops: &[Op], mu: &[f64], cuts: &[f64], stack: &mut Vec<f64>, and: TNorm, or: SNorm) -> f64 {
     stack.clear();
     for op in ops {
