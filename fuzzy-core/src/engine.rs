@@ -7,15 +7,17 @@
 //! grid and their prefix sums) are built here, once.
 
 use crate::activation::{Activation, Rules};
+use crate::aggregate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink};
+use crate::aggregate::equal_width::{self, EqualWidth, Levels};
+use crate::aggregate::grid::{Grid, GridSum};
+use crate::aggregate::segment::{Elementary, Segments};
+use crate::aggregate::{Activated, AggregatedSet};
 use crate::defuzz::{Defuzzifier, Integration, Method};
-use crate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink, Segments, Shape};
-use crate::equal_width::{EqualWidth, Levels, VisibleTerm};
 use crate::error::{Error, Result};
 use crate::expression::Expression;
 use crate::math::{fmax, fmin};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
-use crate::quad;
 use crate::rule::program::{Names, Offsets, Op, Program, ProgramRule, RuleCode};
 use crate::rule::{self, Rule, expanded_rules};
 use crate::spec::{EngineSpec, OutOfRange};
@@ -140,132 +142,6 @@ impl GaussianPartition {
             r *= self.q;
         }
         true
-    }
-}
-
-#[derive(Clone, Debug)]
-struct Grid {
-    n: usize,
-    xs: Vec<f64>,
-    /// `tab[k * n + i] = mu_k(x_i)`.
-    tab: Vec<f64>,
-    /// `prefix[k * (n + 1) + i] = [sum_{j < i} mu_k(x_j), sum_{j < i} x_j mu_k(x_j)]`, the two
-    /// side by side (a piece's two sums are one vector operation).
-    prefix: Vec<[f64; 2]>,
-    /// The same from the right, `sum_{j >= i}`: a falling flank's sum is a difference of these,
-    /// each dominated by the flank's own largest values (a difference of prefix sums would
-    /// lose a far tail below the rounding of the peak before it).
-    suffix: Vec<[f64; 2]>,
-    /// `ones[i] = [i, sum_{j < i} x_j]`, the same sums for the constant 1.
-    ones: Vec<[f64; 2]>,
-    /// `x_i = lo + (i + offset) / inv_dx`.
-    inv_dx: f64,
-    offset: f64,
-    n_f64: f64,
-}
-
-impl Grid {
-    /// `[sum mu, sum x mu]` of `term` over the points `a..b` of a rising stretch, from the
-    /// left's running sums.
-    #[inline(always)]
-    fn rising(&self, term: u32, a: usize, b: usize) -> [f64; 2] {
-        let base = term as usize * (self.n + 1);
-        let (p, q) = (self.prefix[base + b], self.prefix[base + a]);
-        [p[0] - q[0], p[1] - q[1]]
-    }
-
-    /// The same over a falling stretch, from the right's running sums (see `Grid::suffix`).
-    #[inline(always)]
-    fn falling(&self, term: u32, a: usize, b: usize) -> [f64; 2] {
-        let base = term as usize * (self.n + 1);
-        let (p, q) = (self.suffix[base + a], self.suffix[base + b]);
-        [p[0] - q[0], p[1] - q[1]]
-    }
-
-    /// `[count, sum x]` over the points `a..b`, the sums of the constant 1.
-    #[inline(always)]
-    fn constant(&self, a: usize, b: usize) -> [f64; 2] {
-        let (p, q) = (self.ones[b], self.ones[a]);
-        [p[0] - q[0], p[1] - q[1]]
-    }
-
-    /// How many grid points lie strictly left of `x`.
-    #[inline]
-    fn count_below(&self, lo: f64, x: f64) -> usize {
-        // Clamped into [0, n] (NaN to 0), then the nearest integer, and up when below: no
-        // branches, as piece ends fall anywhere.
-        let t = fmin(fmax((x - lo) * self.inv_dx - self.offset, 0.0), self.n_f64);
-        let (k, kf) = crate::math::round_small(t);
-        k + usize::from(kf < t)
-    }
-}
-
-/// Grid sums of an envelope by prefix sums: constant time per piece.
-struct GridSum<'a> {
-    g: &'a Grid,
-    lo: f64,
-    hi: f64,
-    i0: usize,
-    m0: f64,
-    m1: f64,
-}
-
-impl GridSum<'_> {
-    /// The grid points below `x`, all of them from the range's end on (it belongs to the last
-    /// piece).
-    #[inline(always)]
-    fn below(&self, x: f64) -> usize {
-        if x >= self.hi {
-            self.g.n
-        } else {
-            self.g.count_below(self.lo, x)
-        }
-    }
-
-    /// Adds `w` times the sums `[sum mu, sum x mu]` of a stretch.
-    #[inline(always)]
-    fn add(&mut self, w: f64, [s0, s1]: [f64; 2]) {
-        self.m0 += w * s0;
-        self.m1 += w * s1;
-    }
-
-    /// A visible term of an equal-width walk: flank, plateau, flank, summed without branches
-    /// (an empty part adds zeros). Its ends are ordered, and so are their indices, from `i0`
-    /// (the previous term's end) on.
-    #[inline(always)]
-    fn term(&mut self, v: VisibleTerm) {
-        let g = self.g;
-        let i0 = self.i0;
-        let (ib, ic, ie) = (
-            self.below(v.plateau.0),
-            self.below(v.plateau.1),
-            self.below(v.hi),
-        );
-        self.add(1.0, g.rising(v.term, i0, ib));
-        self.add(v.cut, g.constant(ib, ic));
-        self.add(1.0, g.falling(v.term, ic, ie));
-        self.i0 = ie;
-    }
-}
-
-impl PieceSink for GridSum<'_> {
-    const KNOWN: bool = false;
-
-    #[inline(always)]
-    fn piece(&mut self, p: &Piece) {
-        let g = self.g;
-        let i1 = self.below(p.hi).max(self.i0);
-        let i0 = self.i0;
-        if i1 > i0 {
-            let (w, sums) = match p.shape {
-                Shape::Const(v) => (v, g.constant(i0, i1)),
-                Shape::Gauss { mean, .. } if p.lo >= mean => (p.factor, g.falling(p.term, i0, i1)),
-                Shape::Linear { slope, .. } if slope < 0.0 => (p.factor, g.falling(p.term, i0, i1)),
-                _ => (p.factor, g.rising(p.term, i0, i1)),
-            };
-            self.add(w, sums);
-        }
-        self.i0 = i1;
     }
 }
 
@@ -1167,12 +1043,23 @@ impl Engine {
         } else {
             None
         };
+        let set = AggregatedSet {
+            terms: &out.terms,
+            implication: self.implication,
+            activated: if out.per_term {
+                Activated::PerTerm(cuts)
+            } else {
+                Activated::Each {
+                    output: o as u32,
+                    acts,
+                    aggregation: out.aggregation,
+                }
+            },
+        };
         let fired = if out.lazy_cuts {
-            lcuts.is_some_and(|l| l.iter().any(|&lc| lc >= crate::equal_width::LOG_TINY))
-        } else if out.per_term {
-            cuts.iter().any(|&c| c > 0.0)
+            lcuts.is_some_and(|l| l.iter().any(|&lc| lc >= equal_width::LOG_TINY))
         } else {
-            acts.iter().any(|a| a.0 as usize == o)
+            set.fired()
         };
         if !fired {
             return None;
@@ -1185,7 +1072,7 @@ impl Engine {
             (Method::Centroid, Integration::Exact) => {
                 let (m0, m1) = match walk(out, env, cuts, lcuts, how, MomentSum::default()) {
                     Some(sum) => (sum.m0, sum.m1),
-                    None => self.quadrature(o, cuts, acts, kinks, quad, SAMPLES),
+                    None => set.quadrature((out.lo, out.hi), kinks, quad, SAMPLES),
                 };
                 ratio(m1, m0)
             }
@@ -1194,14 +1081,7 @@ impl Engine {
                     return None;
                 };
                 let (mut m0, mut m1);
-                let sum = GridSum {
-                    g,
-                    lo: out.lo,
-                    hi: out.hi,
-                    i0: 0,
-                    m0: 0.0,
-                    m1: 0.0,
-                };
+                let sum = GridSum::new(g, out.lo, out.hi);
                 // Walk the envelope when the shapes allow it (constant cost in the grid size);
                 // else sum the tabulated grid.
                 if let Some(ew) = &out.equal_width {
@@ -1213,7 +1093,7 @@ impl Engine {
                     (m0, m1) = (sum.m0, sum.m1);
                 } else {
                     let e = &mut buf[..g.n];
-                    self.fill_grid(o, g, cuts, acts, e);
+                    set.fill_grid(g, e);
                     (m0, m1) = (0.0, 0.0);
                     for (v, x) in e.iter().zip(&g.xs) {
                         m0 += v;
@@ -1222,10 +1102,7 @@ impl Engine {
                 }
                 if let Integration::Trapezoid { .. } = integration {
                     let n = g.n;
-                    let (e0, e1) = (
-                        self.grid_value(o, g, cuts, acts, 0),
-                        self.grid_value(o, g, cuts, acts, n - 1),
-                    );
+                    let (e0, e1) = (set.grid_value(g, 0), set.grid_value(g, n - 1));
                     m0 -= 0.5 * (e0 + e1);
                     m1 -= 0.5 * (e0 * g.xs[0] + e1 * g.xs[n - 1]);
                 }
@@ -1241,227 +1118,11 @@ impl Engine {
                     return None;
                 };
                 let e = &mut buf[..g.n];
-                self.fill_grid(o, g, cuts, acts, e);
+                set.fill_grid(g, e);
                 grid_non_centroid(method, e, &g.xs, out.lo, out.hi)
             }
         };
         value.filter(|v| v.is_finite())
-    }
-
-    /// The aggregated set at grid point `i`.
-    #[inline]
-    fn grid_value(
-        &self,
-        o: usize,
-        g: &Grid,
-        cuts: &[f64],
-        acts: &[(u32, u32, f64)],
-        i: usize,
-    ) -> f64 {
-        let out = &self.outputs[o];
-        let mut v = 0.0;
-        if out.per_term {
-            for (k, &c) in cuts.iter().enumerate() {
-                if c > 0.0 {
-                    v = fmax(v, self.implication.apply(c, g.tab[k * g.n + i]));
-                }
-            }
-        } else {
-            for &(oo, t, a) in acts {
-                if oo as usize == o {
-                    v = out
-                        .aggregation
-                        .apply(v, self.implication.apply(a, g.tab[t as usize * g.n + i]));
-                }
-            }
-        }
-        v
-    }
-
-    /// The aggregated set on the whole grid, into `e`.
-    fn fill_grid(&self, o: usize, g: &Grid, cuts: &[f64], acts: &[(u32, u32, f64)], e: &mut [f64]) {
-        let out = &self.outputs[o];
-        let n = g.n;
-        e.fill(0.0);
-        if out.per_term {
-            for (k, &c) in cuts.iter().enumerate() {
-                if c <= 0.0 {
-                    continue;
-                }
-                let row = &g.tab[k * n..(k + 1) * n];
-                match self.implication {
-                    TNorm::Minimum => {
-                        for (v, &m) in e.iter_mut().zip(row) {
-                            *v = fmax(*v, fmin(c, m));
-                        }
-                    }
-                    TNorm::Product => {
-                        for (v, &m) in e.iter_mut().zip(row) {
-                            *v = fmax(*v, c * m);
-                        }
-                    }
-                    t => {
-                        for (v, &m) in e.iter_mut().zip(row) {
-                            *v = fmax(*v, t.apply(c, m));
-                        }
-                    }
-                }
-            }
-        } else {
-            for &(oo, t, a) in acts {
-                if oo as usize != o {
-                    continue;
-                }
-                let row = &g.tab[t as usize * n..(t as usize + 1) * n];
-                for (v, &m) in e.iter_mut().zip(row) {
-                    *v = out.aggregation.apply(*v, self.implication.apply(a, m));
-                }
-            }
-        }
-    }
-
-    /// The aggregated set at any `x`.
-    #[inline]
-    fn set_value(&self, o: usize, cuts: &[f64], acts: &[(u32, u32, f64)], x: f64) -> f64 {
-        let out = &self.outputs[o];
-        let mut v = 0.0;
-        if out.per_term {
-            for (k, &c) in cuts.iter().enumerate() {
-                if c > 0.0 {
-                    v = fmax(v, self.implication.apply(c, out.terms[k].degree(x)));
-                }
-            }
-        } else {
-            for &(oo, t, a) in acts {
-                if oo as usize == o {
-                    v = out.aggregation.apply(
-                        v,
-                        self.implication.apply(a, out.terms[t as usize].degree(x)),
-                    );
-                }
-            }
-        }
-        v
-    }
-
-    /// Which formula the aggregated set follows at `x`: the term on top and whether it is
-    /// clipped (max aggregation), or which activated terms are clipped (other aggregations).
-    fn set_state(&self, o: usize, cuts: &[f64], acts: &[(u32, u32, f64)], x: f64) -> u64 {
-        let out = &self.outputs[o];
-        if out.per_term {
-            let (mut best, mut arg, mut clipped) = (f64::NEG_INFINITY, 0u64, false);
-            for (k, &c) in cuts.iter().enumerate() {
-                if c > 0.0 {
-                    let mu = out.terms[k].degree(x);
-                    let v = self.implication.apply(c, mu);
-                    if v > best {
-                        (best, arg, clipped) = (v, k as u64, mu > c);
-                    }
-                }
-            }
-            arg << 1 | clipped as u64
-        } else {
-            let mut state = 0u64;
-            for (i, &(oo, t, a)) in acts.iter().enumerate() {
-                if oo as usize == o && out.terms[t as usize].degree(x) > a {
-                    state ^= 1 << (i % 64);
-                }
-            }
-            state
-        }
-    }
-
-    /// Adaptive quadrature of the aggregated set between the active terms' kinks.
-    fn quadrature(
-        &self,
-        o: usize,
-        cuts: &[f64],
-        acts: &[(u32, u32, f64)],
-        kinks: &mut Vec<f64>,
-        stack: &mut Vec<(f64, f64)>,
-        samples: usize,
-    ) -> (f64, f64) {
-        let out = &self.outputs[o];
-        kinks.clear();
-        kinks.push(out.lo);
-        kinks.push(out.hi);
-        for (k, mf) in out.terms.iter().enumerate() {
-            let active = if out.per_term {
-                cuts[k] > 0.0
-            } else {
-                acts.iter().any(|a| a.0 as usize == o && a.1 as usize == k)
-            };
-            if !active {
-                continue;
-            }
-            let mut pts = [0.0; 4];
-            let n = mf.kinks(&mut pts);
-            for &p in &pts[..n] {
-                if p > out.lo && p < out.hi && kinks.len() < kinks.capacity() {
-                    kinks.push(p);
-                }
-            }
-        }
-        // Sample the set between the kinks too, and wherever the set changes its formula between
-        // two samples (another term on top, a term entering or leaving its clipped plateau),
-        // locate the change by bisection: quadrature must not straddle a kink it cannot see.
-        for i in 1..samples {
-            if kinks.len() < kinks.capacity() {
-                kinks.push(out.lo + (out.hi - out.lo) * i as f64 / samples as f64);
-            }
-        }
-        kinks.sort_unstable_by(f64::total_cmp);
-        let n_samples = kinks.len();
-        for i in 1..n_samples {
-            let (a, b) = (kinks[i - 1], kinks[i]);
-            let sb = self.set_state(o, cuts, acts, b);
-            let (mut lo, mut s_lo) = (a, self.set_state(o, cuts, acts, a));
-            // Locate the changes of formula in (lo, b] one after the other.
-            let mut guard = 16;
-            while s_lo != sb && b > lo && guard > 0 && kinks.len() < kinks.capacity() {
-                guard -= 1;
-                let (mut l, mut r) = (lo, b);
-                for _ in 0..64 {
-                    let m = 0.5 * (l + r);
-                    if m <= l || m >= r {
-                        break;
-                    }
-                    if self.set_state(o, cuts, acts, m) == s_lo {
-                        l = m;
-                    } else {
-                        r = m;
-                    }
-                }
-                kinks.push(0.5 * (l + r));
-                lo = r;
-                s_lo = self.set_state(o, cuts, acts, r);
-            }
-        }
-        kinks.sort_unstable_by(f64::total_cmp);
-        let mut f = |x: f64| self.set_value(o, cuts, acts, x);
-        let (mut m0, mut m1) = (0.0, 0.0);
-        let mut budget = 20_000;
-        // The set is at most its largest activation (at most 1 for Constant terms above 1):
-        // the tolerance is relative to that, so tiny activations integrate as precisely.
-        let scale = if out.per_term {
-            cuts.iter().copied().fold(0.0, fmax)
-        } else {
-            acts.iter()
-                .filter(|a| a.0 as usize == o)
-                .map(|a| a.2)
-                .fold(0.0, fmax)
-        };
-        let peak = out.terms.iter().map(|t| t.degree_bound()).fold(1.0, fmax);
-        let scale = fmax(scale * peak, f64::MIN_POSITIVE);
-        for w in kinks.windows(2) {
-            if w[1] > w[0] {
-                let tol = 1e-15 * scale * (w[1] - w[0]);
-                let (a, b) = quad::moments(&mut f, w[0], w[1], tol, &mut budget, stack);
-                m0 += a;
-                m1 += b;
-            }
-        }
-        (m0, m1)
     }
 }
 
@@ -1707,7 +1368,7 @@ fn mamdani_tables(
                     ),
                 ));
             }
-            Some(build_grid(d.integration, v.range[0], v.range[1], n, terms))
+            Some(Grid::new(d.integration, v.range[0], v.range[1], n, terms))
         }
     };
     let equal_width = if segments.is_some() && implication == TNorm::Minimum {
@@ -1723,61 +1384,6 @@ fn mamdani_tables(
         None
     };
     Ok((segments, grid, equal_width))
-}
-
-fn build_grid(
-    integration: Integration,
-    lo: f64,
-    hi: f64,
-    n: usize,
-    terms: &[MembershipFunction],
-) -> Grid {
-    let xs: Vec<f64> = (0..n).map(|i| integration.abscissa(lo, hi, i)).collect();
-    let mut tab = Vec::with_capacity(n * terms.len());
-    let mut prefix = Vec::with_capacity((n + 1) * terms.len());
-    for t in terms {
-        let (mut s0, mut s1) = (0.0, 0.0);
-        prefix.push([0.0, 0.0]);
-        for &x in &xs {
-            let m = t.degree(x);
-            tab.push(m);
-            s0 += m;
-            s1 += x * m;
-            prefix.push([s0, s1]);
-        }
-    }
-    let mut suffix = vec![[0.0, 0.0]; (n + 1) * terms.len()];
-    for k in 0..terms.len() {
-        let (mut s0, mut s1) = (0.0, 0.0);
-        for i in (0..n).rev() {
-            let (x, m) = (xs[i], tab[k * n + i]);
-            s0 += m;
-            s1 += x * m;
-            suffix[k * (n + 1) + i] = [s0, s1];
-        }
-    }
-    let (inv_dx, offset) = match integration {
-        Integration::Midpoint { cells } => (cells as f64 / (hi - lo), 0.5),
-        _ => ((n.max(2) - 1) as f64 / (hi - lo), 0.0),
-    };
-    let mut ones = Vec::with_capacity(n + 1);
-    let mut s = 0.0;
-    ones.push([0.0, 0.0]);
-    for (i, &x) in xs.iter().enumerate() {
-        s += x;
-        ones.push([(i + 1) as f64, s]);
-    }
-    Grid {
-        n,
-        xs,
-        tab,
-        prefix,
-        suffix,
-        ones,
-        inv_dx,
-        offset,
-        n_f64: n as f64,
-    }
 }
 
 /// Bisector and the maxima, exactly, from the envelope's pieces.
@@ -1819,12 +1425,12 @@ fn exact_non_centroid(method: Method, pieces: &[Piece]) -> Option<f64> {
         _ => {
             let peak = |p: &Piece| -> (f64, f64) {
                 match p.shape {
-                    Shape::Const(v) => (v, 0.5 * (p.lo + p.hi)),
-                    Shape::Linear { .. } => {
+                    Elementary::Const(v) => (v, 0.5 * (p.lo + p.hi)),
+                    Elementary::Linear { .. } => {
                         let (a, b) = (p.shape.value(p.lo), p.shape.value(p.hi));
                         if a >= b { (a, p.lo) } else { (b, p.hi) }
                     }
-                    Shape::Gauss { mean, .. } => {
+                    Elementary::Gauss { mean, .. } => {
                         let x = fmin(fmax(mean, p.lo), p.hi);
                         (p.shape.value(x), x)
                     }
@@ -1843,8 +1449,8 @@ fn exact_non_centroid(method: Method, pieces: &[Piece]) -> Option<f64> {
                     continue;
                 }
                 let (l, r) = match p.shape {
-                    Shape::Const(_) => (p.lo, p.hi),
-                    Shape::Linear { slope: 0.0, .. } => (p.lo, p.hi),
+                    Elementary::Const(_) => (p.lo, p.hi),
+                    Elementary::Linear { slope: 0.0, .. } => (p.lo, p.hi),
                     _ => (x, x),
                 };
                 smallest = fmin(smallest, l);
@@ -1937,7 +1543,7 @@ impl Engine {
             s.lcuts[..nt]
                 .iter()
                 .map(|&l| {
-                    if l >= crate::equal_width::LOG_TINY {
+                    if l >= equal_width::LOG_TINY {
                         crate::math::exp(l)
                     } else {
                         0.0
@@ -1948,7 +1554,13 @@ impl Engine {
             s.cuts[..nt].to_vec()
         };
         let mut kinks = Vec::with_capacity(20_000);
-        let (m0, m1) = self.quadrature(0, &cuts, &s.acts.clone(), &mut kinks, &mut s.quad, 4096);
+        let o = &self.outputs[0];
+        let set = AggregatedSet {
+            terms: &o.terms,
+            implication: self.implication,
+            activated: Activated::PerTerm(&cuts),
+        };
+        let (m0, m1) = set.quadrature((o.lo, o.hi), &mut kinks, &mut s.quad, 4096);
         ratio(m1, m0)
     }
 }

@@ -33,10 +33,9 @@
 extern crate alloc;
 
 mod activation;
+mod aggregate;
 pub mod defuzz;
 pub mod engine;
-mod envelope;
-mod equal_width;
 pub mod error;
 pub mod expression;
 mod hedge;
@@ -47,7 +46,6 @@ pub mod membership;
 pub mod norm;
 #[cfg(feature = "plot")]
 pub mod plot;
-mod quad;
 mod rule;
 pub mod spec;
 pub mod surface;

@@ -4,7 +4,7 @@
 //! Toolbox, Octave's fuzzy-logic-toolkit and fuzzylite share. Parameters are named, validated by
 //! [`MembershipFunction::validate`], and written in YAML as `{ type: gaussian, mean: 0, sigma: 1 }`.
 
-use crate::envelope::{Segment, Segments, Shape};
+use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::math::{cos, exp, powf};
 use alloc::format;
 use alloc::string::String;
@@ -740,9 +740,9 @@ impl MembershipFunction {
         let lin = |x0: f64, y0: f64, x1: f64, y1: f64| {
             let slope = (y1 - y0) / (x1 - x0);
             if y0 <= y1 {
-                Shape::Linear { slope, x0, y0 }
+                Elementary::Linear { slope, x0, y0 }
             } else {
-                Shape::Linear {
+                Elementary::Linear {
                     slope,
                     x0: x1,
                     y0: y1,
@@ -754,7 +754,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: ninf,
                     hi: INF,
-                    shape: Shape::Gauss {
+                    shape: Elementary::Gauss {
                         mean,
                         sigma,
                         scale: 1.0,
@@ -771,7 +771,7 @@ impl MembershipFunction {
                     out.push(Segment {
                         lo: ninf,
                         hi: mean1,
-                        shape: Shape::Gauss {
+                        shape: Elementary::Gauss {
                             mean: mean1,
                             sigma: sigma1,
                             scale: 1.0,
@@ -780,12 +780,12 @@ impl MembershipFunction {
                     out.push(Segment {
                         lo: mean1,
                         hi: mean2,
-                        shape: Shape::Const(1.0),
+                        shape: Elementary::Const(1.0),
                     });
                     out.push(Segment {
                         lo: mean2,
                         hi: INF,
-                        shape: Shape::Gauss {
+                        shape: Elementary::Gauss {
                             mean: mean2,
                             sigma: sigma2,
                             scale: 1.0,
@@ -801,7 +801,7 @@ impl MembershipFunction {
                     out.push(Segment {
                         lo: ninf,
                         hi: mean2,
-                        shape: Shape::Gauss {
+                        shape: Elementary::Gauss {
                             mean: mean1,
                             sigma: sigma1,
                             scale: 1.0,
@@ -810,7 +810,7 @@ impl MembershipFunction {
                     out.push(Segment {
                         lo: mean2,
                         hi: mean1,
-                        shape: Shape::Gauss {
+                        shape: Elementary::Gauss {
                             mean,
                             sigma: crate::math::sqrt(v),
                             scale,
@@ -819,7 +819,7 @@ impl MembershipFunction {
                     out.push(Segment {
                         lo: mean1,
                         hi: INF,
-                        shape: Shape::Gauss {
+                        shape: Elementary::Gauss {
                             mean: mean2,
                             sigma: sigma2,
                             scale: 1.0,
@@ -831,7 +831,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: ninf,
                     hi: a,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
                 if a < b {
                     out.push(Segment {
@@ -850,14 +850,14 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: c,
                     hi: INF,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
             }
             Self::Trapezoid { a, b, c, d } => {
                 out.push(Segment {
                     lo: ninf,
                     hi: a,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
                 if a < b {
                     out.push(Segment {
@@ -869,7 +869,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: b,
                     hi: c,
-                    shape: Shape::Const(1.0),
+                    shape: Elementary::Const(1.0),
                 });
                 if c < d {
                     out.push(Segment {
@@ -881,31 +881,31 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: d,
                     hi: INF,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
             }
             Self::Rectangle { start, end } => {
                 out.push(Segment {
                     lo: ninf,
                     hi: start,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
                 out.push(Segment {
                     lo: start,
                     hi: end,
-                    shape: Shape::Const(1.0),
+                    shape: Elementary::Const(1.0),
                 });
                 out.push(Segment {
                     lo: end,
                     hi: INF,
-                    shape: Shape::Const(0.0),
+                    shape: Elementary::Const(0.0),
                 });
             }
             Self::Constant { value } => {
                 out.push(Segment {
                     lo: ninf,
                     hi: INF,
-                    shape: Shape::Const(value),
+                    shape: Elementary::Const(value),
                 });
             }
             Self::Ramp { start, end } => {
@@ -918,7 +918,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: ninf,
                     hi: a,
-                    shape: Shape::Const(ya),
+                    shape: Elementary::Const(ya),
                 });
                 out.push(Segment {
                     lo: a,
@@ -928,7 +928,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: b,
                     hi: INF,
-                    shape: Shape::Const(yb),
+                    shape: Elementary::Const(yb),
                 });
             }
             Self::Discrete { ref points } => {
@@ -938,7 +938,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: ninf,
                     hi: first[0],
-                    shape: Shape::Const(first[1]),
+                    shape: Elementary::Const(first[1]),
                 });
                 for w in points.windows(2) {
                     let ([x0, y0], [x1, y1]) = (w[0], w[1]);
@@ -947,7 +947,7 @@ impl MembershipFunction {
                             lo: x0,
                             hi: x1,
                             shape: if y0 == y1 {
-                                Shape::Const(y0)
+                                Elementary::Const(y0)
                             } else {
                                 lin(x0, y0, x1, y1)
                             },
@@ -957,7 +957,7 @@ impl MembershipFunction {
                 out.push(Segment {
                     lo: last[0],
                     hi: INF,
-                    shape: Shape::Const(last[1]),
+                    shape: Elementary::Const(last[1]),
                 });
                 if out.overflowed() {
                     return false;

@@ -15,7 +15,7 @@
 //! one `exp` (the cut) and `erfc` per visible clipped term, is all an evaluation computes; that
 //! `erfc` is `c erfcx(h)`, a tabulated polynomial (`crate::math::erfcx`).
 
-use crate::envelope::{Envelope, PieceSink, UNKNOWN, signed_erfc};
+use super::envelope::{Envelope, PieceSink, UNKNOWN, signed_erfc};
 use crate::math::{erfc, exp, fmax, fmin, ln_call, sqrt};
 use alloc::vec::Vec;
 

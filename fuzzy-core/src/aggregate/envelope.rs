@@ -9,213 +9,8 @@
 //! `mu` and `x mu` are closed form (erf and exp, or polynomials), and a grid sum over the piece is
 //! the difference of two prefix sums of the tabulated term.
 
-use crate::math::{erf_diff, exp, fmax, fmin, ln, ln_call, sqrt};
-
-/// An elementary function on one segment of the real line.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Shape {
-    /// `value`.
-    Const(f64),
-    /// `scale * exp(-(x - mean)^2 / (2 sigma^2))`.
-    Gauss {
-        /// Centre.
-        mean: f64,
-        /// Width.
-        sigma: f64,
-        /// Height factor (`> 0`).
-        scale: f64,
-    },
-    /// `y0 + slope * (x - x0)`, anchored at a point of its segment (a foot, where the value is
-    /// small) so that values near the anchor carry no cancellation.
-    Linear {
-        /// Slope.
-        slope: f64,
-        /// Anchor abscissa.
-        x0: f64,
-        /// Value at the anchor.
-        y0: f64,
-    },
-}
-
-impl Shape {
-    /// The value at `x`.
-    #[inline]
-    pub fn value(&self, x: f64) -> f64 {
-        match *self {
-            Shape::Const(v) => v,
-            Shape::Gauss { mean, sigma, scale } => {
-                let t = (x - mean) / sigma;
-                scale * exp(-0.5 * t * t)
-            }
-            Shape::Linear { slope, x0, y0 } => y0 + slope * (x - x0),
-        }
-    }
-
-    /// Multiplies the shape by `f >= 0` (product implication).
-    #[inline]
-    fn scaled(self, f: f64) -> Shape {
-        match self {
-            Shape::Const(v) => Shape::Const(v * f),
-            Shape::Gauss { mean, sigma, scale } => Shape::Gauss {
-                mean,
-                sigma,
-                scale: scale * f,
-            },
-            Shape::Linear { slope, x0, y0 } => Shape::Linear {
-                slope: slope * f,
-                x0,
-                y0: y0 * f,
-            },
-        }
-    }
-
-    /// `(integral of mu, integral of x mu)` over `[a, b]`, closed form.
-    #[inline]
-    pub fn moments(&self, a: f64, b: f64) -> (f64, f64) {
-        let w = b - a;
-        match *self {
-            Shape::Const(v) => (v * w, v * w * 0.5 * (a + b)),
-            Shape::Linear { slope, x0, y0 } => {
-                // In u = x - x0: m0 = w (y0 + s (ua + ub)/2), m1 = x0 m0 + w (y0 (ua + ub)/2 + s (ua^2 + ua ub + ub^2)/3).
-                let (ua, ub) = (a - x0, b - x0);
-                let m0 = w * (y0 + slope * 0.5 * (ua + ub));
-                let m1 = x0 * m0
-                    + w * (y0 * 0.5 * (ua + ub) + slope * (ua * ua + ua * ub + ub * ub) / 3.0);
-                (m0, m1)
-            }
-            Shape::Gauss { mean, sigma, scale } => {
-                const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
-                const FRAC_1_SQRT_2: f64 = core::f64::consts::FRAC_1_SQRT_2;
-                let ta = (a - mean) / sigma;
-                let tb = (b - mean) / sigma;
-                let m0 =
-                    scale * sigma * SQRT_HALF_PI * erf_diff(ta * FRAC_1_SQRT_2, tb * FRAC_1_SQRT_2);
-                let ga = exp(-0.5 * ta * ta);
-                let gb = exp(-0.5 * tb * tb);
-                let m1 = mean * m0 + scale * sigma * sigma * (ga - gb);
-                (m0, m1)
-            }
-        }
-    }
-
-    /// Whether the shape belongs to the log-quadratic family (constants and Gaussians).
-    #[inline]
-    fn is_linear(&self) -> bool {
-        matches!(self, Shape::Linear { .. })
-    }
-}
-
-/// A shape on `[lo, hi)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Segment {
-    /// Left end (may be `-inf`).
-    pub lo: f64,
-    /// Right end (may be `+inf`).
-    pub hi: f64,
-    /// The function on it.
-    pub shape: Shape,
-}
-
-/// Maximum number of segments of one (clipped) term: a shape has at most 5 segments, and
-/// clipping splits each into at most 3.
-pub const MAX_SEGMENTS: usize = 16;
-
-/// A short, fixed-capacity list of segments (no allocation).
-#[derive(Clone, Copy, Debug)]
-pub struct Segments {
-    len: usize,
-    overflow: bool,
-    items: [Segment; MAX_SEGMENTS],
-}
-
-impl Default for Segments {
-    fn default() -> Self {
-        Segments {
-            len: 0,
-            overflow: false,
-            items: [Segment {
-                lo: 0.0,
-                hi: 0.0,
-                shape: Shape::Const(0.0),
-            }; MAX_SEGMENTS],
-        }
-    }
-}
-
-impl Segments {
-    /// Empties the list.
-    pub fn clear(&mut self) {
-        self.len = 0;
-        self.overflow = false;
-    }
-
-    /// Whether a push did not fit.
-    pub fn overflowed(&self) -> bool {
-        self.overflow
-    }
-    /// Appends a segment of positive width (empty ones are skipped). The capacity covers every
-    /// shape this crate builds; should it ever be exceeded, the list is marked overflowed and
-    /// the envelope walk declines (the engine then integrates by quadrature).
-    pub fn push(&mut self, s: Segment) {
-        if !(s.hi > s.lo) {
-            return;
-        }
-        if self.len < MAX_SEGMENTS {
-            self.items[self.len] = s;
-            self.len += 1;
-        } else {
-            self.overflow = true;
-        }
-    }
-
-    /// Removes segments of zero width.
-    pub fn drop_empty(&mut self) {
-        let mut j = 0;
-        for i in 0..self.len {
-            if self.items[i].hi > self.items[i].lo {
-                self.items[j] = self.items[i];
-                j += 1;
-            }
-        }
-        self.len = j;
-    }
-    /// Multiplies every segment's values by `h >= 0` (a term's height).
-    pub fn scale(&mut self, h: f64) {
-        for s in &mut self.items[..self.len] {
-            s.shape = match s.shape {
-                Shape::Const(v) => Shape::Const(v * h),
-                Shape::Linear { slope, x0, y0 } => Shape::Linear {
-                    slope: slope * h,
-                    x0,
-                    y0: y0 * h,
-                },
-                Shape::Gauss { mean, sigma, scale } => Shape::Gauss {
-                    mean,
-                    sigma,
-                    scale: scale * h,
-                },
-            };
-        }
-    }
-
-    /// The segments.
-    pub fn as_slice(&self) -> &[Segment] {
-        &self.items[..self.len]
-    }
-    /// Whether any segment is Gaussian, and whether any is linear.
-    pub fn families(&self) -> (bool, bool) {
-        let mut g = false;
-        let mut l = false;
-        for s in self.as_slice() {
-            match s.shape {
-                Shape::Gauss { .. } => g = true,
-                Shape::Linear { .. } => l = true,
-                Shape::Const(_) => {}
-            }
-        }
-        (g, l)
-    }
-}
+use super::segment::{Elementary, Segment, Segments, gauss_moments};
+use crate::math::{fmax, fmin, ln, ln_call, sqrt};
 
 /// One piece of the envelope: `shape` on `[lo, hi)`, which is `factor * mu_term(x)` unless the
 /// shape is constant.
@@ -226,7 +21,7 @@ pub struct Piece {
     /// Right end.
     pub hi: f64,
     /// The function.
-    pub shape: Shape,
+    pub shape: Elementary,
     /// The output term the piece comes from.
     pub term: u32,
     /// `shape = factor * mu_term` on the piece (1 for min implication, the cut for product).
@@ -265,12 +60,10 @@ impl Piece {
     /// `(integral of mu, integral of x mu)` over the piece, closed form.
     #[inline]
     pub fn moments(&self) -> (f64, f64) {
-        if let Shape::Gauss { mean, sigma, scale } = self.shape {
+        if let Elementary::Gauss { mean, sigma, scale } = self.shape {
             if !(self.known[0].is_nan() || self.known[2].is_nan()) {
-                const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
                 let [va, ga, vb, gb] = self.known;
-                let m0 = scale * sigma * SQRT_HALF_PI * erf_gap(va, vb);
-                return (m0, mean * m0 + scale * sigma * sigma * (ga - gb));
+                return gauss_moments(mean, sigma, scale, erf_gap(va, vb), ga, gb);
             }
         }
         self.shape.moments(self.lo, self.hi)
@@ -292,7 +85,7 @@ pub trait PieceSink {
         self.piece(&Piece {
             lo,
             hi,
-            shape: Shape::Gauss {
+            shape: Elementary::Gauss {
                 mean,
                 sigma,
                 scale: 1.0,
@@ -309,7 +102,7 @@ pub trait PieceSink {
         self.piece(&Piece {
             lo,
             hi,
-            shape: Shape::Const(c),
+            shape: Elementary::Const(c),
             term,
             factor: 1.0,
             known: UNKNOWN,
@@ -345,7 +138,7 @@ impl PieceSink for MomentSum {
     #[inline(always)]
     fn gauss(&mut self, _: u32, mean: f64, sigma: f64, (lo, hi): (f64, f64), known: [f64; 4]) {
         if known[0].is_nan() || known[2].is_nan() {
-            let shape = Shape::Gauss {
+            let shape = Elementary::Gauss {
                 mean,
                 sigma,
                 scale: 1.0,
@@ -355,11 +148,10 @@ impl PieceSink for MomentSum {
             self.m1 += b;
             return;
         }
-        const SQRT_HALF_PI: f64 = 1.253_314_137_315_500_3;
         let [va, ga, vb, gb] = known;
-        let m0 = sigma * SQRT_HALF_PI * erf_gap(va, vb);
+        let (m0, m1) = gauss_moments(mean, sigma, 1.0, erf_gap(va, vb), ga, gb);
         self.m0 += m0;
-        self.m1 += mean * m0 + sigma * sigma * (ga - gb);
+        self.m1 += m1;
     }
 
     #[inline(always)]
@@ -407,14 +199,14 @@ pub fn implicate(
     out.drop_empty();
 }
 
-fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
+fn clip_into(shape: Elementary, c: f64, a: f64, b: f64, out: &mut Segments) {
     match shape {
-        Shape::Const(v) => out.push(Segment {
+        Elementary::Const(v) => out.push(Segment {
             lo: a,
             hi: b,
-            shape: Shape::Const(fmin(v, c)),
+            shape: Elementary::Const(fmin(v, c)),
         }),
-        Shape::Gauss { mean, sigma, scale } => {
+        Elementary::Gauss { mean, sigma, scale } => {
             if scale <= c {
                 out.push(Segment {
                     lo: a,
@@ -435,7 +227,7 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
             out.push(Segment {
                 lo: l1,
                 hi: r1,
-                shape: Shape::Const(c),
+                shape: Elementary::Const(c),
             });
             out.push(Segment {
                 lo: r1,
@@ -443,7 +235,7 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
                 shape,
             });
         }
-        Shape::Linear { slope, x0, y0 } => {
+        Elementary::Linear { slope, x0, y0 } => {
             let va = shape.value(a);
             let vb = shape.value(b);
             if va <= c && vb <= c {
@@ -456,7 +248,7 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
                 out.push(Segment {
                     lo: a,
                     hi: b,
-                    shape: Shape::Const(c),
+                    shape: Elementary::Const(c),
                 });
             } else {
                 let xc = fmin(fmax(x0 + (c - y0) / slope, a), b);
@@ -469,13 +261,13 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
                     out.push(Segment {
                         lo: xc,
                         hi: b,
-                        shape: Shape::Const(c),
+                        shape: Elementary::Const(c),
                     });
                 } else {
                     out.push(Segment {
                         lo: a,
                         hi: xc,
-                        shape: Shape::Const(c),
+                        shape: Elementary::Const(c),
                     });
                     out.push(Segment {
                         lo: xc,
@@ -490,15 +282,15 @@ fn clip_into(shape: Shape, c: f64, a: f64, b: f64, out: &mut Segments) {
 
 /// `(ln value, d/dx ln, half the second derivative of ln)` of a log-quadratic shape at `x`.
 #[inline]
-fn log_quad(s: &Shape, x: f64) -> (f64, f64, f64) {
+fn log_quad(s: &Elementary, x: f64) -> (f64, f64, f64) {
     match *s {
-        Shape::Const(v) => (ln_call(v), 0.0, 0.0),
-        Shape::Gauss { mean, sigma, scale } => {
+        Elementary::Const(v) => (ln_call(v), 0.0, 0.0),
+        Elementary::Gauss { mean, sigma, scale } => {
             let inv = 1.0 / (sigma * sigma);
             let d = x - mean;
             (ln_call(scale) - 0.5 * d * d * inv, -d * inv, -0.5 * inv)
         }
-        Shape::Linear { .. } => (f64::NAN, f64::NAN, f64::NAN),
+        Elementary::Linear { .. } => (f64::NAN, f64::NAN, f64::NAN),
     }
 }
 
@@ -512,11 +304,11 @@ const X_ULPS: f64 = 4.0 * f64::EPSILON;
 
 /// The first point in `[a, b)` from which `s` lies strictly above `d`, if any.
 #[inline]
-fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
+fn overtake(s: &Elementary, d: &Elementary, a: f64, b: f64, eps: f64) -> Option<f64> {
     if s.is_linear() || d.is_linear() {
         let (sa, da) = (s.value(a), d.value(a));
-        let slope = |sh: &Shape| match *sh {
-            Shape::Linear { slope, .. } => slope,
+        let slope = |sh: &Elementary| match *sh {
+            Elementary::Linear { slope, .. } => slope,
             _ => 0.0,
         };
         let (ss, sd) = (slope(s), slope(d));
@@ -543,17 +335,17 @@ fn overtake(s: &Shape, d: &Shape, a: f64, b: f64, eps: f64) -> Option<f64> {
     }
     // Log domain: both shapes are constants or Gaussians.
     let sv = match *s {
-        Shape::Const(v) => v,
+        Elementary::Const(v) => v,
         _ => 1.0,
     };
     if sv <= 0.0 {
         return None;
     }
-    if let Shape::Const(v) = *d {
+    if let Elementary::Const(v) = *d {
         if v <= 0.0 {
             return Some(a);
         }
-        if let Shape::Const(sv) = *s {
+        if let Elementary::Const(sv) = *s {
             // Two constants: the log-domain test below, `ln(sv / v) > TOL`, without the logs.
             return if sv > v * (1.0 + TOL) { Some(a) } else { None };
         }
@@ -608,7 +400,7 @@ pub struct Envelope {
     /// Work space of the equal-width walk: `(term, start)` of the terms on the envelope.
     pub(crate) stack: alloc::vec::Vec<(u32, f64, u8)>,
     /// Per term: the cut of the equal-width walk.
-    pub(crate) cuts: alloc::vec::Vec<crate::equal_width::TermCut>,
+    pub(crate) cuts: alloc::vec::Vec<super::equal_width::TermCut>,
     /// The active terms' clipped segments: slots reused from one build to the next (a
     /// `Segments` is large, so they are filled in place, never moved).
     terms: alloc::vec::Vec<(u32, f64, Segments)>,
