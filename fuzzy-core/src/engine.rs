@@ -10,11 +10,11 @@ use crate::activation::{Activation, Rules};
 use crate::aggregate::envelope::{Envelope, Implication, MomentSum, Piece, PieceSink};
 use crate::aggregate::equal_width::{self, EqualWidth, Levels};
 use crate::aggregate::grid::{Grid, GridSum};
-use crate::aggregate::segment::{Elementary, Segments};
+use crate::aggregate::segment::Segments;
 use crate::aggregate::{Activated, AggregatedSet};
-use crate::defuzz::{Defuzzifier, Integration, Method};
+use crate::defuzz::weighted::{self, TermValue, term_value};
+use crate::defuzz::{Defuzzifier, Integration, Method, Reading, maxima};
 use crate::error::{Error, Result};
-use crate::expression::Expression;
 use crate::math::{fmax, fmin};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
@@ -171,33 +171,6 @@ struct Output {
     lock_previous: bool,
     lock_range: bool,
     enabled: bool,
-}
-
-/// What a Takagi-Sugeno consequent term is worth.
-#[derive(Clone, Debug)]
-enum TermValue {
-    /// The term's degree at the activation (a constant's value).
-    Degree,
-    /// `coefficients . inputs + constant`.
-    Linear {
-        coefficients: Vec<f64>,
-        constant: f64,
-    },
-    /// A formula and where each of its names takes its value from.
-    Function {
-        expression: Expression,
-        slots: Vec<Slot>,
-    },
-}
-
-/// Where a formula's name reads its value.
-#[derive(Clone, Copy, Debug)]
-enum Slot {
-    Input(u32),
-    Output(u32),
-    /// The rule's activation.
-    Activation,
-    Constant(f64),
 }
 
 /// The common rule `if A is a and B is b then O is o` (weight 1, min conjunction, max
@@ -980,43 +953,18 @@ impl Engine {
     /// A Takagi-Sugeno output: `sum(w z) / sum(w)` (or `sum(w z)`) over the fired terms.
     fn weighted(&self, o: usize, values: &[TermValue], s: &Scratch) -> Option<f64> {
         let out = &self.outputs[o];
-        let cuts = &s.cuts[out.cut_offset..out.cut_offset + out.terms.len()];
-        let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
-        for (k, &w) in cuts.iter().enumerate() {
-            if !(w > 0.0) {
-                continue;
-            }
-            any = true;
-            let z = match &values[k] {
-                TermValue::Degree => out.terms[k].degree(w),
-                TermValue::Linear {
-                    coefficients,
-                    constant,
-                } => {
-                    coefficients
-                        .iter()
-                        .zip(&s.xs)
-                        .map(|(c, x)| c * x)
-                        .sum::<f64>()
-                        + constant
-                }
-                TermValue::Function { expression, slots } => expression.eval(&|i| match slots[i] {
-                    Slot::Input(j) => s.xs[j as usize],
-                    Slot::Output(j) => s.values[j as usize],
-                    Slot::Activation => w,
-                    Slot::Constant(c) => c,
-                }),
-            };
-            sw += w;
-            swz += w * z;
-        }
-        if !any {
-            return None;
-        }
-        Some(match out.defuzzifier.method {
-            Method::WeightedSum => swz,
-            _ => swz / sw,
-        })
+        let weighting = match out.defuzzifier.method.reading() {
+            Reading::Weighted(w) => w,
+            _ => return None,
+        };
+        weighted::value(
+            weighting,
+            &out.terms,
+            values,
+            &s.cuts[out.cut_offset..out.cut_offset + out.terms.len()],
+            &s.xs,
+            &s.values,
+        )
     }
 
     /// The output's value, `None` when no rule fired or the set has no value (an empty set).
@@ -1068,15 +1016,18 @@ impl Engine {
             TNorm::Product => Implication::Scale,
             _ => Implication::Clip,
         };
-        let value = match (out.defuzzifier.method, out.defuzzifier.integration) {
-            (Method::Centroid, Integration::Exact) => {
+        let value = match (
+            out.defuzzifier.method.reading(),
+            out.defuzzifier.integration,
+        ) {
+            (Reading::Centroid, Integration::Exact) => {
                 let (m0, m1) = match walk(out, env, cuts, lcuts, how, MomentSum::default()) {
                     Some(sum) => (sum.m0, sum.m1),
                     None => set.quadrature((out.lo, out.hi), kinks, quad, SAMPLES),
                 };
                 ratio(m1, m0)
             }
-            (Method::Centroid, integration) => {
+            (Reading::Centroid, integration) => {
                 let Some(g) = &out.grid else {
                     return None;
                 };
@@ -1108,19 +1059,27 @@ impl Engine {
                 }
                 ratio(m1, m0)
             }
-            (method, Integration::Exact) => {
+            (reading @ (Reading::Bisector | Reading::Maxima(_)), Integration::Exact) => {
                 pieces.clear();
                 walk(out, env, cuts, lcuts, how, &mut *pieces)?;
-                exact_non_centroid(method, pieces)
+                match reading {
+                    Reading::Maxima(which) => maxima::exact_maxima(which, pieces),
+                    _ => maxima::exact_bisector(pieces),
+                }
             }
-            (method, _) => {
+            (reading @ (Reading::Bisector | Reading::Maxima(_)), _) => {
                 let Some(g) = &out.grid else {
                     return None;
                 };
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);
-                grid_non_centroid(method, e, &g.xs, out.lo, out.hi)
+                match reading {
+                    Reading::Maxima(which) => maxima::grid_maxima(which, e, &g.xs),
+                    _ => maxima::grid_bisector(e, &g.xs, out.lo, out.hi),
+                }
             }
+            // Takagi-Sugeno outputs have no set (read by `weighted` above).
+            (Reading::Weighted(_), _) => None,
         };
         value.filter(|v| v.is_finite())
     }
@@ -1207,61 +1166,6 @@ fn refuse_consequents(path: &str, terms: &[crate::spec::TermSpec], hint: &str) -
         )),
         None => Ok(()),
     }
-}
-
-/// The value a Takagi-Sugeno output's term contributes, its names resolved.
-fn term_value(path: &str, f: &MembershipFunction, spec: &EngineSpec) -> Result<TermValue> {
-    let n = spec.inputs.len();
-    Ok(match f {
-        MembershipFunction::Linear { coefficients } => {
-            if coefficients.len() != n && coefficients.len() != n + 1 {
-                return Err(param(
-                    path.into(),
-                    format!(
-                        "a linear term needs one coefficient per input ({n}), optionally then a constant, got {}",
-                        coefficients.len()
-                    ),
-                ));
-            }
-            TermValue::Linear {
-                coefficients: coefficients[..n].to_vec(),
-                constant: coefficients.get(n).copied().unwrap_or(0.0),
-            }
-        }
-        MembershipFunction::Function { expression } => {
-            let e = Expression::parse(expression)
-                .map_err(|(at, m)| param(path.into(), format!("column {}: {m}", at + 1)))?;
-            let slots = e
-                .variables()
-                .iter()
-                .map(|name| {
-                    // `x` is the rule's activation even when a variable is called `x`, as in
-                    // fuzzylite.
-                    if name == "x" {
-                        Ok(Slot::Activation)
-                    } else if let Some(i) = spec.inputs.iter().position(|v| &v.name == name) {
-                        Ok(Slot::Input(i as u32))
-                    } else if let Some(i) = spec.outputs.iter().position(|v| &v.name == name) {
-                        Ok(Slot::Output(i as u32))
-                    } else {
-                        match name.as_str() {
-                            "pi" => Ok(Slot::Constant(core::f64::consts::PI)),
-                            "e" => Ok(Slot::Constant(core::f64::consts::E)),
-                            _ => Err(param(
-                                path.into(),
-                                format!("`{name}` in `{expression}` names no variable"),
-                            )),
-                        }
-                    }
-                })
-                .collect::<Result<Vec<Slot>>>()?;
-            TermValue::Function {
-                expression: e,
-                slots,
-            }
-        }
-        _ => TermValue::Degree,
-    })
 }
 
 fn build_output(
@@ -1384,151 +1288,6 @@ fn mamdani_tables(
         None
     };
     Ok((segments, grid, equal_width))
-}
-
-/// Bisector and the maxima, exactly, from the envelope's pieces.
-fn exact_non_centroid(method: Method, pieces: &[Piece]) -> Option<f64> {
-    if pieces.is_empty() {
-        return None;
-    }
-    match method {
-        Method::Centroid => None,
-        Method::Bisector => {
-            let total: f64 = pieces.iter().map(|p| p.shape.moments(p.lo, p.hi).0).sum();
-            if !(total > 0.0) {
-                return None;
-            }
-            let half = 0.5 * total;
-            let mut acc = 0.0;
-            for p in pieces {
-                let a = p.shape.moments(p.lo, p.hi).0;
-                if acc + a >= half && a > 0.0 {
-                    // Bisection on the piece's own closed-form integral.
-                    let (mut lo, mut hi) = (p.lo, p.hi);
-                    for _ in 0..200 {
-                        let mid = 0.5 * (lo + hi);
-                        if mid <= lo || mid >= hi {
-                            break;
-                        }
-                        if acc + p.shape.moments(p.lo, mid).0 < half {
-                            lo = mid;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    return Some(0.5 * (lo + hi));
-                }
-                acc += a;
-            }
-            pieces.last().map(|p| p.hi)
-        }
-        _ => {
-            let peak = |p: &Piece| -> (f64, f64) {
-                match p.shape {
-                    Elementary::Const(v) => (v, 0.5 * (p.lo + p.hi)),
-                    Elementary::Linear { .. } => {
-                        let (a, b) = (p.shape.value(p.lo), p.shape.value(p.hi));
-                        if a >= b { (a, p.lo) } else { (b, p.hi) }
-                    }
-                    Elementary::Gauss { mean, .. } => {
-                        let x = fmin(fmax(mean, p.lo), p.hi);
-                        (p.shape.value(x), x)
-                    }
-                }
-            };
-            let h = pieces.iter().map(|p| peak(p).0).fold(0.0, fmax);
-            if !(h > 0.0) {
-                return None;
-            }
-            let tol = 1e-12 * h;
-            let (mut smallest, mut largest) = (f64::INFINITY, f64::NEG_INFINITY);
-            let (mut measure, mut weighted, mut points, mut count) = (0.0, 0.0, 0.0, 0.0);
-            for p in pieces {
-                let (v, x) = peak(p);
-                if v < h - tol {
-                    continue;
-                }
-                let (l, r) = match p.shape {
-                    Elementary::Const(_) => (p.lo, p.hi),
-                    Elementary::Linear { slope: 0.0, .. } => (p.lo, p.hi),
-                    _ => (x, x),
-                };
-                smallest = fmin(smallest, l);
-                largest = fmax(largest, r);
-                measure += r - l;
-                weighted += (r - l) * 0.5 * (l + r);
-                points += x;
-                count += 1.0;
-            }
-            match method {
-                Method::SmallestOfMaximum => Some(smallest),
-                Method::LargestOfMaximum => Some(largest),
-                _ => Some(if measure > 0.0 {
-                    weighted / measure
-                } else {
-                    points / count
-                }),
-            }
-        }
-    }
-}
-
-/// Bisector and the maxima on a grid. The bisector walks in from both ends as fuzzylite does;
-/// the maxima are exact ties, as in fuzzylite 7.
-fn grid_non_centroid(method: Method, e: &[f64], xs: &[f64], lo: f64, hi: f64) -> Option<f64> {
-    let n = e.len();
-    if n == 0 {
-        return None;
-    }
-    match method {
-        Method::Centroid => None,
-        Method::Bisector => {
-            let (mut left, mut right) = (0usize, 0usize);
-            let (mut la, mut ra) = (0.0, 0.0);
-            let (mut xl, mut xr) = (lo, hi);
-            for _ in 0..n {
-                if la <= ra {
-                    xl = xs[left];
-                    la += e[left];
-                    left += 1;
-                } else {
-                    xr = xs[n - 1 - right];
-                    ra += e[n - 1 - right];
-                    right += 1;
-                }
-            }
-            let total = la + ra;
-            if total > 0.0 {
-                Some((la * xr + ra * xl) / total)
-            } else {
-                None
-            }
-        }
-        _ => {
-            // fuzzylite 7: exact ties (fuzzylite 6 took the first plateau to within 1e-6).
-            let h = e.iter().copied().fold(0.0, fmax);
-            if !(h > 0.0) {
-                return None;
-            }
-            let at_max = |v: f64| v >= h;
-            let first = e.iter().position(|&v| at_max(v))?;
-            let last = e.iter().rposition(|&v| at_max(v))?;
-            match method {
-                Method::SmallestOfMaximum => Some(xs[first]),
-                Method::LargestOfMaximum => Some(xs[last]),
-                _ => {
-                    let (mut s, mut c) = (0.0, 0.0);
-                    for (v, x) in e.iter().zip(xs) {
-                        if at_max(*v) {
-                            s += x;
-                            c += 1.0;
-                        }
-                    }
-                    Some(s / c)
-                }
-            }
-        }
-    }
 }
 
 #[cfg(test)]

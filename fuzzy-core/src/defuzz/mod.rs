@@ -1,10 +1,17 @@
-//! Defuzzifiers and the centroid's integration rule.
+//! Defuzzifiers: which number is read off an output ([`Method`]) and how the set is integrated
+//! or sampled ([`Integration`]), and the algorithms that read it: [`maxima`] (the bisector and
+//! the maxima, exactly or on a grid) and [`weighted`] (Takagi-Sugeno); the centroid is the
+//! aggregated set's moments (`crate::aggregate`).
 //!
 //! A defuzzifier is written the same way in YAML and on the command line:
 //! `METHOD[-INTEGRATION[:N]]`, e.g. `centroid` (exact), `centroid-midpoint:100` (fuzzylite),
 //! `centroid-trapezoid:1001` (Octave), `centroid-samples:101` (MATLAB), `bisector-midpoint:1000`,
 //! `mom-midpoint:1000`.
 
+pub(crate) mod maxima;
+pub(crate) mod weighted;
+
+use crate::error::SyntaxError;
 use alloc::format;
 use alloc::string::String;
 use core::fmt;
@@ -88,10 +95,87 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method.
+    pub const ALL: [Method; 7] = [
+        Method::Centroid,
+        Method::Bisector,
+        Method::SmallestOfMaximum,
+        Method::MeanOfMaximum,
+        Method::LargestOfMaximum,
+        Method::WeightedAverage,
+        Method::WeightedSum,
+    ];
+
     /// Whether this is a Takagi-Sugeno (weighted) method, which reads no set and needs no grid.
     pub fn is_weighted(self) -> bool {
-        matches!(self, Method::WeightedAverage | Method::WeightedSum)
+        matches!(self.reading(), Reading::Weighted(_))
     }
+
+    /// How the method reads an output: the one place that sorts the methods, so that a new one
+    /// is placed here (the compiler asks) and every algorithm matches on the reading.
+    pub(crate) fn reading(self) -> Reading {
+        match self {
+            Method::Centroid => Reading::Centroid,
+            Method::Bisector => Reading::Bisector,
+            Method::SmallestOfMaximum => Reading::Maxima(Maxima::Smallest),
+            Method::MeanOfMaximum => Reading::Maxima(Maxima::Mean),
+            Method::LargestOfMaximum => Reading::Maxima(Maxima::Largest),
+            Method::WeightedAverage => Reading::Weighted(Weighting::Average),
+            Method::WeightedSum => Reading::Weighted(Weighting::Sum),
+        }
+    }
+
+    /// The name the method is written with (YAML, the command line), then the other names it
+    /// is read by.
+    fn names(self) -> &'static [&'static str] {
+        match self {
+            Method::Centroid => &["centroid", "cog"],
+            Method::Bisector => &["bisector"],
+            Method::SmallestOfMaximum => &["som", "smallest_of_maximum"],
+            Method::MeanOfMaximum => &["mom", "mean_of_maximum"],
+            Method::LargestOfMaximum => &["lom", "largest_of_maximum"],
+            Method::WeightedAverage => &["weighted_average", "wtaver"],
+            Method::WeightedSum => &["weighted_sum", "wtsum"],
+        }
+    }
+
+    /// The name the method is written with.
+    pub fn name(self) -> &'static str {
+        self.names()[0]
+    }
+}
+
+/// How a [`Method`] reads an output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Reading {
+    /// The aggregated set's centre of gravity.
+    Centroid,
+    /// The point that halves the set's area.
+    Bisector,
+    /// A point where the set is maximal.
+    Maxima(Maxima),
+    /// Takagi-Sugeno: the fired terms' values weighted by their activations.
+    Weighted(Weighting),
+}
+
+/// Which point where the set is maximal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Maxima {
+    /// The smallest.
+    Smallest,
+    /// The mean.
+    Mean,
+    /// The largest.
+    Largest,
+}
+
+/// How the Takagi-Sugeno terms' values are weighted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Weighting {
+    /// `sum(w z) / sum(w)`.
+    Average,
+    /// `sum(w z)`.
+    Sum,
 }
 
 /// A defuzzifier: a [`Method`] and its [`Integration`].
@@ -120,78 +204,79 @@ impl Defuzzifier {
 }
 
 impl FromStr for Defuzzifier {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        let s = s.trim();
-        let (method_s, rest) = match s.find('-') {
-            Some(i) => (&s[..i], Some(&s[i + 1..])),
-            None => (s, None),
-        };
-        let method = match method_s.to_ascii_lowercase().as_str() {
-            "centroid" | "cog" => Method::Centroid,
-            "bisector" => Method::Bisector,
-            "som" | "smallest_of_maximum" => Method::SmallestOfMaximum,
-            "mom" | "mean_of_maximum" => Method::MeanOfMaximum,
-            "lom" | "largest_of_maximum" => Method::LargestOfMaximum,
-            "wtaver" | "weighted_average" => Method::WeightedAverage,
-            "wtsum" | "weighted_sum" => Method::WeightedSum,
-            other => {
-                return Err(format!(
-                    "unknown defuzzifier `{other}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
-                ));
-            }
-        };
-        if method.is_weighted() && rest.is_some() {
-            return Err(format!(
-                "`{s}`: a weighted defuzzifier integrates nothing, so it takes no integration"
-            ));
-        }
-        let integration = match rest {
-            None => Integration::Exact,
-            Some(r) => {
-                let (kind, n) = match r.find(':') {
-                    Some(i) => (&r[..i], Some(&r[i + 1..])),
-                    None => (r, None),
-                };
-                let n =
-                    match n {
-                        None => None,
-                        Some(t) => Some(t.trim().parse::<usize>().map_err(|_| {
-                            format!("`{t}` in `{s}` is not a whole number of points")
-                        })?),
-                    };
-                let need = |min: usize| -> Result<usize, String> {
-                    match n {
-                        Some(v) if v >= min => Ok(v),
-                        Some(v) => Err(format!("`{s}`: {v} points is too few (at least {min})")),
-                        None => Err(format!(
-                            "`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"
-                        )),
-                    }
-                };
-                match kind.to_ascii_lowercase().as_str() {
-                    "exact" if n.is_none() => Integration::Exact,
-                    "midpoint" => Integration::Midpoint { cells: need(1)? },
-                    "trapezoid" => Integration::Trapezoid { points: need(2)? },
-                    "samples" => Integration::Samples { points: need(2)? },
-                    other => {
-                        return Err(format!(
-                            "unknown integration `{other}` in `{s}`: expected exact, midpoint:N, trapezoid:N or samples:N"
-                        ));
-                    }
-                }
-            }
-        };
-        Ok(Defuzzifier {
-            method,
-            integration,
-        })
+    type Err = SyntaxError;
+    fn from_str(s: &str) -> Result<Self, SyntaxError> {
+        parse(s).map_err(|message| SyntaxError::new(0, message))
     }
 }
 
+/// Parses `METHOD[-INTEGRATION[:N]]`; the error is the message.
+fn parse(s: &str) -> Result<Defuzzifier, String> {
+    let s = s.trim();
+    let (method_s, rest) = match s.find('-') {
+        Some(i) => (&s[..i], Some(&s[i + 1..])),
+        None => (s, None),
+    };
+    let lower = method_s.to_ascii_lowercase();
+    let Some(method) = Method::ALL
+        .into_iter()
+        .find(|m| m.names().contains(&lower.as_str()))
+    else {
+        return Err(format!(
+            "unknown defuzzifier `{lower}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
+        ));
+    };
+    if method.is_weighted() && rest.is_some() {
+        return Err(format!(
+            "`{s}`: a weighted defuzzifier integrates nothing, so it takes no integration"
+        ));
+    }
+    let integration = match rest {
+        None => Integration::Exact,
+        Some(r) => {
+            let (kind, n) = match r.find(':') {
+                Some(i) => (&r[..i], Some(&r[i + 1..])),
+                None => (r, None),
+            };
+            let n = match n {
+                None => None,
+                Some(t) => Some(
+                    t.trim()
+                        .parse::<usize>()
+                        .map_err(|_| format!("`{t}` in `{s}` is not a whole number of points"))?,
+                ),
+            };
+            let need = |min: usize| -> Result<usize, String> {
+                match n {
+                    Some(v) if v >= min => Ok(v),
+                    Some(v) => Err(format!("`{s}`: {v} points is too few (at least {min})")),
+                    None => Err(format!(
+                        "`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"
+                    )),
+                }
+            };
+            match kind.to_ascii_lowercase().as_str() {
+                "exact" if n.is_none() => Integration::Exact,
+                "midpoint" => Integration::Midpoint { cells: need(1)? },
+                "trapezoid" => Integration::Trapezoid { points: need(2)? },
+                "samples" => Integration::Samples { points: need(2)? },
+                other => {
+                    return Err(format!(
+                        "unknown integration `{other}` in `{s}`: expected exact, midpoint:N, trapezoid:N or samples:N"
+                    ));
+                }
+            }
+        }
+    };
+    Ok(Defuzzifier {
+        method,
+        integration,
+    })
+}
+
 impl TryFrom<String> for Defuzzifier {
-    type Error = String;
-    fn try_from(s: String) -> Result<Self, String> {
+    type Error = SyntaxError;
+    fn try_from(s: String) -> Result<Self, SyntaxError> {
         s.parse()
     }
 }
@@ -204,15 +289,7 @@ impl From<Defuzzifier> for String {
 
 impl fmt::Display for Defuzzifier {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let m = match self.method {
-            Method::Centroid => "centroid",
-            Method::Bisector => "bisector",
-            Method::SmallestOfMaximum => "som",
-            Method::MeanOfMaximum => "mom",
-            Method::LargestOfMaximum => "lom",
-            Method::WeightedAverage => "weighted_average",
-            Method::WeightedSum => "weighted_sum",
-        };
+        let m = self.method.name();
         match self.integration {
             Integration::Exact => write!(f, "{m}"),
             Integration::Midpoint { cells } => write!(f, "{m}-midpoint:{cells}"),
@@ -249,36 +326,63 @@ mod tests {
         );
     }
 
+    /// Every method is read by each of its names and written by the first. (A new method makes
+    /// the `match` below fail to compile: add it to `Method::ALL` too.)
+    #[test]
+    fn every_method_is_named() {
+        for m in Method::ALL {
+            match m {
+                Method::Centroid
+                | Method::Bisector
+                | Method::SmallestOfMaximum
+                | Method::MeanOfMaximum
+                | Method::LargestOfMaximum
+                | Method::WeightedAverage
+                | Method::WeightedSum => {}
+            }
+            for name in m.names() {
+                let d: Defuzzifier = name.parse().unwrap();
+                assert_eq!(d.method, m);
+                assert_eq!(d.to_string(), m.name());
+            }
+        }
+    }
+
     #[test]
     fn bad_specs_say_why() {
         assert!(
             "median"
                 .parse::<Defuzzifier>()
                 .unwrap_err()
+                .message
                 .contains("unknown defuzzifier")
         );
         assert!(
             "centroid-midpoint"
                 .parse::<Defuzzifier>()
                 .unwrap_err()
+                .message
                 .contains("give the number")
         );
         assert!(
             "centroid-trapezoid:1"
                 .parse::<Defuzzifier>()
                 .unwrap_err()
+                .message
                 .contains("too few")
         );
         assert!(
             "centroid-simpson:3"
                 .parse::<Defuzzifier>()
                 .unwrap_err()
+                .message
                 .contains("unknown integration")
         );
         assert!(
             "centroid-midpoint:x"
                 .parse::<Defuzzifier>()
                 .unwrap_err()
+                .message
                 .contains("whole number")
         );
     }
