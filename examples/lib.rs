@@ -3,5 +3,10 @@
 
 #![forbid(unsafe_code)]
 
-/// The paper's Table 1 rule base, as shipped in `examples/rule-bases/paper_table1.yaml`.
-pub const PAPER_TABLE1_YAML: &str = include_str!("rule-bases/paper_table1.yaml");
+/// The workspace README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct WorkspaceReadmeDoctest;
+
+/// The paper's Table 1 rule base, as fuzzy-core ships it.
+pub const PAPER_TABLE1_YAML: &str = fuzzy_core::io::yaml::PAPER_TABLE1;

@@ -9,7 +9,7 @@ use fuzzy_pi::{Controller, FuzzyPi, FuzzyPiConfig, Limits, Pi, StateSpace, lyapu
 use nalgebra::DMatrix;
 use std::hint::black_box;
 
-const PAPER: &str = include_str!("../../examples/rule-bases/paper_table1.yaml");
+const PAPER: &str = fuzzy_core::io::yaml::PAPER_TABLE1;
 
 fn controllers(c: &mut Criterion) {
     let mut group = c.benchmark_group("controller_update");

@@ -5,7 +5,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fuzzy_core::{Defuzzifier, Engine};
 use std::hint::black_box;
 
-const PAPER: &str = include_str!("../../examples/rule-bases/paper_table1.yaml");
+const PAPER: &str = fuzzy_core::io::yaml::PAPER_TABLE1;
 
 fn paper_engine(c: &mut Criterion) {
     let base = Engine::from_yaml_str(PAPER).expect("paper engine");

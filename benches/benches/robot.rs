@@ -7,7 +7,7 @@ use robot_6pus_upu::config::Config;
 use robot_6pus_upu::sim::{ForceLaw, Simulation};
 use std::hint::black_box;
 
-const PAPER: &str = include_str!("../../examples/rule-bases/paper_table1.yaml");
+const PAPER: &str = fuzzy_core::io::yaml::PAPER_TABLE1;
 
 fn robot(c: &mut Criterion) {
     let cfg = Config::default_config().unwrap();

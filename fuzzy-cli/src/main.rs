@@ -26,7 +26,7 @@ mod surface;
 
 use clap::{Parser, Subcommand};
 use fuzzy_core::io::Format;
-use fuzzy_core::{Defuzzifier, Engine, Integration};
+use fuzzy_core::{Defuzzifier, Engine};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -159,13 +159,7 @@ fn load_spec(path: &Path, load: &Load) -> Result<fuzzy_core::EngineSpec, String>
         .map_err(|e| format!("{}: {e}", path.display()))?;
     if let Some(text) = &load.defuzzifier {
         let d: Defuzzifier = text.parse().map_err(|e| format!("--defuzzifier: {e}"))?;
-        for o in &mut spec.outputs {
-            o.defuzzifier = d;
-        }
-        // fuzzylite's midpoint rule comes with its firing rule.
-        if let Integration::Midpoint { .. } = d.integration {
-            spec.rules.firing_threshold = fuzzy_core::engine::FUZZYLITE_THRESHOLD;
-        }
+        spec.use_defuzzifier(d);
     }
     Ok(spec)
 }

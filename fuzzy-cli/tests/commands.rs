@@ -101,7 +101,7 @@ fn eval_reads_stdin_and_writes_csv() {
 
 #[test]
 fn convert_round_trips_and_refuses_what_a_format_cannot_say() {
-    let paper = root().join("examples/rule-bases/paper_table1.yaml");
+    let paper = root().join("fuzzy-core/rule-bases/paper_table1.yaml");
     let paper = paper.to_str().unwrap();
     let fis = tmp("paper.fis");
     let out = fuzzy(&["convert", paper, &fis]);
@@ -158,7 +158,7 @@ fn check_finds_unused_terms_and_dead_rules() {
 
 #[test]
 fn surface_writes_svg_and_csv() {
-    let paper = root().join("examples/rule-bases/paper_table1.yaml");
+    let paper = root().join("fuzzy-core/rule-bases/paper_table1.yaml");
     let paper = paper.to_str().unwrap();
     let csv = tmp("surface/u.csv");
     ok(&["surface", paper, "--out", &csv, "--resolution", "13"]);

@@ -10,7 +10,7 @@ fn root() -> PathBuf {
 }
 
 fn paper() -> PathBuf {
-    root().join("examples/rule-bases/paper_table1.yaml")
+    root().join("fuzzy-core/rule-bases/paper_table1.yaml")
 }
 
 /// `(e, ec, u)` rows of a reference file.

@@ -16,7 +16,7 @@
 //!
 //! ```
 //! use fuzzy_core::Engine;
-//! let engine = Engine::from_yaml_str(include_str!("../../examples/rule-bases/paper_table1.yaml"))?;
+//! let engine = Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
 //! let mut scratch = engine.scratch();
 //! let mut u = [0.0];
 //! engine.evaluate(&[-6.0, -6.0], &mut u, &mut scratch)?;
@@ -35,7 +35,7 @@ extern crate alloc;
 mod activation;
 mod aggregate;
 pub mod defuzz;
-pub mod engine;
+mod engine;
 pub mod error;
 pub mod expression;
 mod hedge;
@@ -68,11 +68,6 @@ pub use surface::Surface;
 #[cfg(all(doctest, feature = "std"))]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctest;
-
-/// The workspace README's example, compiled and run as a doctest.
-#[cfg(all(doctest, feature = "std"))]
-#[doc = include_str!("../../README.md")]
-pub struct WorkspaceReadmeDoctest;
 
 #[cfg(feature = "std")]
 impl Engine {

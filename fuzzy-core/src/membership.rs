@@ -466,6 +466,14 @@ impl MembershipFunction {
         })
     }
 
+    /// `(mean, sigma)` of a Gaussian term, for the engine's Gaussian fast paths.
+    pub(crate) fn as_gaussian(&self) -> Option<(f64, f64)> {
+        match *self {
+            Self::Gaussian { mean, sigma } => Some((mean, sigma)),
+            _ => None,
+        }
+    }
+
     /// Whether this is a Takagi-Sugeno consequent (linear or formula), which has no membership
     /// degree of its own.
     pub fn is_consequent(&self) -> bool {

@@ -3,7 +3,7 @@
 //! `examples/rule-bases/paper_table1.yaml`); [`crate::Engine::new`] validates it once and compiles it.
 
 use crate::activation::Activation;
-use crate::defuzz::Defuzzifier;
+use crate::defuzz::{Defuzzifier, Integration};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
 use alloc::string::String;
@@ -66,7 +66,46 @@ impl EngineSpec {
     pub fn variable(&self, name: &str) -> Option<Variable<'_>> {
         self.variables().find(|v| v.name == name)
     }
+
+    /// Gives every output the defuzzifier `d`. fuzzylite's midpoint rule comes with its firing
+    /// rule: with a `midpoint` integration, activations below 1e-6 do not fire either (as
+    /// `fuzzy --defuzzifier` does).
+    ///
+    /// ```
+    /// # let mut spec = fuzzy_core::io::yaml::parse(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
+    /// spec.use_defuzzifier("centroid-midpoint:100".parse().unwrap());
+    /// assert_eq!(spec.rules.firing_threshold, 1e-6);
+    /// ```
+    pub fn use_defuzzifier(&mut self, d: Defuzzifier) {
+        for o in &mut self.outputs {
+            o.defuzzifier = d;
+        }
+        self.follow_integration(d.integration);
+    }
+
+    /// Integrates every output as fuzzylite does: the midpoint rule on `cells` cells (each
+    /// output keeps its method), and its firing rule.
+    pub fn use_fuzzylite_integration(&mut self, cells: usize) {
+        let integration = Integration::Midpoint { cells };
+        for o in &mut self.outputs {
+            o.defuzzifier.integration = integration;
+        }
+        self.follow_integration(integration);
+    }
+
+    /// The firing rule that comes with an integration convention: fuzzylite's with its
+    /// midpoint rule.
+    fn follow_integration(&mut self, integration: Integration) {
+        match integration {
+            Integration::Midpoint { .. } => self.rules.firing_threshold = FUZZYLITE_THRESHOLD,
+            Integration::Exact | Integration::Trapezoid { .. } | Integration::Samples { .. } => {}
+        }
+    }
 }
+
+/// fuzzylite's firing threshold: it compares activations with 0 to within 1e-6, so that a rule
+/// fires only from 1e-6 on.
+pub(crate) const FUZZYLITE_THRESHOLD: f64 = 1e-6;
 
 /// What an input does with a value outside its range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]

@@ -51,7 +51,7 @@ impl Engine {
     /// ranges; any other inputs take their value from `held` (indexed by input, ignored for x, y).
     ///
     /// ```
-    /// # let engine = fuzzy_core::Engine::from_yaml_str(include_str!("../../examples/rule-bases/paper_table1.yaml")).unwrap();
+    /// # let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
     /// let s = engine.surface(0, 1, 0, 13, 13, &[0.0, 0.0]).unwrap();
     /// assert_eq!(s.values.len(), 169);
     /// assert!(s.at(6, 6).unwrap().abs() < 1e-12); // U(0, 0) = 0

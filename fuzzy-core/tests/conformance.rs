@@ -11,9 +11,7 @@ fn check(file: &str, defuzzifier: &str, tol: f64) {
     let mut engine = paper_engine(defuzzifier);
     if file.starts_with("fuzzylite") {
         // fuzzylite's rule: an activation below 1e-6 does not fire.
-        engine = engine
-            .with_firing_threshold(fuzzy_core::engine::FUZZYLITE_THRESHOLD)
-            .unwrap();
+        engine = engine.with_firing_threshold(1e-6).unwrap();
     }
     let rows = reference(file);
     assert!(rows.len() >= 121 * 121, "{file} has {} rows", rows.len());

@@ -173,8 +173,9 @@ impl FuzzyPi {
         Ok(c)
     }
 
-    /// Reads a controller from YAML: the [`FuzzyPiConfig`] fields plus `engine: PATH` (a rule
-    /// base, relative to the file) or `engine_spec:` (one inline).
+    /// Reads a controller from YAML: the [`FuzzyPiConfig`] fields plus `engine: NAME` (a rule
+    /// base file relative to this one, or `builtin:paper_table1`, see
+    /// [`fuzzy_core::io::read_named`]) or `engine_spec:` (one inline).
     pub fn from_yaml_file(path: impl AsRef<std::path::Path>) -> Result<FuzzyPi> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path)
@@ -183,6 +184,12 @@ impl FuzzyPi {
     }
 
     /// Parses a controller from YAML; a relative `engine:` path is taken from `base`.
+    ///
+    /// ```
+    /// let c = fuzzy_pi::FuzzyPi::from_yaml_str(fuzzy_pi::PAPER_CONTROLLER, None)?;
+    /// assert_eq!(*c.config(), fuzzy_pi::FuzzyPiConfig::paper_table3(0.001));
+    /// # Ok::<(), fuzzy_pi::Error>(())
+    /// ```
     pub fn from_yaml_str(text: &str, base: Option<&std::path::Path>) -> Result<FuzzyPi> {
         #[derive(serde::Deserialize)]
         #[serde(deny_unknown_fields)]
@@ -195,10 +202,7 @@ impl FuzzyPi {
         let f: File =
             fuzzy_core::io::yaml::from_str(text).map_err(|e| Error::Parse(e.to_string()))?;
         let engine = match (f.engine, f.engine_spec) {
-            (Some(p), None) => {
-                let p = base.map(|b| b.join(&p)).unwrap_or_else(|| p.into());
-                Engine::from_yaml_file(&p)?
-            }
+            (Some(name), None) => Engine::new(fuzzy_core::io::read_named(&name, base)?)?,
             (None, Some(spec)) => Engine::new(spec)?,
             _ => {
                 return Err(Error::Parse(

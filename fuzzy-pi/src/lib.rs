@@ -16,7 +16,7 @@
 //!
 //! ```
 //! use fuzzy_pi::{Controller, FuzzyPi, FuzzyPiConfig};
-//! let engine = fuzzy_core::Engine::from_yaml_file("../examples/rule-bases/paper_table1.yaml")?;
+//! let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
 //! let mut c = FuzzyPi::new(engine, FuzzyPiConfig::paper_table3(1e-3))?;
 //! let u = c.update(1.0, 0.0)?; // e = y - r = -1: the table pushes u up
 //! assert!((u - 0.208_745_364_678_801_9).abs() < 1e-12);
@@ -36,6 +36,11 @@ pub mod stability;
 pub mod state_space;
 
 pub use controller::{Controller, Limits};
+
+/// The paper's fuzzy PI (Table 3's scaling factors over the Table 1 rule base, 1 ms) as a
+/// controller file, as this crate ships it in `controllers/paper_fuzzy_pi.yaml`: it documents
+/// the controller file's fields in its comments. Read it with [`FuzzyPi::from_yaml_str`].
+pub const PAPER_CONTROLLER: &str = include_str!("../controllers/paper_fuzzy_pi.yaml");
 pub use error::{Error, Result};
 pub use fuzzy_pi::{ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Rate};
 pub use pid::{Pi, Pid, PidGains, ZieglerNichols};

@@ -60,7 +60,7 @@ fn f(engine: &Engine, s: &mut Scratch, e: f64, ec: f64) -> Result<f64> {
 /// The local gains at `(e, ec)` by central differences (step 1e-5 of each range).
 ///
 /// ```
-/// # let engine = fuzzy_core::Engine::from_yaml_file("../examples/rule-bases/paper_table1.yaml").unwrap();
+/// # let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
 /// // The paper's surface with the exact centroid: slope -1.0707 at the origin. (MATLAB's
 /// // 101-sample centroid gives the -1.094 quoted in robot-model.md section 7.2.)
 /// let g = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0).unwrap();

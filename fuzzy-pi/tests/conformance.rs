@@ -12,7 +12,7 @@ fn root() -> PathBuf {
 }
 
 fn engine(defuzzifier: &str) -> Engine {
-    Engine::from_yaml_file(root().join("examples/rule-bases/paper_table1.yaml"))
+    Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)
         .unwrap()
         .with_defuzzifier(defuzzifier.parse().unwrap())
         .unwrap()

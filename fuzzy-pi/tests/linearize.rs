@@ -7,11 +7,7 @@ use fuzzy_core::Engine;
 use fuzzy_pi::{FuzzyPi, FuzzyPiConfig, StateSpace, analysis, linearize};
 
 fn paper() -> Engine {
-    Engine::from_yaml_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/rule-bases/paper_table1.yaml"
-    ))
-    .unwrap()
+    Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap()
 }
 
 #[test]

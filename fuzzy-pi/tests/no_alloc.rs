@@ -10,11 +10,7 @@ use std::alloc::System;
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 fn updates_allocate_nothing() {
-    let engine = fuzzy_core::Engine::from_yaml_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/rule-bases/paper_table1.yaml"
-    ))
-    .unwrap();
+    let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
     let limits = Limits::new(-5.0, 5.0).unwrap();
     let mut controllers: Vec<Box<dyn Controller>> = vec![
         Box::new(

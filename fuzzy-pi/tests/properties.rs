@@ -14,13 +14,7 @@ use std::sync::OnceLock;
 
 fn paper() -> &'static Engine {
     static E: OnceLock<Engine> = OnceLock::new();
-    E.get_or_init(|| {
-        Engine::from_yaml_file(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../examples/rule-bases/paper_table1.yaml"
-        ))
-        .unwrap()
-    })
+    E.get_or_init(|| Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap())
 }
 
 fn matrix(n: usize) -> impl Strategy<Value = DMatrix<f64>> {

@@ -8,7 +8,7 @@ use nalgebra::DVector;
 
 const CONTROLLER: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../examples/controllers/paper_fuzzy_pi.yaml"
+    "/controllers/paper_fuzzy_pi.yaml"
 );
 
 #[test]

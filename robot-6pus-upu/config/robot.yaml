@@ -38,7 +38,7 @@ control:
   position_law: p_pi                                   # `p_pi` (P/PI/PI cascade) or `paper_pid` (15, 50, 1.5, no feedforward)
   force_pi: { kp: 0.65, ki: 5.7 }                      # paper Table 3, u_F in N
   fuzzy:                                               # the force branch's fuzzy PI (robot-model.md 7.2)
-    rule_base: paper_table1.yaml                       # searched next to this file, then in examples/rule-bases/
+    rule_base: builtin:paper_table1                    # fuzzy-core's copy, or a path relative to this file
     k_e: 0.1                                           # 1/N
     k_ec: 0.011403508771929825                         # s/N = k_e K_FP / K_FI
     k_du: 0.75

@@ -10,10 +10,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(1);
     let cfg = Config::default_config().unwrap();
-    let engine = fuzzy_core::Engine::from_yaml_str(include_str!(
-        "../../examples/rule-bases/paper_table1.yaml"
-    ))
-    .unwrap();
+    let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
     let t = std::time::Instant::now();
     let mut samples = 0;
     for _ in 0..n {

@@ -38,17 +38,12 @@ enum Command {
     },
 }
 
-fn find_rule_base(name: &str, config_dir: Option<&Path>) -> Result<PathBuf, String> {
-    let mut candidates = Vec::new();
-    if let Some(d) = config_dir {
-        candidates.push(d.join(name));
-    }
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    candidates.push(manifest.join("../examples/rule-bases").join(name));
-    candidates.push(PathBuf::from("examples/rule-bases").join(name));
-    candidates.into_iter().find(|p| p.exists()).ok_or_else(|| {
-        format!("rule base `{name}` not found next to the configuration or in examples/rule-bases/")
-    })
+/// The fuzzy PI's rule base `name` (`builtin:paper_table1`, or a path relative to the
+/// configuration file).
+fn load_rule_base(name: &str, config_dir: Option<&Path>) -> Result<fuzzy_core::Engine, String> {
+    fuzzy_core::io::read_named(name, config_dir)
+        .and_then(fuzzy_core::Engine::new)
+        .map_err(|e| format!("control.fuzzy.rule_base `{name}`: {e}"))
 }
 
 fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String> {
@@ -59,9 +54,7 @@ fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String
         .map_err(|e| format!("{}: {e}", p.display()))?,
         None => Config::default_config().map_err(|e| e.to_string())?,
     };
-    let rb = find_rule_base(&cfg.control.fuzzy.rule_base, config.and_then(Path::parent))?;
-    let engine =
-        fuzzy_core::Engine::from_yaml_file(&rb).map_err(|e| format!("{}: {e}", rb.display()))?;
+    let engine = load_rule_base(&cfg.control.fuzzy.rule_base, config.and_then(Path::parent))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let runs: usize = scenario::Scenario::ALL
         .iter()

@@ -18,11 +18,7 @@ fn short() -> Config {
 }
 
 fn engine() -> fuzzy_core::Engine {
-    fuzzy_core::Engine::from_yaml_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/rule-bases/paper_table1.yaml"
-    ))
-    .unwrap()
+    fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap()
 }
 
 #[test]

@@ -11,6 +11,7 @@
 
 use super::segment::{Elementary, Segment, Segments, gauss_moments};
 use crate::math::{fmax, fmin, ln, ln_call, sqrt};
+use crate::norm::TNorm;
 
 /// One piece of the envelope: `shape` on `[lo, hi)`, which is `factor * mu_term(x)` unless the
 /// shape is constant.
@@ -169,6 +170,21 @@ pub enum Implication {
     Clip,
     /// `c * mu`.
     Scale,
+}
+
+impl Implication {
+    /// How the t-norm `t` shapes a term, when the walk knows it (min and product).
+    pub fn of(t: TNorm) -> Option<Implication> {
+        match t {
+            TNorm::Minimum => Some(Implication::Clip),
+            TNorm::Product => Some(Implication::Scale),
+            TNorm::BoundedDifference
+            | TNorm::DrasticProduct
+            | TNorm::EinsteinProduct
+            | TNorm::HamacherProduct
+            | TNorm::NilpotentMinimum => None,
+        }
+    }
 }
 
 /// Builds the clipped (or scaled) segments of one term, restricted to `[lo, hi]`.

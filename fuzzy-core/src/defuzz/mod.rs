@@ -115,11 +115,11 @@ impl Method {
     /// is placed here (the compiler asks) and every algorithm matches on the reading.
     pub(crate) fn reading(self) -> Reading {
         match self {
-            Method::Centroid => Reading::Centroid,
-            Method::Bisector => Reading::Bisector,
-            Method::SmallestOfMaximum => Reading::Maxima(Maxima::Smallest),
-            Method::MeanOfMaximum => Reading::Maxima(Maxima::Mean),
-            Method::LargestOfMaximum => Reading::Maxima(Maxima::Largest),
+            Method::Centroid => Reading::Set(SetReading::Centroid),
+            Method::Bisector => Reading::Set(SetReading::Bisector),
+            Method::SmallestOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Smallest)),
+            Method::MeanOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Mean)),
+            Method::LargestOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Largest)),
             Method::WeightedAverage => Reading::Weighted(Weighting::Average),
             Method::WeightedSum => Reading::Weighted(Weighting::Sum),
         }
@@ -148,14 +148,21 @@ impl Method {
 /// How a [`Method`] reads an output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Reading {
-    /// The aggregated set's centre of gravity.
+    /// Mamdani: a number read off the aggregated set.
+    Set(SetReading),
+    /// Takagi-Sugeno: the fired terms' values weighted by their activations.
+    Weighted(Weighting),
+}
+
+/// Which number is read off the aggregated set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum SetReading {
+    /// The centre of gravity.
     Centroid,
-    /// The point that halves the set's area.
+    /// The point that halves the area.
     Bisector,
     /// A point where the set is maximal.
     Maxima(Maxima),
-    /// Takagi-Sugeno: the fired terms' values weighted by their activations.
-    Weighted(Weighting),
 }
 
 /// Which point where the set is maximal.

@@ -316,7 +316,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             conjunction: TNorm::Minimum,
             disjunction: SNorm::Maximum,
             implication: TNorm::Minimum,
-            firing_threshold: crate::engine::FUZZYLITE_THRESHOLD,
+            firing_threshold: crate::spec::FUZZYLITE_THRESHOLD,
             activation: Activation::General,
             text: Vec::new(),
             tables: Vec::new(),
@@ -745,7 +745,7 @@ pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
 /// What writing `spec` as `.fll` says differently from the engine (each a sentence).
 pub fn notes(spec: &EngineSpec) -> Vec<String> {
     let mut n = Vec::new();
-    if spec.rules.firing_threshold != crate::engine::FUZZYLITE_THRESHOLD {
+    if spec.rules.firing_threshold != crate::spec::FUZZYLITE_THRESHOLD {
         n.push(format!(
             "the firing threshold {} is not written: fuzzylite fires a rule only above 1e-6",
             spec.rules.firing_threshold

@@ -73,6 +73,43 @@ impl Format {
     }
 }
 
+/// The rule bases this crate ships, by the name a configuration file gives them after
+/// `builtin:` (see [`read_named`]).
+pub const BUILTIN: &[(&str, &str)] = &[("paper_table1", yaml::PAPER_TABLE1)];
+
+/// Reads the rule base a configuration file names: `builtin:NAME` for one this crate ships
+/// ([`BUILTIN`]: `builtin:paper_table1` is [`yaml::PAPER_TABLE1`]), else the file at that path,
+/// relative to `dir` (the configuration's folder) unless absolute, in the format its extension
+/// says.
+///
+/// ```
+/// let spec = fuzzy_core::io::read_named("builtin:paper_table1", None)?;
+/// assert_eq!(spec.name, "paper_table1");
+/// assert!(fuzzy_core::io::read_named("builtin:tipper", None).is_err());
+/// # Ok::<(), fuzzy_core::Error>(())
+/// ```
+pub fn read_named(name: &str, dir: Option<&std::path::Path>) -> Result<EngineSpec> {
+    if let Some(builtin) = name.strip_prefix("builtin:") {
+        let Some((_, text)) = BUILTIN.iter().find(|(n, _)| *n == builtin) else {
+            let known: alloc::vec::Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+            return Err(Error::Parse {
+                line: None,
+                column: None,
+                message: alloc::format!(
+                    "`{name}`: no such built-in rule base (built in: {})",
+                    known.join(", ")
+                ),
+            });
+        };
+        return yaml::parse(text);
+    }
+    let path = std::path::Path::new(name);
+    match dir {
+        Some(d) => read_file(d.join(path), None),
+        None => read_file(path, None),
+    }
+}
+
 /// Reads a rule base in the format its extension names, or `format` when given.
 pub fn read_file(path: impl AsRef<std::path::Path>, format: Option<Format>) -> Result<EngineSpec> {
     let path = path.as_ref();

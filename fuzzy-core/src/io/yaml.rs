@@ -5,6 +5,17 @@ use crate::error::{Error, Result};
 use crate::spec::EngineSpec;
 use alloc::string::{String, ToString};
 
+/// The seed paper's rule base (Wen et al., Table 1: inputs E and EC, output U, seven Gaussian
+/// terms each) as this crate ships it in `rule-bases/paper_table1.yaml`, a YAML document that
+/// also explains the schema in its comments.
+///
+/// ```
+/// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
+/// assert_eq!(engine.rule_count(), 49);
+/// # Ok::<(), fuzzy_core::Error>(())
+/// ```
+pub const PAPER_TABLE1: &str = include_str!("../../rule-bases/paper_table1.yaml");
+
 /// The largest YAML document accepted (bounds time and memory on hostile input).
 pub const MAX_BYTES: usize = 16 << 20;
 

@@ -12,10 +12,7 @@ pub fn testdata() -> PathBuf {
 
 /// The shipped paper rule base.
 pub fn paper_yaml() -> String {
-    std::fs::read_to_string(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../examples/rule-bases/paper_table1.yaml"),
-    )
-    .expect("paper_table1.yaml is shipped")
+    fuzzy_core::io::yaml::PAPER_TABLE1.to_string()
 }
 
 /// The paper engine with the given defuzzifier.

@@ -1,6 +1,6 @@
 # A fuzzy PI controller (fuzzy-pi's FuzzyPiConfig) over the paper's rule base, with the paper's
 # Table 3 scaling factors taken literally.
-engine: ../rule-bases/paper_table1.yaml   # path relative to this file (or `engine_spec:` inline)
+engine: builtin:paper_table1              # or a rule base file relative to this one (or `engine_spec:` inline)
 k_e: 0.1                                  # E  = sat(k_e e)
 k_ec: 0.17                                # EC = sat(k_ec ec)
 form:

@@ -1,0 +1,147 @@
+//! The second step of an evaluation: the rules' activations, fired into the output terms' cuts
+//! (max aggregation: one cut per term) or into the list of activated terms (any other
+//! aggregation). Pair rules go first, grouped by cut; the general program then runs under the
+//! rule base's activation method.
+
+use super::fuzzify::GAUSS_BLOCK;
+use super::output::Reader;
+use super::{Engine, Scratch};
+use crate::activation::Rules;
+use crate::math::{exp, fmax, fmin};
+use crate::rule::program::ProgramRule;
+
+impl Engine {
+    /// Computes every cut (and activated term) from the memberships.
+    #[inline]
+    pub(super) fn activate(&self, s: &mut Scratch) {
+        let plan = &self.plan;
+        if !plan.sets_every_cut {
+            s.cuts.fill(0.0);
+            s.lcuts.fill(f64::NEG_INFINITY);
+        }
+        s.acts.clear();
+        let mu: &[f64] = &s.mu;
+        // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
+        let (lmu, cuts, lcuts): (&[f64; 256 + GAUSS_BLOCK], &mut [f64], &mut [f64]) =
+            (&s.lmu, &mut s.cuts, &mut s.lcuts);
+        if plan.log_cuts {
+            let mut rest = &plan.pair_index[..];
+            for g in &plan.pair_groups {
+                // exp is monotone: the max of the mins of the logs is the log of the cut. A
+                // rule below the threshold never decides the max unless every rule is below it.
+                let Some((pairs, tail)) = rest.split_at_checked(g.twos as usize) else {
+                    break;
+                };
+                rest = tail;
+                // Two running maxima, to halve the chain of dependent max instructions.
+                let (mut l0, mut l1) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+                for &[a0, b0, a1, b1] in pairs {
+                    l0 = fmax(l0, fmin(lmu[a0 as usize], lmu[b0 as usize]));
+                    l1 = fmax(l1, fmin(lmu[a1 as usize], lmu[b1 as usize]));
+                }
+                let lbest = fmax(l0, l1);
+                let cut = g.cut as usize;
+                if g.lazy {
+                    // Compared in the log domain, except within rounding of the threshold.
+                    let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
+                        lbest > g.ln_threshold
+                    } else {
+                        exp(lbest) >= g.threshold
+                    };
+                    lcuts[cut] = if fires { lbest } else { f64::NEG_INFINITY };
+                    cuts[cut] = f64::NAN;
+                } else {
+                    let best = exp(lbest);
+                    (cuts[cut], lcuts[cut]) = if best >= g.threshold {
+                        (best, lbest)
+                    } else {
+                        (0.0, f64::NEG_INFINITY)
+                    };
+                }
+            }
+        } else {
+            for g in &plan.pair_groups {
+                let mut best = 0.0;
+                for r in &plan.pair_rules[g.start as usize..g.end as usize] {
+                    let v = fmin(mu[r.a as usize], mu[r.b as usize]);
+                    if v >= g.threshold {
+                        best = fmax(best, v);
+                    }
+                }
+                cuts[g.cut as usize] = best;
+            }
+        }
+        let threshold = self.firing_threshold;
+        self.activation
+            .run(&mut EngineRules { engine: self, s }, |a| {
+                a > 0.0 && a >= threshold
+            });
+    }
+
+    /// A rule's activation: its antecedent times its weight.
+    #[inline]
+    fn rule_activation(&self, r: &ProgramRule, s: &mut Scratch) -> f64 {
+        self.program.activation(
+            r,
+            &s.mu,
+            &s.cuts,
+            &mut s.stack,
+            self.conjunction,
+            self.disjunction,
+        )
+    }
+
+    /// Fires a rule with activation `a` into its consequents' cuts (and, for aggregations other
+    /// than max, into the list of activated terms).
+    #[inline]
+    fn trigger(&self, r: &ProgramRule, a: f64, s: &mut Scratch) {
+        if !(a > 0.0) {
+            return;
+        }
+        for (&(o, t), hedges) in self.program.consequents(r) {
+            let out = &self.outputs[o as usize];
+            // Consequent hedges change the activation the term receives (as fuzzylite).
+            let a = hedges.iter().rev().fold(a, |v, h| h.apply(v));
+            if !(a > 0.0) || a < out.threshold {
+                continue;
+            }
+            let c = &mut s.cuts[out.cut_offset + t as usize];
+            if out.per_term {
+                *c = fmax(*c, a);
+            } else {
+                *c = out.aggregation.apply(*c, a);
+                let is_set = matches!(out.reader, Reader::Set(_));
+                if is_set && s.acts.len() < s.acts.capacity() {
+                    s.acts.push((o, t, a));
+                }
+            }
+        }
+    }
+}
+
+/// The engine's rules over one evaluation's scratch, as the activation methods run them.
+struct EngineRules<'a> {
+    engine: &'a Engine,
+    s: &'a mut Scratch,
+}
+
+impl Rules for EngineRules<'_> {
+    #[inline]
+    fn len(&self) -> usize {
+        self.engine.program.rules.len()
+    }
+    #[inline]
+    fn activation(&mut self, i: usize) -> f64 {
+        self.engine
+            .rule_activation(&self.engine.program.rules[i], self.s)
+    }
+    #[inline]
+    fn fire(&mut self, i: usize, a: f64) {
+        self.engine
+            .trigger(&self.engine.program.rules[i], a, self.s)
+    }
+    #[inline]
+    fn memo(&mut self) -> &mut [f64] {
+        &mut self.s.rule_acts
+    }
+}

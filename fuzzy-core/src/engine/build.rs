@@ -1,0 +1,160 @@
+//! Building an engine: the specification validated variable by variable (every problem reported
+//! with its place), each variable compiled, the rules parsed and compiled against the names,
+//! then the fast paths planned.
+
+use super::Engine;
+use super::fuzzify::Input;
+use super::output::Output;
+use super::plan::Plan;
+use super::scratch::ScratchShape;
+use super::validate::{check_name, check_range, check_terms, param, refuse_consequents};
+use crate::error::{Error, Result};
+use crate::rule::program::{Names, Offsets, RuleCode};
+use crate::rule::{self, expanded_rules};
+use crate::spec::EngineSpec;
+use alloc::format;
+use alloc::vec::Vec;
+
+/// The engine's variable and term names, as rules resolve them.
+struct NameTable<'a> {
+    spec: &'a EngineSpec,
+}
+
+impl Names for NameTable<'_> {
+    fn input(&self, name: &str) -> Option<usize> {
+        self.spec.inputs.iter().position(|v| v.name == name)
+    }
+    fn input_term(&self, input: usize, term: &str) -> Option<usize> {
+        self.spec.inputs[input]
+            .terms
+            .iter()
+            .position(|t| t.name == term)
+    }
+    fn output(&self, name: &str) -> Option<usize> {
+        self.spec.outputs.iter().position(|v| v.name == name)
+    }
+    fn output_term(&self, output: usize, term: &str) -> Option<usize> {
+        self.spec.outputs[output]
+            .terms
+            .iter()
+            .position(|t| t.name == term)
+    }
+    fn enabled(&self, output: bool, i: usize) -> bool {
+        if output {
+            self.spec.outputs.get(i).is_none_or(|v| v.enabled)
+        } else {
+            self.spec.inputs.get(i).is_none_or(|v| v.enabled)
+        }
+    }
+}
+
+impl Engine {
+    /// Validates and compiles a specification. Every problem is reported with its place.
+    pub fn new(spec: EngineSpec) -> Result<Engine> {
+        if spec.inputs.is_empty() || spec.outputs.is_empty() {
+            return Err(param(
+                "engine".into(),
+                "needs at least one input and one output",
+            ));
+        }
+        // Variables.
+        let mut all_names: Vec<&str> = Vec::new();
+        let mut inputs = Vec::new();
+        let mut n_mu = 0;
+        for (i, v) in spec.inputs.iter().enumerate() {
+            let path = format!("inputs[{i}] ({})", v.name);
+            check_name(&path, &v.name)?;
+            if all_names.contains(&v.name.as_str()) {
+                return Err(param(path, "duplicate variable name"));
+            }
+            all_names.push(&v.name);
+            check_range(&path, v.range)?;
+            check_terms(&path, &v.terms)?;
+            refuse_consequents(&path, &v.terms, "inputs need membership functions")?;
+            inputs.push(Input::new(v, n_mu));
+            n_mu += v.terms.len();
+        }
+        let ft = spec.rules.firing_threshold;
+        if !(0.0..1.0).contains(&ft) {
+            return Err(param(
+                "rules.firing_threshold".into(),
+                format!("must be in [0, 1), got {ft}"),
+            ));
+        }
+        let mut outputs = Vec::new();
+        let mut n_cuts = 0;
+        for (i, v) in spec.outputs.iter().enumerate() {
+            let path = format!("outputs[{i}] ({})", v.name);
+            check_name(&path, &v.name)?;
+            if all_names.contains(&v.name.as_str()) {
+                return Err(param(path, "duplicate variable name"));
+            }
+            all_names.push(&v.name);
+            check_range(&path, v.range)?;
+            check_terms(&path, &v.terms)?;
+            if let Some(d) = v.default {
+                if d.is_infinite() {
+                    return Err(param(format!("{path}.default"), "must be finite or NaN"));
+                }
+            }
+            outputs.push(Output::new(&path, v, &spec, n_cuts)?);
+            n_cuts += v.terms.len();
+        }
+        spec.rules.activation.validate()?;
+        // Rules.
+        let texts = expanded_rules(&spec)?;
+        if texts.is_empty() {
+            return Err(param("rules".into(), "the rule base has no rules"));
+        }
+        let names = NameTable { spec: &spec };
+        let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();
+        let output_offsets: Vec<usize> = outputs.iter().map(|o| o.cut_offset).collect();
+        let offsets = Offsets {
+            inputs: &input_offsets,
+            outputs: &output_offsets,
+        };
+        let mut codes = Vec::with_capacity(texts.len());
+        let mut rules = Vec::with_capacity(texts.len());
+        for (index, text) in texts.into_iter().enumerate() {
+            let parsed = rule::parse_rule(&text).map_err(|e| Error::RuleSyntax {
+                index,
+                rule: text.clone(),
+                position: e.position,
+                message: e.message,
+            })?;
+            codes.push(RuleCode::new(index, &text, &parsed, &names, &offsets)?);
+            rules.push((text, parsed));
+        }
+        // Fast paths.
+        let (plan, program) = Plan::new(codes, &spec.rules, &inputs, &mut outputs, (n_mu, n_cuts));
+        let shape = ScratchShape {
+            n_mu,
+            n_cuts,
+            max_terms: outputs.iter().map(|o| o.terms.len()).max().unwrap_or(0),
+            max_grid: outputs
+                .iter()
+                .filter_map(|o| o.set_reader().and_then(|r| r.grid.as_ref()).map(|g| g.n))
+                .max()
+                .unwrap_or(0),
+            max_stack: program.max_stack,
+            n_consequents: program.consequent_count(),
+            n_inputs: inputs.len(),
+            n_outputs: outputs.len(),
+            n_rules: program.rules.len(),
+        };
+        Ok(Engine {
+            activation: spec.rules.activation,
+            firing_threshold: spec.rules.firing_threshold,
+            conjunction: spec.rules.conjunction,
+            disjunction: spec.rules.disjunction,
+            implication: spec.rules.implication,
+            spec,
+            inputs,
+            outputs,
+            rules,
+            program,
+            plan,
+            shape,
+        })
+    }
+}

@@ -1,0 +1,232 @@
+//! The last step of an evaluation: each output's number, read off its aggregated set or
+//! weighted from its terms, then the output's options (default, lock-previous, lock-range).
+//!
+//! A set is read the fastest way its shapes allow: by the equal-width walk (Gaussians of one
+//! width), by the general envelope walk (Gaussian or piecewise-linear terms), and otherwise by
+//! quadrature (exact) or by summing the tabulated grid (grid integrations).
+
+use super::output::{Output, Reader, SetReader};
+use super::{Engine, Scratch};
+use crate::aggregate::envelope::{Envelope, MomentSum, Piece, PieceSink};
+use crate::aggregate::equal_width::{LOG_TINY, Levels};
+use crate::aggregate::grid::GridSum;
+use crate::aggregate::{Activated, AggregatedSet};
+use crate::defuzz::{Integration, SetReading, maxima, weighted};
+use crate::error::{Error, Result};
+use crate::math::{fmax, fmin};
+use alloc::vec::Vec;
+
+/// Samples per output range with which the quadrature looks for changes of formula.
+pub(super) const SAMPLES: usize = 64;
+
+impl Engine {
+    /// Writes every output's value (and remembers it in the scratch for formulas and
+    /// lock-previous).
+    #[inline]
+    pub(super) fn defuzzify(&self, outputs: &mut [f64], s: &mut Scratch) -> Result<()> {
+        for (o, y) in outputs.iter_mut().enumerate() {
+            let out = &self.outputs[o];
+            if !out.enabled {
+                s.values[o] = f64::NAN;
+                *y = f64::NAN;
+                continue;
+            }
+            let mut v = match self.read(o, s) {
+                Some(v) => v,
+                None => {
+                    let prev = s.previous[o];
+                    if out.lock_previous && !prev.is_nan() {
+                        prev
+                    } else {
+                        match out.default {
+                            Some(d) => d,
+                            None => {
+                                return Err(Error::NoRuleFired {
+                                    variable: out.name.clone(),
+                                });
+                            }
+                        }
+                    }
+                }
+            };
+            if out.lock_range && !v.is_nan() {
+                v = fmin(fmax(v, out.lo), out.hi);
+            }
+            s.values[o] = v;
+            if v.is_finite() {
+                s.previous[o] = v;
+            }
+            *y = v;
+        }
+        Ok(())
+    }
+
+    /// Output `o`'s value, `None` when no rule fired or the set has no value (an empty set).
+    fn read(&self, o: usize, s: &mut Scratch) -> Option<f64> {
+        let out = &self.outputs[o];
+        let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
+        let r = match &out.reader {
+            Reader::Weighted { weighting, values } => {
+                return weighted::value(
+                    *weighting,
+                    &out.terms,
+                    values,
+                    &s.cuts[cut_range],
+                    &s.xs,
+                    &s.values,
+                )
+                .filter(|v| !v.is_infinite());
+            }
+            Reader::Set(r) => r,
+        };
+        let Scratch {
+            cuts,
+            lcuts,
+            acts,
+            env,
+            buf,
+            kinks,
+            quad,
+            pieces,
+            ..
+        } = s;
+        let cuts = &cuts[cut_range.clone()];
+        let lcuts = if self.plan.log_cuts {
+            Some(&lcuts[cut_range])
+        } else {
+            None
+        };
+        let set = AggregatedSet {
+            terms: &out.terms,
+            implication: self.implication,
+            activated: if out.per_term {
+                Activated::PerTerm(cuts)
+            } else {
+                Activated::Each {
+                    output: o as u32,
+                    acts,
+                    aggregation: out.aggregation,
+                }
+            },
+        };
+        let fired = if r.lazy_cuts {
+            lcuts.is_some_and(|l| l.iter().any(|&lc| lc >= LOG_TINY))
+        } else {
+            set.fired()
+        };
+        if !fired {
+            return None;
+        }
+        let range = (out.lo, out.hi);
+        let value = match (r.reading, r.integration) {
+            (SetReading::Centroid, Integration::Exact) => {
+                let (m0, m1) = match walk(out, r, env, cuts, lcuts, MomentSum::default()) {
+                    Some(sum) => (sum.m0, sum.m1),
+                    None => set.quadrature(range, kinks, quad, SAMPLES),
+                };
+                ratio(m1, m0)
+            }
+            (SetReading::Centroid, integration) => {
+                let g = r.grid.as_ref()?;
+                let (mut m0, mut m1);
+                let sum = GridSum::new(g, out.lo, out.hi);
+                // Walk the envelope when the shapes allow it (constant cost in the grid size);
+                // else sum the tabulated grid.
+                if let Some(ew) = &r.equal_width {
+                    let mut sum = sum;
+                    let levels = levels(r, cuts, lcuts);
+                    ew.visible_terms(env, levels, range, |v| sum.term(v));
+                    (m0, m1) = (sum.m0, sum.m1);
+                } else if let Some(sum) = walk(out, r, env, cuts, lcuts, sum) {
+                    (m0, m1) = (sum.m0, sum.m1);
+                } else {
+                    let e = &mut buf[..g.n];
+                    set.fill_grid(g, e);
+                    (m0, m1) = (0.0, 0.0);
+                    for (v, x) in e.iter().zip(&g.xs) {
+                        m0 += v;
+                        m1 += v * x;
+                    }
+                }
+                if let Integration::Trapezoid { .. } = integration {
+                    let n = g.n;
+                    let (e0, e1) = (set.grid_value(g, 0), set.grid_value(g, n - 1));
+                    m0 -= 0.5 * (e0 + e1);
+                    m1 -= 0.5 * (e0 * g.xs[0] + e1 * g.xs[n - 1]);
+                }
+                ratio(m1, m0)
+            }
+            (SetReading::Bisector, Integration::Exact) => {
+                maxima::exact_bisector(walked(out, r, env, cuts, lcuts, pieces)?)
+            }
+            (SetReading::Maxima(which), Integration::Exact) => {
+                maxima::exact_maxima(which, walked(out, r, env, cuts, lcuts, pieces)?)
+            }
+            (SetReading::Bisector, _) => {
+                let g = r.grid.as_ref()?;
+                let e = &mut buf[..g.n];
+                set.fill_grid(g, e);
+                maxima::grid_bisector(e, &g.xs, out.lo, out.hi)
+            }
+            (SetReading::Maxima(which), _) => {
+                let g = r.grid.as_ref()?;
+                let e = &mut buf[..g.n];
+                set.fill_grid(g, e);
+                maxima::grid_maxima(which, e, &g.xs)
+            }
+        };
+        value.filter(|v| v.is_finite())
+    }
+}
+
+/// Walks the envelope of the output's activated terms into `sink` and returns it, if their
+/// shapes allow it. `lcuts` are read instead of `cuts` for outputs with lazy cuts.
+#[inline]
+fn walk<S: PieceSink>(
+    out: &Output,
+    r: &SetReader,
+    env: &mut Envelope,
+    cuts: &[f64],
+    lcuts: Option<&[f64]>,
+    mut sink: S,
+) -> Option<S> {
+    if let Some(ew) = &r.equal_width {
+        return Some(ew.walk(env, levels(r, cuts, lcuts), (out.lo, out.hi), sink));
+    }
+    let (segs, how) = (r.segments.as_ref()?, r.implication?);
+    if !env.build(segs, cuts, how, out.lo, out.hi) {
+        return None;
+    }
+    for p in &env.pieces {
+        sink.piece(p);
+    }
+    Some(sink)
+}
+
+/// The pieces of the walked envelope, into `pieces`, if the shapes allow a walk.
+fn walked<'p>(
+    out: &Output,
+    r: &SetReader,
+    env: &mut Envelope,
+    cuts: &[f64],
+    lcuts: Option<&[f64]>,
+    pieces: &'p mut Vec<Piece>,
+) -> Option<&'p [Piece]> {
+    pieces.clear();
+    walk(out, r, env, cuts, lcuts, &mut *pieces)?;
+    Some(pieces)
+}
+
+/// The levels an equal-width walk reads: the cuts, their logs, or both.
+fn levels<'a>(r: &SetReader, cuts: &'a [f64], lcuts: Option<&'a [f64]>) -> Levels<'a> {
+    match lcuts {
+        Some(l) if r.lazy_cuts => Levels::Logs(l),
+        Some(logs) => Levels::Both { cuts, logs },
+        None => Levels::Cuts(cuts),
+    }
+}
+
+/// The centroid from the moments, `None` for an empty set.
+pub(super) fn ratio(m1: f64, m0: f64) -> Option<f64> {
+    if m0 > 0.0 { Some(m1 / m0) } else { None }
+}

@@ -1,0 +1,197 @@
+//! The first step of an evaluation: each input's value (checked, clamped where the input says
+//! so) and the membership degree of each of its terms, with two fast paths for Gaussian terms:
+//! a partition of equally spaced Gaussians of one width follows from two exponentials, and all
+//! Gaussian inputs give the logs of their degrees without any (see `Plan::log_cuts`).
+
+use super::{Engine, Scratch};
+use crate::error::{Error, Result};
+use crate::math::{exp, fmax, fmin};
+use crate::membership::MembershipFunction;
+use crate::spec::{InputSpec, OutOfRange};
+use alloc::sync::Arc;
+use alloc::vec::Vec;
+
+/// An input variable, compiled.
+#[derive(Clone, Debug)]
+pub(super) struct Input {
+    pub name: Arc<str>,
+    pub lo: f64,
+    pub hi: f64,
+    clamp: bool,
+    /// Where its terms' degrees start in `Scratch::mu`.
+    pub offset: usize,
+    pub terms: Vec<MembershipFunction>,
+    partition: Option<GaussianPartition>,
+    /// The terms' means and `1/sigma`s when all are Gaussian (their logs are then exact and
+    /// free), in blocks of [`GAUSS_BLOCK`] padded with zeros, so that the logs are computed a
+    /// whole block at a time (the padding's logs land in the next input's slots before they
+    /// are written, or in the spare slots of `Scratch::lmu`).
+    pub gaussian: Option<Vec<GaussBlock>>,
+}
+
+impl Input {
+    /// The input `v`, its degrees written from `offset` on.
+    pub fn new(v: &InputSpec, offset: usize) -> Input {
+        let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
+        let gaussian = terms
+            .iter()
+            .map(MembershipFunction::as_gaussian)
+            .collect::<Option<Vec<(f64, f64)>>>()
+            .map(|g| {
+                g.chunks(GAUSS_BLOCK)
+                    .map(|c| {
+                        let mut b = GaussBlock::default();
+                        for (k, &(m, sigma)) in c.iter().enumerate() {
+                            (b.means[k], b.inv_sigmas[k]) = (m, 1.0 / sigma);
+                        }
+                        b
+                    })
+                    .collect()
+            });
+        Input {
+            name: Arc::from(v.name.as_str()),
+            lo: v.range[0],
+            hi: v.range[1],
+            clamp: v.out_of_range == OutOfRange::Clamp,
+            offset,
+            partition: GaussianPartition::detect(&terms),
+            terms,
+            gaussian,
+        }
+    }
+}
+
+/// Gaussian input terms are fuzzified this many at a time.
+pub(super) const GAUSS_BLOCK: usize = 8;
+
+/// Up to [`GAUSS_BLOCK`] Gaussian terms (padded with zeros).
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct GaussBlock {
+    means: [f64; GAUSS_BLOCK],
+    inv_sigmas: [f64; GAUSS_BLOCK],
+}
+
+impl GaussBlock {
+    /// `ln mu = -((x - mean) / sigma)^2 / 2` of each term: a fixed-size loop, which compiles
+    /// to a few vector instructions.
+    #[inline]
+    fn logs(&self, x: f64) -> [f64; GAUSS_BLOCK] {
+        core::array::from_fn(|k| {
+            let t = (x - self.means[k]) * self.inv_sigmas[k];
+            -0.5 * t * t
+        })
+    }
+}
+
+/// Gaussians of one width at equally spaced centres `m0 + k delta`: their degrees follow from
+/// two exponentials, `g_{k+1} = g_k R q^k` with `R = exp(t0 d - d^2/2)` and `q = exp(-d^2)`.
+#[derive(Clone, Copy, Debug)]
+struct GaussianPartition {
+    m0: f64,
+    inv_sigma: f64,
+    /// `delta / sigma`.
+    d: f64,
+    q: f64,
+    last: f64,
+}
+
+impl GaussianPartition {
+    fn detect(terms: &[MembershipFunction]) -> Option<GaussianPartition> {
+        let mut ms = Vec::new();
+        let mut sigma = None;
+        for t in terms {
+            match t.as_gaussian() {
+                Some((mean, s)) if sigma.is_none_or(|x| x == s) => {
+                    sigma = Some(s);
+                    ms.push(mean);
+                }
+                _ => return None,
+            }
+        }
+        let sigma = sigma?;
+        if ms.len() < 2 {
+            return None;
+        }
+        let delta = ms[1] - ms[0];
+        if !(delta > 0.0) {
+            return None;
+        }
+        let scale = ms.iter().fold(0.0f64, |a, m| a.max(m.abs())).max(delta);
+        if ms
+            .iter()
+            .enumerate()
+            .any(|(k, m)| (m - (ms[0] + k as f64 * delta)).abs() > 1e-13 * scale)
+        {
+            return None;
+        }
+        let d = delta / sigma;
+        Some(GaussianPartition {
+            m0: ms[0],
+            inv_sigma: 1.0 / sigma,
+            d,
+            q: exp(-d * d),
+            last: (ms.len() - 1) as f64 * d,
+        })
+    }
+
+    /// Writes the degrees of `x`; `false` (nothing written) when `x` is too far out for the
+    /// recurrence to stay accurate.
+    #[inline]
+    fn degrees(&self, x: f64, out: &mut [f64]) -> bool {
+        let t0 = (x - self.m0) * self.inv_sigma;
+        if !(t0.abs() <= 30.0 && (t0 - self.last).abs() <= 30.0) {
+            return false;
+        }
+        let mut g = exp(-0.5 * t0 * t0);
+        let mut r = exp(t0 * self.d - 0.5 * self.d * self.d);
+        for o in out.iter_mut() {
+            *o = g;
+            g *= r;
+            r *= self.q;
+        }
+        true
+    }
+}
+
+impl Engine {
+    /// Checks and stores the inputs (`Scratch::xs`) and writes their terms' degrees
+    /// (`Scratch::mu`), or their logs (`Scratch::lmu`) when the plan keeps the cuts as logs.
+    #[inline]
+    pub(super) fn fuzzify(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
+        for (i, (v, &x0)) in self.inputs.iter().zip(inputs).enumerate() {
+            if !x0.is_finite() {
+                return Err(Error::NonFiniteInput {
+                    variable: v.name.clone(),
+                    value: x0,
+                });
+            }
+            let x = if v.clamp {
+                fmin(fmax(x0, v.lo), v.hi)
+            } else {
+                x0
+            };
+            s.xs[i] = x;
+            if self.plan.log_cuts {
+                // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
+                // work on them, and only the cuts are exponentiated.
+                if let Some(blocks) = &v.gaussian {
+                    for (b, block) in blocks.iter().enumerate() {
+                        let at = v.offset + b * GAUSS_BLOCK;
+                        let Some(out) = s.lmu.get_mut(at..at + GAUSS_BLOCK) else {
+                            break;
+                        };
+                        out.copy_from_slice(&block.logs(x));
+                    }
+                }
+                continue;
+            }
+            let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
+            if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
+                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                    *m = mf.degree(x);
+                }
+            }
+        }
+        Ok(())
+    }
+}

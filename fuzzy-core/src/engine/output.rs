@@ -1,0 +1,216 @@
+//! An output variable, compiled: its options and what its defuzzifier reads, a set (Mamdani:
+//! the terms as elementary segments when the envelope can be walked exactly, the equal-width
+//! walk's tables, the sampled grid) or weighted term values (Takagi-Sugeno).
+
+use super::validate::{param, refuse_consequents};
+use crate::aggregate::envelope::Implication;
+use crate::aggregate::equal_width::EqualWidth;
+use crate::aggregate::grid::Grid;
+use crate::aggregate::segment::Segments;
+use crate::defuzz::weighted::{TermValue, term_value};
+use crate::defuzz::{Integration, Reading, SetReading, Weighting};
+use crate::error::Result;
+use crate::membership::MembershipFunction;
+use crate::norm::{SNorm, TNorm};
+use crate::spec::{EngineSpec, OutputSpec};
+use alloc::format;
+use alloc::sync::Arc;
+use alloc::vec::Vec;
+
+/// The largest grid (points times output terms) an output may tabulate.
+const MAX_TABLE: usize = 20_000_000;
+
+/// An output variable, compiled.
+#[derive(Clone, Debug)]
+pub(super) struct Output {
+    pub name: Arc<str>,
+    pub lo: f64,
+    pub hi: f64,
+    pub default: Option<f64>,
+    pub aggregation: SNorm,
+    pub terms: Vec<MembershipFunction>,
+    /// Where its terms' cuts start in `Scratch::cuts`.
+    pub cut_offset: usize,
+    /// Max aggregation: every rule reduces to a cut level per term.
+    pub per_term: bool,
+    /// The least activation a consequent into it needs (the rule base's firing threshold).
+    pub threshold: f64,
+    pub lock_previous: bool,
+    pub lock_range: bool,
+    pub enabled: bool,
+    /// How a number is read off it.
+    pub reader: Reader,
+}
+
+/// How an output's number is read. (The set reader's tables are inline: an engine has few
+/// outputs, built once, and a box would cost a pointer chase in every evaluation.)
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+pub(super) enum Reader {
+    /// Takagi-Sugeno: each term's value, weighted by its activation.
+    Weighted {
+        weighting: Weighting,
+        values: Vec<TermValue>,
+    },
+    /// Mamdani: a number read off the aggregated set.
+    Set(SetReader),
+}
+
+/// What a Mamdani output's defuzzifier reads.
+#[derive(Clone, Debug)]
+pub(super) struct SetReader {
+    pub reading: SetReading,
+    pub integration: Integration,
+    /// How the implication shapes a term, when the envelope can be walked.
+    pub implication: Option<Implication>,
+    /// The terms as elementary segments, when the envelope can be walked exactly.
+    pub segments: Option<Vec<Segments>>,
+    /// Gaussian terms of one width under min implication: the linear-time walk.
+    pub equal_width: Option<EqualWidth>,
+    /// The cuts stay logs until the walk needs one (all-Gaussian pair rules into an
+    /// equal-width output whose centroid is walked): `Scratch::cuts` is not written. Set by
+    /// the plan.
+    pub lazy_cuts: bool,
+    /// The terms sampled on the integration grid.
+    pub grid: Option<Grid>,
+}
+
+impl Output {
+    /// Output `v` (at `path` in the specification), its cuts from `cut_offset` on.
+    pub fn new(path: &str, v: &OutputSpec, spec: &EngineSpec, cut_offset: usize) -> Result<Output> {
+        let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
+        let per_term = v.aggregation == SNorm::Maximum;
+        let reader = match v.defuzzifier.method.reading() {
+            Reading::Weighted(weighting) => {
+                let values = v
+                    .terms
+                    .iter()
+                    .enumerate()
+                    .map(|(k, t)| {
+                        term_value(
+                            &format!("{path}.terms[{k}] ({})", t.name),
+                            &t.function,
+                            spec,
+                        )
+                    })
+                    .collect::<Result<Vec<TermValue>>>()?;
+                Reader::Weighted { weighting, values }
+            }
+            Reading::Set(reading) => {
+                refuse_consequents(
+                    path,
+                    &v.terms,
+                    "use `defuzzifier: weighted_average` (or weighted_sum)",
+                )?;
+                Reader::Set(SetReader::new(
+                    path,
+                    v,
+                    reading,
+                    &terms,
+                    per_term,
+                    spec.rules.implication,
+                )?)
+            }
+        };
+        Ok(Output {
+            name: Arc::from(v.name.as_str()),
+            lo: v.range[0],
+            hi: v.range[1],
+            default: v.default,
+            aggregation: v.aggregation,
+            terms,
+            cut_offset,
+            per_term,
+            threshold: spec.rules.firing_threshold,
+            lock_previous: v.lock_previous,
+            lock_range: v.lock_range,
+            enabled: v.enabled,
+            reader,
+        })
+    }
+
+    /// The set reader, for a Mamdani output.
+    pub fn set_reader(&self) -> Option<&SetReader> {
+        match &self.reader {
+            Reader::Set(r) => Some(r),
+            Reader::Weighted { .. } => None,
+        }
+    }
+}
+
+impl SetReader {
+    /// The tables `reading` needs on output `v`'s `terms`.
+    fn new(
+        path: &str,
+        v: &OutputSpec,
+        reading: SetReading,
+        terms: &[MembershipFunction],
+        per_term: bool,
+        implication: TNorm,
+    ) -> Result<SetReader> {
+        let walk = Implication::of(implication).filter(|_| per_term);
+        let mut segments = None;
+        if walk.is_some() {
+            let mut segs = Vec::with_capacity(terms.len());
+            let (mut any_gauss, mut any_linear, mut all) = (false, false, true);
+            for t in terms {
+                let mut s = Segments::default();
+                if !t.segments(&mut s) {
+                    all = false;
+                    break;
+                }
+                let (g, l) = s.families();
+                any_gauss |= g;
+                any_linear |= l;
+                segs.push(s);
+            }
+            if all && !(any_gauss && any_linear) {
+                segments = Some(segs);
+            }
+        }
+        let d = v.defuzzifier;
+        if reading != SetReading::Centroid
+            && d.integration == Integration::Exact
+            && segments.is_none()
+        {
+            return Err(param(
+                format!("{path}.defuzzifier"),
+                format!(
+                    "`{d}` needs a grid for these terms and operators (exact form only for Gaussian or piecewise-linear terms with max aggregation and min/product implication): use e.g. `{d}-midpoint:1000`"
+                ),
+            ));
+        }
+        let grid = match d.integration.points() {
+            None => None,
+            Some(n) => {
+                if n.saturating_mul(terms.len()) > MAX_TABLE {
+                    return Err(param(
+                        format!("{path}.defuzzifier"),
+                        format!(
+                            "{n} points is more than this engine tabulates ({MAX_TABLE} points x terms)"
+                        ),
+                    ));
+                }
+                Some(Grid::new(d.integration, v.range[0], v.range[1], n, terms))
+            }
+        };
+        let equal_width = if segments.is_some() && walk == Some(Implication::Clip) {
+            terms
+                .iter()
+                .map(MembershipFunction::as_gaussian)
+                .collect::<Option<Vec<(f64, f64)>>>()
+                .and_then(|g| EqualWidth::new(&g, v.range[0], v.range[1]))
+        } else {
+            None
+        };
+        Ok(SetReader {
+            reading,
+            integration: d.integration,
+            implication: walk,
+            segments,
+            equal_width,
+            lazy_cuts: false,
+            grid,
+        })
+    }
+}

@@ -1,0 +1,93 @@
+//! The work space of an evaluation, sized once for an engine so that evaluating allocates
+//! nothing; it also keeps what fuzzylite engines remember between evaluations.
+
+use super::Engine;
+use super::defuzzify::SAMPLES;
+use super::fuzzify::GAUSS_BLOCK;
+use crate::aggregate::envelope::{Envelope, Piece};
+use alloc::boxed::Box;
+use alloc::vec;
+use alloc::vec::Vec;
+
+/// The sizes a scratch needs for an engine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct ScratchShape {
+    pub n_mu: usize,
+    pub n_cuts: usize,
+    pub max_terms: usize,
+    pub max_grid: usize,
+    pub max_stack: usize,
+    pub n_consequents: usize,
+    pub n_inputs: usize,
+    pub n_outputs: usize,
+    pub n_rules: usize,
+}
+
+/// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
+#[derive(Clone, Debug)]
+pub struct Scratch {
+    shape: ScratchShape,
+    pub(super) mu: Vec<f64>,
+    /// `ln mu`, kept for Gaussian inputs when `Plan::log_cuts` (at most 256 terms, so that a
+    /// `u8` index needs no bounds check in the rule loop; then room for a block's padding).
+    pub(super) lmu: Box<[f64; 256 + GAUSS_BLOCK]>,
+    pub(super) stack: Vec<f64>,
+    pub(super) cuts: Vec<f64>,
+    /// `ln cuts`, when `Plan::log_cuts`.
+    pub(super) lcuts: Vec<f64>,
+    pub(super) acts: Vec<(u32, u32, f64)>,
+    pub(super) env: Envelope,
+    pub(super) buf: Vec<f64>,
+    pub(super) kinks: Vec<f64>,
+    pub(super) quad: Vec<(f64, f64)>,
+    pub(super) pieces: Vec<Piece>,
+    /// The inputs as evaluated (clamped where the input says so).
+    pub(super) xs: Vec<f64>,
+    /// The outputs of the last evaluation (NaN before the first), which formulas read.
+    pub(super) values: Vec<f64>,
+    /// Each output's last finite value, for `lock_previous`.
+    pub(super) previous: Vec<f64>,
+    /// Rule activations, for the activation methods that look at all rules first.
+    pub(super) rule_acts: Vec<f64>,
+}
+
+impl Engine {
+    /// Work space sized for this engine.
+    pub fn scratch(&self) -> Scratch {
+        let ScratchShape {
+            n_mu,
+            n_cuts,
+            max_terms,
+            max_grid,
+            max_stack,
+            n_consequents,
+            n_inputs,
+            n_outputs,
+            n_rules,
+        } = self.shape;
+        Scratch {
+            shape: self.shape,
+            mu: vec![0.0; n_mu],
+            lmu: Box::new([0.0; 256 + GAUSS_BLOCK]),
+            lcuts: vec![0.0; n_cuts],
+            stack: Vec::with_capacity(max_stack + 1),
+            cuts: vec![0.0; n_cuts],
+            acts: Vec::with_capacity(n_consequents),
+            env: Envelope::with_capacity(max_terms),
+            buf: vec![0.0; max_grid],
+            kinks: Vec::with_capacity(2 * (4 * max_terms + SAMPLES + 2)),
+            quad: Vec::with_capacity(128),
+            pieces: Vec::with_capacity(8 * max_terms * max_terms + 16),
+            xs: vec![0.0; n_inputs],
+            values: vec![f64::NAN; n_outputs],
+            previous: vec![f64::NAN; n_outputs],
+            rule_acts: vec![0.0; n_rules],
+        }
+    }
+
+    /// Whether a scratch was made for an engine of this shape (its buffers cannot grow).
+    #[inline]
+    pub(super) fn fits(&self, s: &Scratch) -> bool {
+        s.shape == self.shape
+    }
+}

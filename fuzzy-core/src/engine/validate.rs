@@ -1,0 +1,86 @@
+//! What a specification must satisfy before it is compiled: usable and distinct names, ranges,
+//! valid terms; every problem an [`Error::Parameter`] that says where.
+
+use crate::error::{Error, Result};
+use crate::rule;
+use crate::spec::TermSpec;
+use alloc::format;
+use alloc::string::{String, ToString};
+
+/// A parameter error at `path`.
+pub(super) fn param(path: String, message: impl Into<String>) -> Error {
+    Error::Parameter {
+        path,
+        message: message.into(),
+    }
+}
+
+/// A variable's or term's name: letters, digits, `_` and `.`, not starting with a digit, not a
+/// reserved word of the rule grammar.
+pub(super) fn check_name(path: &str, name: &str) -> Result<()> {
+    let ok = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
+        && !name.chars().next().is_some_and(|c| c.is_ascii_digit())
+        && !rule::is_reserved(name);
+    if ok {
+        Ok(())
+    } else {
+        Err(param(
+            path.to_string(),
+            format!("`{name}` is not a usable name (letters, digits, `_`, `.`; not a keyword)"),
+        ))
+    }
+}
+
+/// A range `[lo, hi]`: finite, `lo < hi`.
+pub(super) fn check_range(path: &str, r: [f64; 2]) -> Result<()> {
+    if !(r[0].is_finite() && r[1].is_finite()) || r[0] >= r[1] {
+        return Err(param(
+            format!("{path}.range"),
+            format!("must be finite with lo < hi, got [{}, {}]", r[0], r[1]),
+        ));
+    }
+    Ok(())
+}
+
+/// A variable's terms: at least one, named, distinct, each valid.
+pub(super) fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
+    if terms.is_empty() {
+        return Err(param(
+            format!("{path}.terms"),
+            "a variable needs at least one term",
+        ));
+    }
+    for (i, t) in terms.iter().enumerate() {
+        let tp = format!("{path}.terms[{i}] ({})", t.name);
+        check_name(&tp, &t.name)?;
+        if terms[..i].iter().any(|u| u.name == t.name) {
+            return Err(param(tp, "duplicate term name"));
+        }
+        t.function
+            .validate()
+            .map_err(|m| param(format!("{tp} {}", t.function.kind()), m))?;
+    }
+    Ok(())
+}
+
+/// An error for the first Takagi-Sugeno consequent (linear, formula) among `terms`, which may
+/// only stand in the outputs of a weighted defuzzifier.
+pub(super) fn refuse_consequents(path: &str, terms: &[TermSpec], hint: &str) -> Result<()> {
+    match terms
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t.function.is_consequent())
+    {
+        Some((k, t)) => Err(param(
+            format!("{path}.terms[{k}] ({})", t.name),
+            format!(
+                "a `{}` term is a Takagi-Sugeno consequent: {hint}",
+                t.function.kind()
+            ),
+        )),
+        None => Ok(()),
+    }
+}
