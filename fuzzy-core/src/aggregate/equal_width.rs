@@ -192,8 +192,9 @@ impl EqualWidth {
     }
 
     /// The visible terms of the envelope of `min(c_k, mu_k)` over `[lo, hi]`, left to right,
-    /// each whole (see [`VisibleTerm`]): for sums that take a clipped term in one step.
-    #[inline]
+    /// each whole (see [`VisibleTerm`]): for sums that take a clipped term in one step. (Not
+    /// inlined: in its caller's body it costs 2% more instructions, measured with callgrind.)
+    #[inline(never)]
     pub fn visible_terms(
         &self,
         env: &mut Envelope,

@@ -69,15 +69,6 @@ impl AggregatedSet<'_> {
         }
     }
 
-    /// How the shaped terms combine (max for per-term cuts).
-    #[inline]
-    fn aggregation(&self) -> SNorm {
-        match self.activated {
-            Activated::PerTerm(_) => SNorm::Maximum,
-            Activated::Each { aggregation, .. } => aggregation,
-        }
-    }
-
     /// Whether anything fired into the set.
     pub fn fired(&self) -> bool {
         let mut any = false;
@@ -99,12 +90,32 @@ impl AggregatedSet<'_> {
         largest
     }
 
-    /// The set at `x`, the degree of each term given by `degree(k)`.
-    #[inline]
+    /// The set at `x`, the degree of each term given by `degree(k)`. (The two kinds of
+    /// activation each have their loop: with per-term cuts the aggregation is max, known here.)
+    #[inline(always)]
     fn value_with(&self, degree: impl Fn(usize) -> f64) -> f64 {
-        let (aggregation, implication) = (self.aggregation(), self.implication);
+        let implication = self.implication;
         let mut v = 0.0;
-        self.for_each_activation(|k, a| v = aggregation.apply(v, implication.apply(a, degree(k))));
+        match self.activated {
+            Activated::PerTerm(cuts) => {
+                for (k, &c) in cuts.iter().enumerate() {
+                    if c > 0.0 {
+                        v = fmax(v, implication.apply(c, degree(k)));
+                    }
+                }
+            }
+            Activated::Each {
+                output,
+                acts,
+                aggregation,
+            } => {
+                for &(o, t, a) in acts {
+                    if o == output {
+                        v = aggregation.apply(v, implication.apply(a, degree(t as usize)));
+                    }
+                }
+            }
+        }
         v
     }
 
@@ -124,27 +135,30 @@ impl AggregatedSet<'_> {
     pub fn fill_grid(&self, g: &Grid, e: &mut [f64]) {
         let n = g.n;
         e.fill(0.0);
-        let (aggregation, implication) = (self.aggregation(), self.implication);
-        self.for_each_activation(|k, c| {
-            let row = &g.tab[k * n..(k + 1) * n];
-            match (aggregation, implication) {
-                (SNorm::Maximum, TNorm::Minimum) => {
-                    for (v, &m) in e.iter_mut().zip(row) {
-                        *v = fmax(*v, fmin(c, m));
-                    }
-                }
-                (SNorm::Maximum, TNorm::Product) => {
-                    for (v, &m) in e.iter_mut().zip(row) {
-                        *v = fmax(*v, c * m);
-                    }
-                }
-                (s, t) => {
-                    for (v, &m) in e.iter_mut().zip(row) {
-                        *v = s.apply(*v, t.apply(c, m));
+        let row = |k: usize| &g.tab[k * n..(k + 1) * n];
+        match self.activated {
+            Activated::PerTerm(cuts) => {
+                for (k, &c) in cuts.iter().enumerate() {
+                    if c > 0.0 {
+                        max_of_shaped(e, row(k), c, self.implication);
                     }
                 }
             }
-        });
+            Activated::Each {
+                output,
+                acts,
+                aggregation,
+            } => {
+                for &(o, t, a) in acts {
+                    if o == output {
+                        let row = row(t as usize);
+                        for (v, &m) in e.iter_mut().zip(row) {
+                            *v = aggregation.apply(*v, self.implication.apply(a, m));
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// Which formula the set follows at `x`: the term on top and whether it is clipped (max
@@ -173,6 +187,28 @@ impl AggregatedSet<'_> {
                     }
                 }
                 state
+            }
+        }
+    }
+}
+
+/// `e = max(e, T(c, row))`, point by point, with the usual t-norms' loops written out.
+#[inline]
+fn max_of_shaped(e: &mut [f64], row: &[f64], c: f64, implication: TNorm) {
+    match implication {
+        TNorm::Minimum => {
+            for (v, &m) in e.iter_mut().zip(row) {
+                *v = fmax(*v, fmin(c, m));
+            }
+        }
+        TNorm::Product => {
+            for (v, &m) in e.iter_mut().zip(row) {
+                *v = fmax(*v, c * m);
+            }
+        }
+        t => {
+            for (v, &m) in e.iter_mut().zip(row) {
+                *v = fmax(*v, t.apply(c, m));
             }
         }
     }
