@@ -8,9 +8,9 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    if let Ok(rule) = fuzzy_core::rule::parse_rule(text) {
+    if let Ok(rule) = fuzzy_core::parse_rule(text) {
         let printed = rule.to_string();
-        let again = fuzzy_core::rule::parse_rule(&printed).expect("a printed rule parses");
+        let again = fuzzy_core::parse_rule(&printed).expect("a printed rule parses");
         assert_eq!(again, rule, "{printed}");
     }
 });

@@ -8,27 +8,12 @@ use std::fmt::Write as _;
 /// How many points per variable the never-fires analysis samples (plus each term's knots).
 const SAMPLES: usize = 2001;
 
-/// The lowest and highest degree of a term over a range, sampled finely (knots included).
+/// The lowest and highest degree of a term over a range, sampled finely, its kinks included.
 fn degree_bounds(f: &MembershipFunction, lo: f64, hi: f64) -> (f64, f64) {
     let mut xs: Vec<f64> = (0..SAMPLES)
         .map(|k| lo + (hi - lo) * k as f64 / (SAMPLES - 1) as f64)
         .collect();
-    let knots: Vec<f64> = match f {
-        MembershipFunction::Triangle { a, b, c } => vec![*a, *b, *c],
-        MembershipFunction::Trapezoid { a, b, c, d }
-        | MembershipFunction::PiShape { a, b, c, d } => {
-            vec![*a, *b, *c, *d]
-        }
-        MembershipFunction::Gaussian { mean, .. } => vec![*mean],
-        MembershipFunction::Gaussian2 { mean1, mean2, .. } => vec![*mean1, *mean2],
-        MembershipFunction::Bell { center, .. }
-        | MembershipFunction::Spike { center, .. }
-        | MembershipFunction::Cosine { center, .. } => vec![*center],
-        MembershipFunction::Rectangle { start, end } => vec![*start, *end],
-        MembershipFunction::Discrete { points } => points.iter().map(|p| p[0]).collect(),
-        _ => vec![],
-    };
-    xs.extend(knots.into_iter().filter(|x| *x >= lo && *x <= hi));
+    xs.extend(f.kinks().into_iter().filter(|x| *x >= lo && *x <= hi));
     xs.iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
             let d = f.degree(x);

@@ -125,3 +125,22 @@ impl SyntaxError {
         }
     }
 }
+
+/// A membership function's parameter that does not hold a value it can have (a negative width,
+/// breakpoints out of order, a formula that does not parse): the message names the parameter.
+/// The engine places it into an [`Error::Parameter`] with the term's path.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct ParameterError {
+    /// What is wrong, naming the parameter.
+    pub message: String,
+}
+
+impl ParameterError {
+    /// A parameter error saying `message`.
+    pub fn new(message: impl Into<String>) -> ParameterError {
+        ParameterError {
+            message: message.into(),
+        }
+    }
+}

@@ -17,6 +17,7 @@
 //! variable has that name. Parsing is linear in the text and nests at most [`MAX_DEPTH`] deep, so no
 //! input can exhaust the stack; evaluation allocates nothing.
 
+use crate::error::SyntaxError;
 use alloc::boxed::Box;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -223,7 +224,7 @@ pub struct Expression {
     variables: Vec<String>,
 }
 
-type PResult<T> = core::result::Result<T, (usize, String)>;
+type PResult<T> = core::result::Result<T, SyntaxError>;
 
 struct Parser<'a> {
     text: &'a str,
@@ -236,7 +237,10 @@ impl Parser<'_> {
     fn count(&mut self) -> PResult<()> {
         self.nodes += 1;
         if self.nodes > MAX_NODES {
-            Err((self.pos, alloc::format!("more than {MAX_NODES} operations")))
+            Err(SyntaxError::new(
+                self.pos,
+                alloc::format!("more than {MAX_NODES} operations"),
+            ))
         } else {
             Ok(())
         }
@@ -302,7 +306,7 @@ impl Parser<'_> {
 
     fn expr(&mut self, depth: usize) -> PResult<Node> {
         if depth > MAX_DEPTH {
-            return Err((self.pos, "nested too deeply".into()));
+            return Err(SyntaxError::new(self.pos, "nested too deeply"));
         }
         self.binary(depth + 1, &[("or", BinOp::Or)], Self::and, false)
     }
@@ -347,7 +351,7 @@ impl Parser<'_> {
 
     fn unary(&mut self, depth: usize) -> PResult<Node> {
         if depth > MAX_DEPTH {
-            return Err((self.pos, "nested too deeply".into()));
+            return Err(SyntaxError::new(self.pos, "nested too deeply"));
         }
         if self.eat("-") {
             self.count()?;
@@ -376,16 +380,16 @@ impl Parser<'_> {
         self.count()?;
         let rest = &self.text[start..];
         let Some(c) = rest.chars().next() else {
-            return Err((
+            return Err(SyntaxError::new(
                 start,
-                "expected a number, a name or `(`, found the end".into(),
+                "expected a number, a name or `(`, found the end",
             ));
         };
         if c == '(' {
             self.pos += 1;
             let e = self.expr(depth + 1)?;
             if !self.eat(")") {
-                return Err((self.pos, "expected `)`".into()));
+                return Err(SyntaxError::new(self.pos, "expected `)`"));
             }
             return Ok(e);
         }
@@ -407,9 +411,9 @@ impl Parser<'_> {
                     n = m;
                 }
             }
-            let v: f64 = rest[..n]
-                .parse()
-                .map_err(|_| (start, alloc::format!("`{}` is not a number", &rest[..n])))?;
+            let v: f64 = rest[..n].parse().map_err(|_| {
+                SyntaxError::new(start, alloc::format!("`{}` is not a number", &rest[..n]))
+            })?;
             self.pos += n;
             return Ok(Node::Num(v));
         }
@@ -426,7 +430,7 @@ impl Parser<'_> {
                 let node = if self.eat(",") {
                     let b = self.expr(depth + 1)?;
                     let f = Fn2::from_name(name).ok_or_else(|| {
-                        (
+                        SyntaxError::new(
                             start,
                             alloc::format!("`{name}` is not a function of two arguments"),
                         )
@@ -434,7 +438,7 @@ impl Parser<'_> {
                     Node::Call2(f, Box::new(a), Box::new(b))
                 } else {
                     let f = Fn1::from_name(name).ok_or_else(|| {
-                        (
+                        SyntaxError::new(
                             start,
                             alloc::format!("`{name}` is not a function of one argument"),
                         )
@@ -442,7 +446,7 @@ impl Parser<'_> {
                     Node::Call1(f, Box::new(a))
                 };
                 if !self.eat(")") {
-                    return Err((self.pos, "expected `)`".into()));
+                    return Err(SyntaxError::new(self.pos, "expected `)`"));
                 }
                 return Ok(node);
             }
@@ -455,7 +459,7 @@ impl Parser<'_> {
             };
             return Ok(Node::Var(i as u32));
         }
-        Err((start, alloc::format!("unexpected `{c}`")))
+        Err(SyntaxError::new(start, alloc::format!("unexpected `{c}`")))
     }
 }
 
@@ -471,7 +475,10 @@ impl Expression {
         let root = p.expr(0)?;
         p.skip_ws();
         if p.pos < text.len() {
-            return Err((p.pos, alloc::format!("unexpected `{}`", &text[p.pos..])));
+            return Err(SyntaxError::new(
+                p.pos,
+                alloc::format!("unexpected `{}`", &text[p.pos..]),
+            ));
         }
         Ok(Expression {
             root,
@@ -626,8 +633,8 @@ mod tests {
 
     #[test]
     fn errors_say_where() {
-        assert_eq!(Expression::parse("1 +").unwrap_err().0, 3);
-        assert_eq!(Expression::parse("foo(1)").unwrap_err().0, 0);
+        assert_eq!(Expression::parse("1 +").unwrap_err().position, 3);
+        assert_eq!(Expression::parse("foo(1)").unwrap_err().position, 0);
         assert!(Expression::parse("(1").is_err());
         assert!(Expression::parse("1 2").is_err());
         assert!(Expression::parse(&"(".repeat(10_000)).is_err());

@@ -42,7 +42,7 @@ mod hedge;
 #[cfg(feature = "std")]
 pub mod io;
 pub mod math;
-pub mod membership;
+mod membership;
 pub mod norm;
 #[cfg(feature = "plot")]
 pub mod plot;
@@ -56,7 +56,7 @@ pub use activation::{Activation, Comparison};
 pub use engine::{Engine, Scratch};
 pub use error::{Error, Result};
 pub use hedge::Hedge;
-pub use membership::MembershipFunction;
+pub use membership::{MembershipFunction, shapes};
 pub use norm::{SNorm, TNorm};
 pub use rule::{Antecedent, Rule, parse_rule};
 pub use spec::{

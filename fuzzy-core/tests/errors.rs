@@ -4,6 +4,7 @@
 
 mod common;
 
+use fuzzy_core::shapes::*;
 use fuzzy_core::{Engine, Error};
 
 fn paper_with(edit: impl Fn(&str) -> String) -> Result<Engine, Error> {
@@ -61,12 +62,12 @@ fn bad_parameter_names_variable_and_term() {
 
 #[test]
 fn triangle_out_of_order_is_explained() {
-    let f = fuzzy_core::MembershipFunction::Triangle {
+    let f = fuzzy_core::MembershipFunction::Triangle(Triangle {
         a: 0.0,
         b: 2.0,
         c: 1.0,
-    };
-    let msg = f.validate().unwrap_err();
+    });
+    let msg = f.validate().unwrap_err().message;
     assert!(
         msg.contains("a <= b <= c") && msg.contains("b = 2 > c = 1"),
         "{msg}"

@@ -7,6 +7,7 @@
 mod common;
 use common::*;
 use fuzzy_core::io::{Format, fis, fll, yaml};
+use fuzzy_core::shapes::*;
 use fuzzy_core::{Engine, EngineSpec};
 use proptest::prelude::*;
 
@@ -274,9 +275,9 @@ fn a_function_term_named_like_its_type_keeps_its_formula() {
     let spec = fll::parse(text).unwrap();
     assert_eq!(
         spec.outputs[0].terms[0].function,
-        fuzzy_core::MembershipFunction::Function {
+        fuzzy_core::MembershipFunction::Function(Function {
             expression: "a * 2 + 1".into()
-        }
+        })
     );
 }
 

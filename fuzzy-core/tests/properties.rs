@@ -4,6 +4,7 @@
 
 mod common;
 use common::*;
+use fuzzy_core::shapes::*;
 use fuzzy_core::{Engine, EngineSpec, io::yaml};
 use proptest::prelude::*;
 
@@ -144,71 +145,74 @@ fn any_input() -> impl Strategy<Value = f64> {
 fn random_spec() -> impl Strategy<Value = EngineSpec> {
     use fuzzy_core::{MembershipFunction as M, SNorm, TNorm};
     let mf = prop_oneof![
-        (-3f64..3.0, 0.05f64..2.0).prop_map(|(mean, sigma)| M::Gaussian { mean, sigma }),
+        (-3f64..3.0, 0.05f64..2.0).prop_map(|(mean, sigma)| M::Gaussian(Gaussian { mean, sigma })),
         (-3f64..3.0, 0.05f64..2.0, -3f64..3.0, 0.05f64..2.0).prop_map(
-            |(mean1, sigma1, mean2, sigma2)| M::Gaussian2 {
+            |(mean1, sigma1, mean2, sigma2)| M::Gaussian2(Gaussian2 {
                 mean1,
                 sigma1,
                 mean2,
                 sigma2
-            }
+            })
         ),
-        (-3f64..3.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2)| M::Triangle {
+        (-3f64..3.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2)| M::Triangle(Triangle {
             a,
             b: a + d1,
             c: a + d1 + d2 + 0.01
-        }),
-        (-3f64..3.0, 0f64..2.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2, d3)| M::Trapezoid {
-            a,
-            b: a + d1,
-            c: a + d1 + d2,
-            d: a + d1 + d2 + d3
-        }),
-        (0.1f64..2.0, 0.2f64..4.0, -3f64..3.0).prop_map(|(width, slope, center)| M::Bell {
+        })),
+        (-3f64..3.0, 0f64..2.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2, d3)| M::Trapezoid(
+            Trapezoid {
+                a,
+                b: a + d1,
+                c: a + d1 + d2,
+                d: a + d1 + d2 + d3
+            }
+        )),
+        (0.1f64..2.0, 0.2f64..4.0, -3f64..3.0).prop_map(|(width, slope, center)| M::Bell(Bell {
             width,
             slope,
             center
-        }),
-        (-10f64..10.0, -3f64..3.0).prop_map(|(slope, center)| M::Sigmoid { slope, center }),
+        })),
+        (-10f64..10.0, -3f64..3.0)
+            .prop_map(|(slope, center)| M::Sigmoid(Sigmoid { slope, center })),
         (-10f64..10.0, -3f64..3.0, -10f64..10.0, -3f64..3.0).prop_map(
-            |(slope1, center1, slope2, center2)| M::DiffSigmoid {
+            |(slope1, center1, slope2, center2)| M::DiffSigmoid(DiffSigmoid {
                 slope1,
                 center1,
                 slope2,
                 center2
-            }
+            })
         ),
         (-10f64..10.0, -3f64..3.0, -10f64..10.0, -3f64..3.0).prop_map(
-            |(slope1, center1, slope2, center2)| M::ProdSigmoid {
+            |(slope1, center1, slope2, center2)| M::ProdSigmoid(ProdSigmoid {
                 slope1,
                 center1,
                 slope2,
                 center2
-            }
+            })
         ),
-        (-3f64..3.0, 0.01f64..3.0).prop_map(|(start, w)| M::SShape {
+        (-3f64..3.0, 0.01f64..3.0).prop_map(|(start, w)| M::SShape(SShape {
             start,
             end: start + w
-        }),
-        (-3f64..3.0, 0.01f64..3.0).prop_map(|(start, w)| M::ZShape {
+        })),
+        (-3f64..3.0, 0.01f64..3.0).prop_map(|(start, w)| M::ZShape(ZShape {
             start,
             end: start + w
-        }),
+        })),
         (-3f64..3.0, 0.01f64..1.0, 0f64..1.0, 0.01f64..1.0).prop_map(|(a, d1, d2, d3)| {
-            M::PiShape {
+            M::PiShape(PiShape {
                 a,
                 b: a + d1,
                 c: a + d1 + d2,
                 d: a + d1 + d2 + d3,
-            }
+            })
         }),
-        (-3f64..3.0, 0f64..3.0).prop_map(|(start, w)| M::Rectangle {
+        (-3f64..3.0, 0f64..3.0).prop_map(|(start, w)| M::Rectangle(Rectangle {
             start,
             end: start + w
-        }),
-        (0f64..1.0).prop_map(|value| M::Constant { value }),
+        })),
+        (0f64..1.0).prop_map(|value| M::Constant(Constant { value })),
         // Sometimes invalid.
-        (-3f64..3.0, -1f64..0.0).prop_map(|(mean, sigma)| M::Gaussian { mean, sigma }),
+        (-3f64..3.0, -1f64..0.0).prop_map(|(mean, sigma)| M::Gaussian(Gaussian { mean, sigma })),
     ];
     let terms = prop::collection::vec(mf, 1..5);
     let tnorm = prop::sample::select(TNorm::ALL.to_vec());

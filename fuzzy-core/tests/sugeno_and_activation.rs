@@ -3,6 +3,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use fuzzy_core::shapes::*;
 use fuzzy_core::{Engine, Error};
 
 /// One input `x` on [0, 1] with three triangles; at x = 0.4: a = 0.2, b = 0.8, c = 0 (two
@@ -184,7 +185,8 @@ fn lock_previous_keeps_the_last_value_and_lock_range_clamps() {
     close(e.eval(&[2.0, 0.0]).unwrap()[0], -1.0);
     let base = engine("    lock_range: true", "");
     let mut spec = base.spec().clone();
-    spec.outputs[0].terms[0].function = fuzzy_core::MembershipFunction::Constant { value: 500.0 };
+    spec.outputs[0].terms[0].function =
+        fuzzy_core::MembershipFunction::Constant(Constant { value: 500.0 });
     let c = Engine::new(spec).unwrap();
     assert_eq!(eval(&c, 0.0, 0.0), 100.0, "clamped to the range's top");
 }
@@ -227,15 +229,15 @@ rules:
 fn takagi_sugeno_terms_are_checked() {
     let base = engine("", "");
     let mut spec = base.spec().clone();
-    spec.outputs[0].terms[3].function = fuzzy_core::MembershipFunction::Linear {
+    spec.outputs[0].terms[3].function = fuzzy_core::MembershipFunction::Linear(Linear {
         coefficients: vec![1.0],
-    };
+    });
     let e = Engine::new(spec).unwrap_err().to_string();
     assert!(e.contains("one coefficient per input (2)"), "{e}");
     let mut spec = base.spec().clone();
-    spec.outputs[0].terms[4].function = fuzzy_core::MembershipFunction::Function {
+    spec.outputs[0].terms[4].function = fuzzy_core::MembershipFunction::Function(Function {
         expression: "x + nosuch".into(),
-    };
+    });
     let e = Engine::new(spec).unwrap_err().to_string();
     assert!(e.contains("`nosuch`"), "{e}");
     let mut spec = base.spec().clone();
@@ -388,7 +390,9 @@ RuleBlock: r
 ";
     let spec = fuzzy_core::io::fll::parse(fll).unwrap();
     let lo = &spec.inputs[0].terms[0].function;
-    assert!(matches!(lo, fuzzy_core::MembershipFunction::Scaled { height, .. } if *height == 0.5));
+    assert!(
+        matches!(lo, fuzzy_core::MembershipFunction::Scaled(Scaled { height, .. }) if *height == 0.5)
+    );
     assert_eq!(lo.degree(0.0), 0.5);
     assert_eq!(spec.inputs[0].terms[1].function.degree(0.5), 0.4);
     let e = Engine::new(spec.clone()).unwrap();

@@ -323,9 +323,10 @@ const X_ULPS: f64 = 4.0 * f64::EPSILON;
 fn overtake(s: &Elementary, d: &Elementary, a: f64, b: f64, eps: f64) -> Option<f64> {
     if s.is_linear() || d.is_linear() {
         let (sa, da) = (s.value(a), d.value(a));
+        // (Gaussians never meet lines: such terms are not walked.)
         let slope = |sh: &Elementary| match *sh {
             Elementary::Linear { slope, .. } => slope,
-            _ => 0.0,
+            Elementary::Const(_) | Elementary::Gauss { .. } => 0.0,
         };
         let (ss, sd) = (slope(s), slope(d));
         let diff = sa - da;
@@ -352,7 +353,7 @@ fn overtake(s: &Elementary, d: &Elementary, a: f64, b: f64, eps: f64) -> Option<
     // Log domain: both shapes are constants or Gaussians.
     let sv = match *s {
         Elementary::Const(v) => v,
-        _ => 1.0,
+        Elementary::Gauss { .. } | Elementary::Linear { .. } => 1.0,
     };
     if sv <= 0.0 {
         return None;

@@ -150,7 +150,9 @@ impl PieceSink for GridSum<'_> {
                 Elementary::Linear { slope, .. } if slope < 0.0 => {
                     (p.factor, g.falling(p.term, i0, i1))
                 }
-                _ => (p.factor, g.rising(p.term, i0, i1)),
+                Elementary::Gauss { .. } | Elementary::Linear { .. } => {
+                    (p.factor, g.rising(p.term, i0, i1))
+                }
             };
             self.add(w, sums);
         }
@@ -192,9 +194,13 @@ impl Grid {
                 suffix[k * (n + 1) + i] = [s0, s1];
             }
         }
+        // Where point `i` lies: `x_i = lo + (i + offset) / inv_dx` (no grid is built for the
+        // exact integration).
         let (inv_dx, offset) = match integration {
             Integration::Midpoint { cells } => (cells as f64 / (hi - lo), 0.5),
-            _ => ((n.max(2) - 1) as f64 / (hi - lo), 0.0),
+            Integration::Trapezoid { .. } | Integration::Samples { .. } | Integration::Exact => {
+                ((n.max(2) - 1) as f64 / (hi - lo), 0.0)
+            }
         };
         let mut ones = Vec::with_capacity(n + 1);
         let mut s = 0.0;

@@ -109,13 +109,14 @@ impl AggregatedSet<'_> {
             if !self.is_active(k) {
                 continue;
             }
-            let mut pts = [0.0; 4];
-            let n = mf.kinks(&mut pts);
-            for &p in &pts[..n] {
-                if p > lo && p < hi && kinks.len() < kinks.capacity() {
+            // At most four per term: the search for changes of formula below finds the rest.
+            let mut taken = 0;
+            mf.each_kink(&mut |p| {
+                if taken < 4 && p > lo && p < hi && kinks.len() < kinks.capacity() {
                     kinks.push(p);
                 }
-            }
+                taken += 1;
+            });
         }
         // Sample the set between the kinks too, and wherever the set changes its formula between
         // two samples (another term on top, a term entering or leaving its clipped plateau),

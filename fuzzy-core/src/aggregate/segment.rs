@@ -44,6 +44,21 @@ impl Elementary {
         }
     }
 
+    /// The line through `(x0, y0)` and `(x1, y1)`, anchored at its foot (the end where it is
+    /// lower), so that values near the foot carry no cancellation.
+    pub fn line(x0: f64, y0: f64, x1: f64, y1: f64) -> Elementary {
+        let slope = (y1 - y0) / (x1 - x0);
+        if y0 <= y1 {
+            Elementary::Linear { slope, x0, y0 }
+        } else {
+            Elementary::Linear {
+                slope,
+                x0: x1,
+                y0: y1,
+            }
+        }
+    }
+
     /// Multiplies the shape by `f >= 0` (product implication).
     #[inline]
     pub(crate) fn scaled(self, f: f64) -> Elementary {

@@ -5,6 +5,7 @@ use super::Weighting;
 use crate::error::{Error, Result};
 use crate::expression::Expression;
 use crate::membership::MembershipFunction;
+use crate::membership::shapes::{Function, Linear};
 use crate::spec::EngineSpec;
 use alloc::format;
 use alloc::vec::Vec;
@@ -51,7 +52,7 @@ pub(crate) fn term_value(
 ) -> Result<TermValue> {
     let n = spec.inputs.len();
     Ok(match f {
-        MembershipFunction::Linear { coefficients } => {
+        MembershipFunction::Linear(Linear { coefficients }) => {
             if coefficients.len() != n && coefficients.len() != n + 1 {
                 return Err(param(
                     path,
@@ -66,9 +67,9 @@ pub(crate) fn term_value(
                 constant: coefficients.get(n).copied().unwrap_or(0.0),
             }
         }
-        MembershipFunction::Function { expression } => {
+        MembershipFunction::Function(Function { expression }) => {
             let e = Expression::parse(expression)
-                .map_err(|(at, m)| param(path, format!("column {}: {m}", at + 1)))?;
+                .map_err(|e| param(path, format!("column {}: {}", e.position + 1, e.message)))?;
             let slots = e
                 .variables()
                 .iter()
@@ -98,7 +99,13 @@ pub(crate) fn term_value(
                 slots,
             }
         }
-        _ => TermValue::Degree,
+        f if !f.is_consequent() => TermValue::Degree,
+        other => {
+            return Err(param(
+                path,
+                format!("a `{}` term has no Takagi-Sugeno value", other.kind()),
+            ));
+        }
     })
 }
 

@@ -7,6 +7,7 @@ use crate::aggregate::equal_width::LOG_TINY;
 use crate::aggregate::{Activated, AggregatedSet};
 use crate::defuzz::Defuzzifier;
 use crate::membership::MembershipFunction;
+use crate::membership::shapes::*;
 use crate::norm::{SNorm, TNorm};
 use alloc::boxed::Box;
 use alloc::format;
@@ -51,47 +52,47 @@ impl Engine {
 fn shapes(gauss: bool) -> impl Strategy<Value = MembershipFunction> {
     use MembershipFunction as M;
     let g = prop_oneof![
-        (-4f64..4.0, 0.1f64..2.0).prop_map(|(mean, sigma)| M::Gaussian { mean, sigma }),
+        (-4f64..4.0, 0.1f64..2.0).prop_map(|(mean, sigma)| M::Gaussian(Gaussian { mean, sigma })),
         (-4f64..4.0, 0.1f64..2.0, -4f64..4.0, 0.1f64..2.0).prop_map(
-            |(mean1, sigma1, mean2, sigma2)| M::Gaussian2 {
+            |(mean1, sigma1, mean2, sigma2)| M::Gaussian2(Gaussian2 {
                 mean1,
                 sigma1,
                 mean2,
                 sigma2
-            }
+            })
         ),
-        (0.05f64..0.9).prop_map(|value| M::Constant { value }),
+        (0.05f64..0.9).prop_map(|value| M::Constant(Constant { value })),
     ]
     .boxed();
     let l = prop_oneof![
-        (-4f64..4.0, 0f64..3.0, 0f64..3.0).prop_map(|(a, d1, d2)| M::Triangle {
+        (-4f64..4.0, 0f64..3.0, 0f64..3.0).prop_map(|(a, d1, d2)| M::Triangle(Triangle {
             a,
             b: a + d1,
             c: a + d1 + d2 + 0.05
-        }),
+        })),
         (-4f64..4.0, 0f64..2.0, 0f64..2.0, 0f64..2.0).prop_map(|(a, d1, d2, d3)| {
-            M::Trapezoid {
+            M::Trapezoid(Trapezoid {
                 a,
                 b: a + d1,
                 c: a + d1 + d2,
                 d: a + d1 + d2 + d3,
-            }
+            })
         }),
-        (-4f64..4.0, 0.1f64..3.0).prop_map(|(start, w)| M::Rectangle {
+        (-4f64..4.0, 0.1f64..3.0).prop_map(|(start, w)| M::Rectangle(Rectangle {
             start,
             end: start + w
-        }),
-        (0.05f64..0.9).prop_map(|value| M::Constant { value }),
+        })),
+        (0.05f64..0.9).prop_map(|value| M::Constant(Constant { value })),
     ]
     .boxed();
     let family = if gauss { g } else { l };
     // Now and then a term with a height (fuzzylite's), through the same walks.
     prop_oneof![
         3 => family.clone(),
-        1 => (family, 0.2f64..1.0).prop_map(|(f, height)| M::Scaled {
+        1 => (family, 0.2f64..1.0).prop_map(|(f, height)| M::Scaled(Scaled {
             height,
             function: Box::new(f),
-        }),
+        })),
     ]
     .boxed()
 }
@@ -116,10 +117,10 @@ fn engine_with(outs: &[MembershipFunction], implication: TNorm, pair: bool) -> E
     let ins: Vec<TermSpec> = (0..outs.len())
         .map(|i| TermSpec {
             name: format!("t{i}"),
-            function: MembershipFunction::Gaussian {
+            function: MembershipFunction::Gaussian(Gaussian {
                 mean: i as f64 - 2.0,
                 sigma: 0.7,
-            },
+            }),
         })
         .collect();
     let and_z = if pair { " and z is one" } else { "" };
@@ -141,10 +142,10 @@ fn engine_with(outs: &[MembershipFunction], implication: TNorm, pair: bool) -> E
             enabled: true,
             terms: vec![TermSpec {
                 name: "one".into(),
-                function: MembershipFunction::Gaussian {
+                function: MembershipFunction::Gaussian(Gaussian {
                     mean: 0.0,
                     sigma: 1.5,
-                },
+                }),
             }],
         });
     }
@@ -202,7 +203,7 @@ proptest! {
         sigma in 0.2f64..2.0,
         x in -3f64..3.0,
     ) {
-        let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian { mean, sigma }).collect();
+        let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian(Gaussian { mean, sigma })).collect();
         let e = engine(&outs, TNorm::Minimum);
         prop_assert!(e.outputs[0].set_reader().is_some_and(|r| r.equal_width.is_some()));
         let walked = e.eval(&[x]).unwrap()[0];
@@ -219,7 +220,7 @@ proptest! {
         x in -3f64..3.0,
         z in -4f64..4.0,
     ) {
-        let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian { mean, sigma }).collect();
+        let outs: Vec<MembershipFunction> = means.iter().map(|&mean| MembershipFunction::Gaussian(Gaussian { mean, sigma })).collect();
         let e = engine_with(&outs, TNorm::Minimum, true);
         prop_assert!(e.outputs[0].set_reader().is_some_and(|r| r.lazy_cuts));
         let walked = e.eval(&[x, z]).unwrap()[0];

@@ -61,7 +61,7 @@ pub(super) fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
         }
         t.function
             .validate()
-            .map_err(|m| param(format!("{tp} {}", t.function.kind()), m))?;
+            .map_err(|e| param(format!("{tp} {}", t.function.kind()), e.message))?;
     }
     Ok(())
 }

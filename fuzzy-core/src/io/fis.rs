@@ -29,6 +29,7 @@ use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::hedge::Hedge;
 use crate::membership::MembershipFunction as M;
+use crate::membership::shapes::{Linear, Rectangle};
 use crate::norm::{SNorm, TNorm};
 use crate::rule::Antecedent;
 use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
@@ -53,56 +54,64 @@ struct Var {
     mfs: Vec<(usize, usize, String, String, Vec<f64>)>,
 }
 
+/// MATLAB's and Octave's names of a t-norm: the one written, then the others read.
+fn tnorm_names(t: TNorm) -> &'static [&'static str] {
+    match t {
+        TNorm::Minimum => &["min", "minimum"],
+        TNorm::Product => &["prod", "product", "algebraic_product"],
+        TNorm::BoundedDifference => &["bounded_difference"],
+        TNorm::DrasticProduct => &["drastic_product"],
+        TNorm::EinsteinProduct => &["einstein_product"],
+        TNorm::HamacherProduct => &["hamacher_product"],
+        TNorm::NilpotentMinimum => &["nilpotent_minimum"],
+    }
+}
+
+/// MATLAB's and Octave's names of an s-norm: the one written, then the others read.
+fn snorm_names(s: SNorm) -> &'static [&'static str] {
+    match s {
+        SNorm::Maximum => &["max", "maximum"],
+        SNorm::ProbabilisticSum => &["probor", "algebraic_sum"],
+        SNorm::Sum => &["sum"],
+        SNorm::BoundedSum => &["bounded_sum"],
+        SNorm::DrasticSum => &["drastic_sum"],
+        SNorm::EinsteinSum => &["einstein_sum"],
+        SNorm::HamacherSum => &["hamacher_sum"],
+        SNorm::NilpotentMaximum => &["nilpotent_maximum"],
+    }
+}
+
+/// MATLAB's name of a defuzzification method.
+fn method_name(m: Method) -> &'static str {
+    match m {
+        Method::Centroid => "centroid",
+        Method::Bisector => "bisector",
+        Method::MeanOfMaximum => "mom",
+        Method::SmallestOfMaximum => "som",
+        Method::LargestOfMaximum => "lom",
+        Method::WeightedAverage => "wtaver",
+        Method::WeightedSum => "wtsum",
+    }
+}
+
 fn tnorm(name: &str) -> Option<TNorm> {
-    Some(match name {
-        "min" | "minimum" => TNorm::Minimum,
-        "prod" | "product" | "algebraic_product" => TNorm::Product,
-        "bounded_difference" => TNorm::BoundedDifference,
-        "drastic_product" => TNorm::DrasticProduct,
-        "einstein_product" => TNorm::EinsteinProduct,
-        "hamacher_product" => TNorm::HamacherProduct,
-        "nilpotent_minimum" => TNorm::NilpotentMinimum,
-        _ => return None,
-    })
+    TNorm::ALL
+        .into_iter()
+        .find(|t| tnorm_names(*t).contains(&name))
 }
 
 fn snorm(name: &str) -> Option<SNorm> {
-    Some(match name {
-        "max" | "maximum" => SNorm::Maximum,
-        "probor" | "algebraic_sum" => SNorm::ProbabilisticSum,
-        "sum" => SNorm::Sum,
-        "bounded_sum" => SNorm::BoundedSum,
-        "drastic_sum" => SNorm::DrasticSum,
-        "einstein_sum" => SNorm::EinsteinSum,
-        "hamacher_sum" => SNorm::HamacherSum,
-        "nilpotent_maximum" => SNorm::NilpotentMaximum,
-        _ => return None,
-    })
+    SNorm::ALL
+        .into_iter()
+        .find(|t| snorm_names(*t).contains(&name))
 }
 
 fn tnorm_name(t: TNorm) -> &'static str {
-    match t {
-        TNorm::Minimum => "min",
-        TNorm::Product => "prod",
-        TNorm::BoundedDifference => "bounded_difference",
-        TNorm::DrasticProduct => "drastic_product",
-        TNorm::EinsteinProduct => "einstein_product",
-        TNorm::HamacherProduct => "hamacher_product",
-        TNorm::NilpotentMinimum => "nilpotent_minimum",
-    }
+    tnorm_names(t)[0]
 }
 
 fn snorm_name(s: SNorm) -> &'static str {
-    match s {
-        SNorm::Maximum => "max",
-        SNorm::ProbabilisticSum => "probor",
-        SNorm::Sum => "sum",
-        SNorm::BoundedSum => "bounded_sum",
-        SNorm::DrasticSum => "drastic_sum",
-        SNorm::EinsteinSum => "einstein_sum",
-        SNorm::HamacherSum => "hamacher_sum",
-        SNorm::NilpotentMaximum => "nilpotent_maximum",
-    }
+    snorm_names(s)[0]
 }
 
 /// `'text'` or `text`.
@@ -158,6 +167,15 @@ const SHAPES: &[ShapeName] = &[
     ("constant", "constant", &[0]),
 ];
 
+/// The shapes without a row in [`SHAPES`]: written by their own code (`mf_text`), or with no
+/// `.fis` form at all (writing one is an error that names it).
+#[cfg(test)]
+const WRITTEN_OTHERWISE: &[&str] = &["rectangle", "linear"];
+#[cfg(test)]
+const NO_FORM: &[&str] = &[
+    "ramp", "concave", "cosine", "spike", "discrete", "function", "scaled",
+];
+
 fn mf(kind: &str, p: &[f64], line: usize, col: usize, n_inputs: usize) -> Result<M> {
     let count = |n: usize| {
         located(
@@ -170,9 +188,9 @@ fn mf(kind: &str, p: &[f64], line: usize, col: usize, n_inputs: usize) -> Result
         if p.len() != n_inputs + 1 {
             return Err(count(n_inputs + 1));
         }
-        return Ok(M::Linear {
+        return Ok(M::Linear(Linear {
             coefficients: p.to_vec(),
-        });
+        }));
     }
     match shape_from(SHAPES, kind, p) {
         Some(Ok(f)) => Ok(f),
@@ -404,23 +422,19 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         s_op("AggMethod", "max")?
     };
     let (dname, dline, dcol) = op("DefuzzMethod", if sugeno { "wtaver" } else { "centroid" });
-    let samples = Integration::Samples {
-        points: MATLAB_POINTS,
+    let Some(method) = Method::ALL.into_iter().find(|m| method_name(*m) == dname) else {
+        return Err(located(
+            dline,
+            dcol,
+            format!("DefuzzMethod: unknown method `{dname}`"),
+        ));
     };
-    let (method, integration) = match dname.as_str() {
-        "centroid" => (Method::Centroid, samples),
-        "bisector" => (Method::Bisector, samples),
-        "mom" => (Method::MeanOfMaximum, samples),
-        "som" => (Method::SmallestOfMaximum, samples),
-        "lom" => (Method::LargestOfMaximum, samples),
-        "wtaver" => (Method::WeightedAverage, Integration::Exact),
-        "wtsum" => (Method::WeightedSum, Integration::Exact),
-        other => {
-            return Err(located(
-                dline,
-                dcol,
-                format!("DefuzzMethod: unknown method `{other}`"),
-            ));
+    // MATLAB samples the integral defuzzifiers' set at 101 points.
+    let integration = if method.is_weighted() {
+        Integration::Exact
+    } else {
+        Integration::Samples {
+            points: MATLAB_POINTS,
         }
     };
     if sugeno != method.is_weighted() {
@@ -600,8 +614,10 @@ fn num(x: f64) -> String {
 fn mf_text(f: &M) -> Option<(&'static str, Vec<f64>)> {
     match f {
         // trapmf with vertical sides is the same function.
-        M::Rectangle { start, end } => Some(("trapmf", alloc::vec![*start, *start, *end, *end])),
-        M::Linear { coefficients } => Some(("linear", coefficients.clone())),
+        M::Rectangle(Rectangle { start, end }) => {
+            Some(("trapmf", alloc::vec![*start, *start, *end, *end]))
+        }
+        M::Linear(Linear { coefficients }) => Some(("linear", coefficients.clone())),
         _ => shape_to(SHAPES, f),
     }
 }
@@ -749,15 +765,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
             "a Sugeno .fis weighs every rule (its activations add up): a Takagi-Sugeno output aggregating otherwise cannot be written".into(),
         ));
     }
-    let defuzz = match method {
-        Method::Centroid => "centroid",
-        Method::Bisector => "bisector",
-        Method::MeanOfMaximum => "mom",
-        Method::SmallestOfMaximum => "som",
-        Method::LargestOfMaximum => "lom",
-        Method::WeightedAverage => "wtaver",
-        Method::WeightedSum => "wtsum",
-    };
+    let defuzz = method_name(method);
     let mut s = String::new();
     let _ = writeln!(s, "[System]");
     let _ = writeln!(s, "Name='{}'", spec.name);
@@ -871,4 +879,47 @@ pub fn notes(spec: &EngineSpec) -> Vec<String> {
 /// Reads a `.fis` system from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
     parse(&super::read_text(path.as_ref())?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every shape has a `.fis` name, its own code, or is known to have no `.fis` form: a new
+    /// shape fails here until it is one of the three.
+    #[test]
+    fn every_shape_has_a_fis_decision() {
+        for kind in M::KINDS {
+            let places = [
+                SHAPES.iter().any(|s| s.1 == *kind),
+                WRITTEN_OTHERWISE.contains(kind),
+                NO_FORM.contains(kind),
+            ];
+            assert_eq!(
+                places.iter().filter(|p| **p).count(),
+                1,
+                "`{kind}`: give it a row in fis::SHAPES, or list it in WRITTEN_OTHERWISE or NO_FORM"
+            );
+        }
+    }
+
+    /// Every norm and method is read back by the name it is written with.
+    #[test]
+    fn names_round_trip() {
+        for t in TNorm::ALL {
+            assert_eq!(tnorm(tnorm_name(t)), Some(t));
+        }
+        for s in SNorm::ALL {
+            assert_eq!(snorm(snorm_name(s)), Some(s));
+        }
+        for m in Method::ALL {
+            assert!(
+                Method::ALL
+                    .iter()
+                    .filter(|n| method_name(**n) == method_name(m))
+                    .count()
+                    == 1
+            );
+        }
+    }
 }

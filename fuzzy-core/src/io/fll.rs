@@ -22,6 +22,7 @@ use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction as M;
+use crate::membership::shapes::{Discrete, Function, Linear, Scaled};
 use crate::norm::{SNorm, TNorm};
 use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
 use alloc::format;
@@ -51,6 +52,11 @@ const SHAPES: &[ShapeName] = &[
     ("Constant", "constant", &[0]),
 ];
 
+/// The shapes without a row in [`SHAPES`], which `term` and `term_body` read and write by
+/// their own code (a list of points or coefficients, a formula, a height).
+#[cfg(test)]
+const WRITTEN_OTHERWISE: &[&str] = &["discrete", "linear", "function", "scaled"];
+
 /// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
 pub const DEFAULT_RESOLUTION: usize = 100;
 
@@ -75,60 +81,77 @@ struct Block {
     activation: Option<Activation>,
 }
 
-fn tnorm(name: &str) -> Option<Option<TNorm>> {
-    Some(Some(match name {
-        "none" | "" => return Some(None),
-        "Minimum" => TNorm::Minimum,
-        "AlgebraicProduct" => TNorm::Product,
-        "BoundedDifference" => TNorm::BoundedDifference,
-        "DrasticProduct" => TNorm::DrasticProduct,
-        "EinsteinProduct" => TNorm::EinsteinProduct,
-        "HamacherProduct" => TNorm::HamacherProduct,
-        "NilpotentMinimum" => TNorm::NilpotentMinimum,
-        _ => return None,
-    }))
-}
-
-fn snorm(name: &str) -> Option<Option<SNorm>> {
-    Some(Some(match name {
-        "none" | "" => return Some(None),
-        "Maximum" => SNorm::Maximum,
-        "AlgebraicSum" => SNorm::ProbabilisticSum,
-        // fuzzylite 6 and 7 compute NormalizedSum as (a + b) / max(1, a + b): BoundedSum.
-        "BoundedSum" | "NormalizedSum" => SNorm::BoundedSum,
-        "DrasticSum" => SNorm::DrasticSum,
-        "EinsteinSum" => SNorm::EinsteinSum,
-        "HamacherSum" => SNorm::HamacherSum,
-        "NilpotentMaximum" => SNorm::NilpotentMaximum,
-        "UnboundedSum" => SNorm::Sum,
-        _ => return None,
-    }))
-}
-
-/// fuzzylite's name of a t-norm.
-pub fn tnorm_name(t: TNorm) -> &'static str {
+/// fuzzylite's names of a t-norm: the one it writes, then any other it reads.
+fn tnorm_names(t: TNorm) -> &'static [&'static str] {
     match t {
-        TNorm::Minimum => "Minimum",
-        TNorm::Product => "AlgebraicProduct",
-        TNorm::BoundedDifference => "BoundedDifference",
-        TNorm::DrasticProduct => "DrasticProduct",
-        TNorm::EinsteinProduct => "EinsteinProduct",
-        TNorm::HamacherProduct => "HamacherProduct",
-        TNorm::NilpotentMinimum => "NilpotentMinimum",
+        TNorm::Minimum => &["Minimum"],
+        TNorm::Product => &["AlgebraicProduct"],
+        TNorm::BoundedDifference => &["BoundedDifference"],
+        TNorm::DrasticProduct => &["DrasticProduct"],
+        TNorm::EinsteinProduct => &["EinsteinProduct"],
+        TNorm::HamacherProduct => &["HamacherProduct"],
+        TNorm::NilpotentMinimum => &["NilpotentMinimum"],
     }
 }
 
-/// fuzzylite's name of an s-norm.
-pub fn snorm_name(s: SNorm) -> &'static str {
+/// fuzzylite's names of an s-norm: the one it writes, then any other it reads.
+fn snorm_names(s: SNorm) -> &'static [&'static str] {
     match s {
-        SNorm::Maximum => "Maximum",
-        SNorm::ProbabilisticSum => "AlgebraicSum",
-        SNorm::BoundedSum => "BoundedSum",
-        SNorm::DrasticSum => "DrasticSum",
-        SNorm::EinsteinSum => "EinsteinSum",
-        SNorm::HamacherSum => "HamacherSum",
-        SNorm::NilpotentMaximum => "NilpotentMaximum",
-        SNorm::Sum => "UnboundedSum",
+        SNorm::Maximum => &["Maximum"],
+        SNorm::ProbabilisticSum => &["AlgebraicSum"],
+        // fuzzylite 6 and 7 compute NormalizedSum as (a + b) / max(1, a + b): BoundedSum.
+        SNorm::BoundedSum => &["BoundedSum", "NormalizedSum"],
+        SNorm::DrasticSum => &["DrasticSum"],
+        SNorm::EinsteinSum => &["EinsteinSum"],
+        SNorm::HamacherSum => &["HamacherSum"],
+        SNorm::NilpotentMaximum => &["NilpotentMaximum"],
+        SNorm::Sum => &["UnboundedSum"],
+    }
+}
+
+/// A norm by its fuzzylite name: `Some(None)` for none (`none` or empty), `None` if unknown.
+fn norm<N: Copy>(
+    all: &[N],
+    names: fn(N) -> &'static [&'static str],
+    name: &str,
+) -> Option<Option<N>> {
+    if name == "none" || name.is_empty() {
+        return Some(None);
+    }
+    all.iter()
+        .copied()
+        .find(|n| names(*n).contains(&name))
+        .map(Some)
+}
+
+fn tnorm(name: &str) -> Option<Option<TNorm>> {
+    norm(&TNorm::ALL, tnorm_names, name)
+}
+
+fn snorm(name: &str) -> Option<Option<SNorm>> {
+    norm(&SNorm::ALL, snorm_names, name)
+}
+
+/// fuzzylite's name of a t-norm.
+fn tnorm_name(t: TNorm) -> &'static str {
+    tnorm_names(t)[0]
+}
+
+/// fuzzylite's name of an s-norm.
+fn snorm_name(s: SNorm) -> &'static str {
+    snorm_names(s)[0]
+}
+
+/// fuzzylite's name of a defuzzifier.
+fn method_name(m: Method) -> &'static str {
+    match m {
+        Method::Centroid => "Centroid",
+        Method::Bisector => "Bisector",
+        Method::SmallestOfMaximum => "SmallestOfMaximum",
+        Method::MeanOfMaximum => "MeanOfMaximum",
+        Method::LargestOfMaximum => "LargestOfMaximum",
+        Method::WeightedAverage => "WeightedAverage",
+        Method::WeightedSum => "WeightedSum",
     }
 }
 
@@ -164,7 +187,7 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
         }
         return Ok(TermSpec {
             name: name.into(),
-            function: M::Function { expression },
+            function: M::Function(Function { expression }),
         });
     }
     let mut p = Vec::new();
@@ -183,11 +206,11 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
             if p.len() % 2 == 1 {
                 height = p.pop();
             }
-            M::Discrete {
+            M::Discrete(Discrete {
                 points: p.chunks(2).map(|c| [c[0], c[1]]).collect(),
-            }
+            })
         }
-        "Linear" => M::Linear { coefficients: p },
+        "Linear" => M::Linear(Linear { coefficients: p }),
         _ => match shape_from(SHAPES, kind, &p) {
             Some(Ok(f)) => f,
             Some(Err(n)) => {
@@ -210,10 +233,10 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
         },
     };
     let function = match height {
-        Some(height) if height != 1.0 => M::Scaled {
+        Some(height) if height != 1.0 => M::Scaled(Scaled {
             height,
             function: alloc::boxed::Box::new(function),
-        },
+        }),
         _ => function,
     };
     Ok(TermSpec {
@@ -228,48 +251,39 @@ fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifie
         return Ok(None);
     };
     let arg = w.next();
-    let method = match name {
-        "none" => return Ok(None),
-        "Centroid" => Method::Centroid,
-        "Bisector" => Method::Bisector,
-        "SmallestOfMaximum" => Method::SmallestOfMaximum,
-        "MeanOfMaximum" => Method::MeanOfMaximum,
-        "LargestOfMaximum" => Method::LargestOfMaximum,
-        "WeightedAverage" | "WeightedSum" => {
-            match arg {
-                None | Some("TakagiSugeno") | Some("Automatic") => {}
-                Some("Tsukamoto") => {
-                    return Err(located(
-                        line,
-                        col,
-                        "Tsukamoto defuzzification is not supported",
-                    ));
-                }
-                Some(other) => {
-                    return Err(located(
-                        line,
-                        col,
-                        format!("unknown weighted defuzzifier type `{other}`"),
-                    ));
-                }
-            }
-            return Ok(Some(Defuzzifier {
-                method: if name == "WeightedAverage" {
-                    Method::WeightedAverage
-                } else {
-                    Method::WeightedSum
-                },
-                integration: Integration::Exact,
-            }));
-        }
-        other => {
-            return Err(located(
-                line,
-                col,
-                format!("unknown or unsupported defuzzifier `{other}`"),
-            ));
-        }
+    if name == "none" {
+        return Ok(None);
+    }
+    let Some(method) = Method::ALL.into_iter().find(|m| method_name(*m) == name) else {
+        return Err(located(
+            line,
+            col,
+            format!("unknown or unsupported defuzzifier `{name}`"),
+        ));
     };
+    if method.is_weighted() {
+        match arg {
+            None | Some("TakagiSugeno") | Some("Automatic") => {}
+            Some("Tsukamoto") => {
+                return Err(located(
+                    line,
+                    col,
+                    "Tsukamoto defuzzification is not supported",
+                ));
+            }
+            Some(other) => {
+                return Err(located(
+                    line,
+                    col,
+                    format!("unknown weighted defuzzifier type `{other}`"),
+                ));
+            }
+        }
+        return Ok(Some(Defuzzifier {
+            method,
+            integration: Integration::Exact,
+        }));
+    }
     let cells = match arg {
         None => DEFAULT_RESOLUTION,
         Some(r) => match r.parse::<usize>() {
@@ -634,13 +648,15 @@ fn term_line(t: &TermSpec) -> Result<String> {
 fn term_body(f: &M) -> Option<String> {
     let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
     Some(match f {
-        M::Discrete { points } => {
+        M::Discrete(Discrete { points }) => {
             let flat: Vec<f64> = points.iter().flatten().copied().collect();
             format!("Discrete {}", p(&flat))
         }
-        M::Linear { coefficients } => format!("Linear {}", p(coefficients)),
-        M::Function { expression } => format!("Function {expression}"),
-        M::Scaled { height, function } => format!("{} {}", term_body(function)?, num(*height)),
+        M::Linear(Linear { coefficients }) => format!("Linear {}", p(coefficients)),
+        M::Function(Function { expression }) => format!("Function {expression}"),
+        M::Scaled(Scaled { height, function }) => {
+            format!("{} {}", term_body(function)?, num(*height))
+        }
         // Every other shape has its fuzzylite name.
         _ => {
             let (name, params) = shape_to(SHAPES, f)?;
@@ -678,14 +694,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
     for v in &spec.outputs {
         let d = v.defuzzifier;
         let defuzz = if d.method.is_weighted() {
-            format!(
-                "{} TakagiSugeno",
-                if d.method == Method::WeightedAverage {
-                    "WeightedAverage"
-                } else {
-                    "WeightedSum"
-                }
-            )
+            format!("{} TakagiSugeno", method_name(d.method))
         } else {
             let Integration::Midpoint { cells } = d.integration else {
                 return Err(Error::Unsupported(format!(
@@ -693,14 +702,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
                     v.name
                 )));
             };
-            let name = match d.method {
-                Method::Centroid => "Centroid",
-                Method::Bisector => "Bisector",
-                Method::SmallestOfMaximum => "SmallestOfMaximum",
-                Method::MeanOfMaximum => "MeanOfMaximum",
-                _ => "LargestOfMaximum",
-            };
-            format!("{name} {cells}")
+            format!("{} {cells}", method_name(d.method))
         };
         let aggregation = if d.method.is_weighted() && v.aggregation == SNorm::Sum {
             "none"
@@ -760,4 +762,37 @@ pub fn notes(spec: &EngineSpec) -> Vec<String> {
         }
     }
     n
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every shape has a fuzzylite name, or its own code: a new shape fails here until it
+    /// has one of the two.
+    #[test]
+    fn every_shape_has_a_fll_form() {
+        for kind in M::KINDS {
+            let named = SHAPES.iter().any(|s| s.1 == *kind);
+            assert!(
+                named != WRITTEN_OTHERWISE.contains(kind),
+                "`{kind}`: give it a row in fll::SHAPES or list it in WRITTEN_OTHERWISE"
+            );
+        }
+    }
+
+    /// Every norm and defuzzifier is read back by the name it is written with.
+    #[test]
+    fn names_round_trip() {
+        for t in TNorm::ALL {
+            assert_eq!(tnorm(tnorm_name(t)), Some(Some(t)));
+        }
+        for s in SNorm::ALL {
+            assert_eq!(snorm(snorm_name(s)), Some(Some(s)));
+        }
+        for m in Method::ALL {
+            let d = defuzzifier(method_name(m), 1, 1).unwrap().unwrap();
+            assert_eq!(d.method, m);
+        }
+    }
 }
