@@ -57,18 +57,9 @@ fn fuzzylite_examples(c: &mut Criterion) {
     ] {
         let spec = fuzzy_core::io::fll::read_file(dir.join(format!("{name}.fll"))).expect("fll");
         let engine = Engine::new(spec).expect("engine");
-        let text = std::fs::read_to_string(dir.join(format!("{name}.fld"))).expect("fld");
+        let data = fuzzy_core::io::fld::read_file(dir.join(format!("{name}.fld"))).expect("fld");
         let ni = engine.input_count();
-        let points: Vec<Vec<f64>> = text
-            .lines()
-            .skip(1)
-            .map(|l| {
-                l.split_whitespace()
-                    .take(ni)
-                    .map(|w| w.parse().expect("number"))
-                    .collect()
-            })
-            .collect();
+        let points: Vec<Vec<f64>> = data.rows.iter().map(|r| r[..ni].to_vec()).collect();
         let mut scratch = engine.scratch();
         let mut out = vec![0.0; engine.output_count()];
         let mut i = 0usize;

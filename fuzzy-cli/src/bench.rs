@@ -1,5 +1,6 @@
 //! `fuzzy bench`: the cost of one evaluation, as fuzzylite's own benchmark reports it.
 
+use crate::error::{CliError, Result};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -18,18 +19,18 @@ pub struct Args {
     #[arg(long, default_value_t = 10)]
     runs: usize,
     #[command(flatten)]
-    load: crate::Load,
+    load: crate::load::Load,
 }
 
 /// Runs the command: prints one JSON line.
-pub fn run(args: &Args) -> Result<(), String> {
-    let engine = crate::load_engine(&args.engine, &args.load)?;
+pub fn run(args: &Args) -> Result {
+    if args.runs == 0 {
+        return Err(CliError::usage("--runs must be at least 1"));
+    }
+    let engine = args.load.engine(&args.engine)?;
     let points = crate::points::read(&engine, &args.input, args.input_format)?;
     if points.rows.is_empty() {
-        return Err(format!("{}: no points", points.source));
-    }
-    if args.runs == 0 {
-        return Err("--runs must be at least 1".into());
+        return Err(CliError::input(format!("{}: no points", points.source)));
     }
     let mut scratch = engine.scratch();
     let mut out = vec![0.0; engine.output_count()];
@@ -37,7 +38,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     for (row, line) in points.rows.iter().zip(&points.lines) {
         engine
             .evaluate(row, &mut out, &mut scratch)
-            .map_err(|e| format!("{} line {line}: {e}", points.source))?;
+            .map_err(|e| CliError::input(format!("{} line {line}: {e}", points.source)))?;
     }
     let mut sink = 0.0;
     let mut per_run = Vec::with_capacity(args.runs);

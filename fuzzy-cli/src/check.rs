@@ -1,9 +1,28 @@
 //! `fuzzy check`: validate an engine and describe it, with the terms no rule uses and the rules
 //! that can never fire.
 
+use crate::error::Result;
+use crate::load::Load;
 use fuzzy_core::{Antecedent, Hedge};
 use fuzzy_core::{Engine, EngineSpec, MembershipFunction};
 use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `fuzzy check`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The rule base (.yaml, .fll or .fis).
+    engine: PathBuf,
+    #[command(flatten)]
+    load: Load,
+}
+
+/// Runs the command: prints the report.
+pub fn run(args: &Args) -> Result {
+    let engine = args.load.engine(&args.engine)?;
+    print!("{}", report(&engine));
+    Ok(())
+}
 
 /// How many points per variable the never-fires analysis samples (plus each term's knots).
 const SAMPLES: usize = 2001;
@@ -81,8 +100,8 @@ fn used_terms(a: &Antecedent, out: &mut Vec<(String, String)>) {
     }
 }
 
-/// The report, or the validation error.
-pub fn report(engine: &Engine) -> Result<String, String> {
+/// The report of a valid engine.
+pub fn report(engine: &Engine) -> String {
     let spec = engine.spec();
     let mut s = String::new();
     let _ = writeln!(s, "engine `{}`: valid", spec.name);
@@ -162,5 +181,5 @@ pub fn report(engine: &Engine) -> Result<String, String> {
             let _ = writeln!(s, "{n}");
         }
     }
-    Ok(s)
+    s
 }

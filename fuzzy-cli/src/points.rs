@@ -2,9 +2,11 @@
 //! line of names, space-separated values, `#` comments), from a file or stdin; results written
 //! back in either form.
 
+use crate::error::{CliError, Result};
 use crate::number::g17;
 use fuzzy_core::Engine;
-use std::io::{BufRead, Read};
+use fuzzy_core::io::fld::Dataset;
+use std::io::Read;
 use std::path::Path;
 
 /// A table format for points.
@@ -38,7 +40,7 @@ pub struct Points {
 
 /// Reads points for `engine`. Columns name inputs (any order); columns that name outputs (a
 /// dataset with its expected values) are skipped; any other name is an error.
-pub fn read(engine: &Engine, path: &Path, format: Option<Table>) -> Result<Points, String> {
+pub fn read(engine: &Engine, path: &Path, format: Option<Table>) -> Result<Points> {
     let stdin = path == Path::new("-");
     let source = if stdin {
         "stdin".to_string()
@@ -47,95 +49,87 @@ pub fn read(engine: &Engine, path: &Path, format: Option<Table>) -> Result<Point
     };
     let format = format.unwrap_or(if stdin { Table::Csv } else { Table::of(path) });
     let mut text = String::new();
+    let bad = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
     if stdin {
         std::io::stdin()
             .lock()
-            .take(fuzzy_core::io::yaml::MAX_BYTES as u64 * 16)
+            .take(fuzzy_core::io::fld::MAX_BYTES as u64)
             .read_to_string(&mut text)
-            .map_err(|e| format!("{source}: {e}"))?;
+            .map_err(|e| bad(&e))?;
     } else {
-        text = std::fs::read_to_string(path).map_err(|e| format!("{source}: {e}"))?;
+        text = std::fs::read_to_string(path).map_err(|e| bad(&e))?;
     }
-    let mut header: Option<(usize, Vec<String>)> = None;
-    let mut records: Vec<(usize, Vec<String>)> = Vec::new();
-    match format {
-        Table::Csv => {
-            let mut reader = csv::ReaderBuilder::new()
-                .trim(csv::Trim::All)
-                .has_headers(false)
-                .flexible(true)
-                .from_reader(text.as_bytes());
-            for rec in reader.records() {
-                let rec = rec.map_err(|e| format!("{source}: {e}"))?;
-                let line = rec.position().map_or(0, |p| p.line() as usize);
-                let fields: Vec<String> = rec.iter().map(String::from).collect();
-                if header.is_none() {
-                    header = Some((line, fields));
-                } else {
-                    records.push((line, fields));
-                }
-            }
-        }
-        Table::Fld => {
-            for (i, l) in text.as_bytes().lines().enumerate() {
-                let l = l.map_err(|e| format!("{source}: {e}"))?;
-                let l = l.split('#').next().unwrap_or("").trim().to_string();
-                if l.is_empty() {
-                    continue;
-                }
-                let fields: Vec<String> = l.split_whitespace().map(String::from).collect();
-                if header.is_none() {
-                    header = Some((i + 1, fields));
-                } else {
-                    records.push((i + 1, fields));
-                }
-            }
-        }
-    }
-    let Some((_, names)) = header else {
-        return Err(format!(
-            "{source}: empty (expected a header naming the inputs)"
-        ));
+    let table = match format {
+        Table::Csv => csv_table(&text).map_err(|e| CliError::input(format!("{source}{e}")))?,
+        Table::Fld => fuzzy_core::io::fld::parse(&text).map_err(|e| bad(&e))?,
     };
     let mut column_of = vec![usize::MAX; engine.input_count()];
-    for (c, name) in names.iter().enumerate() {
+    for (c, name) in table.names.iter().enumerate() {
         match engine.input_index(name) {
             Some(i) if column_of[i] == usize::MAX => column_of[i] = c,
-            Some(_) => return Err(format!("{source}: column `{name}` appears twice")),
+            Some(_) => return Err(bad(&format!("column `{name}` appears twice"))),
             None if engine.output_index(name).is_some() => {}
             None => {
                 let inputs: Vec<&str> = engine.input_names().collect();
-                return Err(format!(
-                    "{source}: column `{name}` is not a variable of the engine (inputs: {})",
+                return Err(bad(&format!(
+                    "column `{name}` is not a variable of the engine (inputs: {})",
                     inputs.join(", ")
-                ));
+                )));
             }
         }
     }
     if let Some(i) = column_of.iter().position(|&c| c == usize::MAX) {
         let name = engine.input_names().nth(i).unwrap_or("?");
-        return Err(format!("{source}: no column for input `{name}`"));
+        return Err(bad(&format!("no column for input `{name}`")));
     }
-    let mut rows = Vec::with_capacity(records.len());
-    let mut lines = Vec::with_capacity(records.len());
-    for (line, fields) in records {
-        let mut row = Vec::with_capacity(column_of.len());
-        for &c in &column_of {
-            let field = fields.get(c).map(String::as_str).unwrap_or("");
-            row.push(
-                field
-                    .parse::<f64>()
-                    .map_err(|_| format!("{source} line {line}: `{field}` is not a number"))?,
-            );
-        }
-        rows.push(row);
-        lines.push(line);
-    }
+    let rows = table
+        .rows
+        .iter()
+        .map(|r| column_of.iter().map(|&c| r[c]).collect())
+        .collect();
     Ok(Points {
         rows,
         source,
-        lines,
+        lines: table.lines,
     })
+}
+
+/// A CSV table as a dataset: a header, then numbers. The error begins with its place (` line
+/// N: `), to follow the source's name.
+fn csv_table(text: &str) -> std::result::Result<Dataset, String> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut names: Option<Vec<String>> = None;
+    let (mut rows, mut lines) = (Vec::new(), Vec::new());
+    for rec in reader.records() {
+        let rec = rec.map_err(|e| format!(": {e}"))?;
+        let line = rec.position().map_or(0, |p| p.line() as usize);
+        let Some(header) = &names else {
+            names = Some(rec.iter().map(String::from).collect());
+            continue;
+        };
+        if rec.len() != header.len() {
+            return Err(format!(
+                " line {line}: {} fields, but the header names {} columns",
+                rec.len(),
+                header.len()
+            ));
+        }
+        let row = rec
+            .iter()
+            .map(|f| {
+                f.parse::<f64>()
+                    .map_err(|_| format!(" line {line}: `{f}` is not a number"))
+            })
+            .collect::<std::result::Result<Vec<f64>, String>>()?;
+        rows.push(row);
+        lines.push(line);
+    }
+    let names = names.ok_or_else(|| ": empty (expected a header naming the inputs)".to_string())?;
+    Ok(Dataset { names, rows, lines })
 }
 
 /// Writes a header or a row in a table format.

@@ -1,5 +1,6 @@
 //! `fuzzy stability`: the linearised loop of a plant and the gains `K1`, `K2`.
 
+use crate::error::{CliError, Result};
 use fuzzy_pi::stability::{self, LoopForm, Time};
 use fuzzy_pi::state_space::PlantFile;
 use std::io::Write;
@@ -29,9 +30,9 @@ pub struct Args {
     map: Option<String>,
 }
 
-fn axis(s: &str) -> Result<Vec<f64>, String> {
+fn axis(s: &str) -> Result<Vec<f64>> {
     let parts: Vec<&str> = s.split(':').collect();
-    let bad = || format!("--map: `{s}` is not MIN:MAX:N");
+    let bad = || CliError::usage(format!("--map: `{s}` is not MIN:MAX:N"));
     if parts.len() != 3 {
         return Err(bad());
     }
@@ -41,9 +42,9 @@ fn axis(s: &str) -> Result<Vec<f64>, String> {
     );
     let n: usize = parts[2].trim().parse().map_err(|_| bad())?;
     if !(lo.is_finite() && hi.is_finite()) || n == 0 || n > 100_000 {
-        return Err(format!(
+        return Err(CliError::usage(format!(
             "--map: `{s}` needs finite bounds and 1 <= N <= 100000"
-        ));
+        )));
     }
     Ok((0..n)
         .map(|i| {
@@ -57,12 +58,12 @@ fn axis(s: &str) -> Result<Vec<f64>, String> {
 }
 
 /// Runs the subcommand.
-pub fn run(args: &Args) -> Result<(), String> {
+pub fn run(args: &Args) -> Result {
     let text = std::fs::read_to_string(&args.plant)
-        .map_err(|e| format!("{}: {e}", args.plant.display()))?;
+        .map_err(|e| CliError::input(format!("{}: {e}", args.plant.display())))?;
     let plant = PlantFile::parse(&text)
         .and_then(|f| f.to_state_space())
-        .map_err(|e| format!("{}: {e}", args.plant.display()))?;
+        .map_err(|e| CliError::input(format!("{}: {e}", args.plant.display())))?;
     let form = if args.form == "paper" {
         LoopForm::Paper
     } else {
@@ -74,13 +75,13 @@ pub fn run(args: &Args) -> Result<(), String> {
     };
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
-    let io = |e: std::io::Error| format!("writing output: {e}");
+    let io = CliError::writing;
     if let Some(map) = &args.map {
-        let (a, b) = map
-            .split_once(',')
-            .ok_or_else(|| format!("--map: `{map}` is not K1MIN:K1MAX:N,K2MIN:K2MAX:N"))?;
+        let (a, b) = map.split_once(',').ok_or_else(|| {
+            CliError::usage(format!("--map: `{map}` is not K1MIN:K1MAX:N,K2MIN:K2MAX:N"))
+        })?;
         let points = stability::region(&plant, &axis(a)?, &axis(b)?, form, time)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| CliError::input(e.to_string()))?;
         writeln!(out, "k1,k2,stable,margin").map_err(io)?;
         for p in points {
             writeln!(
@@ -96,9 +97,10 @@ pub fn run(args: &Args) -> Result<(), String> {
         return Ok(());
     }
     let (Some(k1), Some(k2)) = (args.k1, args.k2) else {
-        return Err("give --k1 and --k2, or --map".into());
+        return Err(CliError::usage("give --k1 and --k2, or --map"));
     };
-    let report = stability::analyse(&plant, k1, k2, form, time).map_err(|e| e.to_string())?;
-    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+    let report = stability::analyse(&plant, k1, k2, form, time)
+        .map_err(|e| CliError::input(e.to_string()))?;
+    let json = serde_json::to_string_pretty(&report).map_err(|e| CliError::input(e.to_string()))?;
     writeln!(out, "{json}").map_err(io)
 }

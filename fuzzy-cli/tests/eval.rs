@@ -120,6 +120,8 @@ fn numbers_read_back_to_the_same_bits() {
     }
 }
 
+/// The command fails with exit code `code` (1: bad input, 2: bad usage) and a message on stderr
+/// that says `needle`, one line unless clap wrote it.
 fn fails_with(args: &[&str], code: i32, needle: &str) {
     let out = fuzzy(args);
     assert_eq!(
@@ -130,7 +132,8 @@ fn fails_with(args: &[&str], code: i32, needle: &str) {
     );
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains(needle), "{args:?}: {err}");
-    if code == 1 {
+    if code == 1 || err.starts_with("fuzzy: ") {
+        // Ours are one line; clap's own usage messages are several.
         assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
     }
 }
@@ -153,6 +156,11 @@ fn bad_input_is_one_line_and_exit_code_1() {
             "column `ECC` is not a variable of the engine",
         ),
         ("missing_column.csv", "E\n1\n", "no column for input `EC`"),
+        (
+            "short_row.csv",
+            "E,EC\n1,2\n3\n",
+            "line 3: 1 fields, but the header names 2 columns",
+        ),
         ("nan.csv", "E,EC\nnan,0\n", "input `E` is NaN"),
     ] {
         let path = dir.join(name);
@@ -174,7 +182,7 @@ fn bad_input_is_one_line_and_exit_code_1() {
             "--defuzzifier",
             "median",
         ],
-        1,
+        2,
         "unknown defuzzifier",
     );
     fails_with(
@@ -300,6 +308,6 @@ fn stability_report_and_map() {
     assert_eq!(csv.lines().next(), Some("k1,k2,stable,margin"));
     assert_eq!(csv.lines().count(), 10);
     assert!(csv.contains("50,0,true,"), "{csv}");
-    fails_with(&["stability", plant, "--map", "0:1"], 1, "K1MIN:K1MAX:N");
+    fails_with(&["stability", plant, "--map", "0:1"], 2, "K1MIN:K1MAX:N");
     fails_with(&["stability", plant], 2, "--k1");
 }

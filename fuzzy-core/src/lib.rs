@@ -34,27 +34,28 @@ extern crate alloc;
 
 mod activation;
 mod aggregate;
-pub mod defuzz;
+mod defuzz;
 mod engine;
-pub mod error;
-pub mod expression;
+mod error;
+mod expression;
 mod hedge;
 #[cfg(feature = "std")]
 pub mod io;
 pub mod math;
 mod membership;
-pub mod norm;
+mod norm;
 #[cfg(feature = "plot")]
 pub mod plot;
 mod rule;
-pub mod spec;
-pub mod surface;
+mod spec;
+mod surface;
 
 pub use defuzz::{Defuzzifier, Integration, Method};
 
 pub use activation::{Activation, Comparison};
 pub use engine::{Engine, Scratch};
-pub use error::{Error, Result};
+pub use error::{Error, ParameterError, Result, SyntaxError};
+pub use expression::Expression;
 pub use hedge::Hedge;
 pub use membership::{MembershipFunction, shapes};
 pub use norm::{SNorm, TNorm};
@@ -68,21 +69,3 @@ pub use surface::Surface;
 #[cfg(all(doctest, feature = "std"))]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctest;
-
-#[cfg(feature = "std")]
-impl Engine {
-    /// Parses a YAML rule base and builds the engine.
-    pub fn from_yaml_str(text: &str) -> Result<Engine> {
-        Engine::new(io::yaml::parse(text)?)
-    }
-
-    /// Reads a YAML rule base from a file and builds the engine.
-    pub fn from_yaml_file(path: impl AsRef<std::path::Path>) -> Result<Engine> {
-        Engine::new(io::yaml::read_file(path)?)
-    }
-
-    /// The engine's specification as YAML.
-    pub fn to_yaml(&self) -> Result<alloc::string::String> {
-        io::yaml::write(self.spec())
-    }
-}

@@ -30,7 +30,7 @@ impl Surface {
 }
 
 /// `n` evenly spaced points on `[lo, hi]`, both ends included.
-pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+pub(crate) fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),
         1 => vec![lo],

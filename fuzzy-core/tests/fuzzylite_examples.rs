@@ -4,6 +4,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use fuzzy_core::io::fld::{self, Dataset};
 use fuzzy_core::io::fll;
 use fuzzy_core::{Engine, EngineSpec};
 use std::path::PathBuf;
@@ -14,31 +15,8 @@ fn dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/fuzzylite-examples")
 }
 
-struct Dataset {
-    names: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
 fn dataset(name: &str) -> Dataset {
-    let text = std::fs::read_to_string(dir().join(format!("{name}.fld"))).unwrap();
-    let mut lines = text
-        .lines()
-        .map(|l| l.split('#').next().unwrap().trim())
-        .filter(|l| !l.is_empty());
-    let names = lines
-        .next()
-        .unwrap()
-        .split_whitespace()
-        .map(String::from)
-        .collect();
-    let rows = lines
-        .map(|l| {
-            l.split_whitespace()
-                .map(|w| w.parse::<f64>().unwrap())
-                .collect()
-        })
-        .collect();
-    Dataset { names, rows }
+    fld::read_file(dir().join(format!("{name}.fld"))).unwrap()
 }
 
 fn spec(name: &str) -> EngineSpec {

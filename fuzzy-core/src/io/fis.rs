@@ -878,7 +878,7 @@ pub fn notes(spec: &EngineSpec) -> Vec<String> {
 
 /// Reads a `.fis` system from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
-    parse(&super::read_text(path.as_ref())?)
+    parse(&super::read_text(path.as_ref(), MAX_BYTES)?)
 }
 
 #[cfg(test)]

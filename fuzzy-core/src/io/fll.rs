@@ -741,7 +741,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
 
 /// Reads a `.fll` engine from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
-    parse(&super::read_text(path.as_ref())?)
+    parse(&super::read_text(path.as_ref(), MAX_BYTES)?)
 }
 
 /// What writing `spec` as `.fll` says differently from the engine (each a sentence).

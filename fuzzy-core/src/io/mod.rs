@@ -1,14 +1,17 @@
-//! Reading and writing rule bases. YAML (serde_yaml) is our own format; all YAML code lives in
-//! [`yaml`], so the backend could change in one place. [`fll`] reads and writes the fuzzylite
-//! language, [`fis`] MATLAB's and Octave's `.fis`; [`Format`] picks one by file extension.
+//! Reading and writing rule bases, and datasets. YAML (serde_yaml) is our own format; all YAML
+//! code lives in [`yaml`], so the backend could change in one place. [`fll`] reads and writes
+//! the fuzzylite language, [`fis`] MATLAB's and Octave's `.fis`; [`Format`] is the one table of
+//! them (names, extensions, reader, writer). [`fld`] reads fuzzylite's datasets.
 
 pub mod fis;
+pub mod fld;
 pub mod fll;
 pub mod yaml;
 
 use crate::error::{Error, Result};
 use crate::spec::EngineSpec;
 use alloc::string::String;
+use alloc::vec::Vec;
 
 /// A rule-base file format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -22,24 +25,39 @@ pub enum Format {
 }
 
 impl Format {
-    /// The format a file name's extension says (`.yaml`/`.yml`, `.fll`, `.fis`).
-    pub fn from_path(path: &std::path::Path) -> Option<Format> {
-        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
-            "yaml" | "yml" => Some(Format::Yaml),
-            "fll" => Some(Format::Fll),
-            "fis" => Some(Format::Fis),
-            _ => None,
+    /// Every format.
+    pub const ALL: [Format; 3] = [Format::Yaml, Format::Fll, Format::Fis];
+
+    /// The format's name (`yaml`, `fll`, `fis`), then its file extensions.
+    fn names(self) -> &'static [&'static str] {
+        match self {
+            Format::Yaml => &["yaml", "yml"],
+            Format::Fll => &["fll"],
+            Format::Fis => &["fis"],
         }
     }
 
-    /// Parses a format name: `yaml`, `fll`, `fis`.
+    /// The format's name: `yaml`, `fll`, `fis`.
+    pub fn name(self) -> &'static str {
+        self.names()[0]
+    }
+
+    /// The formats' names, for a command line's choices.
+    pub fn names_all() -> Vec<&'static str> {
+        Format::ALL.iter().map(|f| f.name()).collect()
+    }
+
+    /// The format a file name's extension says (`.yaml`/`.yml`, `.fll`, `.fis`).
+    pub fn from_path(path: &std::path::Path) -> Option<Format> {
+        Format::from_name(path.extension()?.to_str()?)
+    }
+
+    /// Parses a format name or extension, in any case: `yaml`, `yml`, `fll`, `fis`.
     pub fn from_name(name: &str) -> Option<Format> {
-        match name.to_ascii_lowercase().as_str() {
-            "yaml" | "yml" => Some(Format::Yaml),
-            "fll" => Some(Format::Fll),
-            "fis" => Some(Format::Fis),
-            _ => None,
-        }
+        let lower = name.to_ascii_lowercase();
+        Format::ALL
+            .into_iter()
+            .find(|f| f.names().contains(&lower.as_str()))
     }
 
     /// Parses a document in this format.
@@ -59,16 +77,29 @@ impl Format {
             Format::Fis => fis::write(spec),
         }
     }
-}
 
-impl Format {
     /// What writing `spec` in this format says differently from the engine, one sentence each
     /// (settings the format leaves to the tool that reads it). Empty for YAML.
-    pub fn notes(self, spec: &EngineSpec) -> alloc::vec::Vec<String> {
+    pub fn notes(self, spec: &EngineSpec) -> Vec<String> {
         match self {
-            Format::Yaml => alloc::vec::Vec::new(),
+            Format::Yaml => Vec::new(),
             Format::Fll => fll::notes(spec),
             Format::Fis => fis::notes(spec),
+        }
+    }
+
+    /// The extensions of every format, for messages: `.yaml, .yml, .fll or .fis`.
+    pub fn extensions_text() -> String {
+        let all: Vec<String> = Format::ALL
+            .iter()
+            .flat_map(|f| f.names())
+            .map(|e| alloc::format!(".{e}"))
+            .collect();
+        match all.split_last() {
+            Some((last, rest)) if !rest.is_empty() => {
+                alloc::format!("{} or {last}", rest.join(", "))
+            }
+            _ => all.concat(),
         }
     }
 }
@@ -120,13 +151,14 @@ pub fn read_file(path: impl AsRef<std::path::Path>, format: Option<Format>) -> R
                 line: None,
                 column: None,
                 message: alloc::format!(
-                    "{}: unknown extension (expected .yaml, .fll or .fis, or give the format)",
-                    path.display()
+                    "{}: unknown extension (expected {}, or give the format)",
+                    path.display(),
+                    Format::extensions_text()
                 ),
             });
         }
     };
-    format.parse(&read_text(path)?)
+    format.parse(&read_text(path, yaml::MAX_BYTES)?)
 }
 
 /// A file format's name for a shape: `(the format's name, ours (the YAML type), order)`, where
@@ -177,16 +209,16 @@ pub(crate) fn located(line: usize, column: usize, message: impl Into<String>) ->
     }
 }
 
-/// A file's text, bounded in size.
-pub(crate) fn read_text(path: &std::path::Path) -> Result<String> {
+/// A file's text, at most `max` bytes.
+pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
     let err = |m: String| Error::Parse {
         line: None,
         column: None,
         message: alloc::format!("{}: {m}", path.display()),
     };
     let meta = std::fs::metadata(path).map_err(|e| err(alloc::format!("{e}")))?;
-    if meta.len() > yaml::MAX_BYTES as u64 {
-        return Err(err(alloc::format!("larger than {} bytes", yaml::MAX_BYTES)));
+    if meta.len() > max as u64 {
+        return Err(err(alloc::format!("larger than {max} bytes")));
     }
     std::fs::read_to_string(path).map_err(|e| err(alloc::format!("{e}")))
 }

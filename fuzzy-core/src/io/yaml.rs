@@ -1,6 +1,7 @@
 //! YAML rule bases: [`parse`] a string into an [`EngineSpec`], [`write()`] one back. The schema is
 //! documented, with comments, in `examples/rule-bases/paper_table1.yaml`.
 
+use crate::engine::Engine;
 use crate::error::{Error, Result};
 use crate::spec::EngineSpec;
 use alloc::string::{String, ToString};
@@ -56,5 +57,22 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
 
 /// Reads a YAML rule base from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
-    parse(&super::read_text(path.as_ref())?)
+    parse(&super::read_text(path.as_ref(), MAX_BYTES)?)
+}
+
+impl Engine {
+    /// Parses a YAML rule base and builds the engine.
+    pub fn from_yaml_str(text: &str) -> Result<Engine> {
+        Engine::new(parse(text)?)
+    }
+
+    /// Reads a YAML rule base from a file and builds the engine.
+    pub fn from_yaml_file(path: impl AsRef<std::path::Path>) -> Result<Engine> {
+        Engine::new(read_file(path)?)
+    }
+
+    /// The engine's specification as YAML.
+    pub fn to_yaml(&self) -> Result<alloc::string::String> {
+        write(self.spec())
+    }
 }

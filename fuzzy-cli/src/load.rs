@@ -1,0 +1,64 @@
+//! Reading the engine a command works on: its format (by extension or `--format`) and an
+//! optional defuzzifier override.
+
+use crate::error::{CliError, Result};
+use fuzzy_core::io::Format;
+use fuzzy_core::{Defuzzifier, Engine, EngineSpec};
+use std::path::Path;
+
+/// The formats' names, for `--format` and `--to`.
+pub fn format_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(Format::ALL.map(Format::name))
+}
+
+/// How an engine file is read: its format, and an optional defuzzifier override.
+#[derive(clap::Args)]
+pub struct Load {
+    /// The engine's format (default: by extension: .yaml/.yml, .fll, .fis).
+    #[arg(long, value_parser = format_names())]
+    format: Option<String>,
+    /// Override every output's defuzzifier: `centroid` (exact), `centroid-midpoint:N`
+    /// (fuzzylite: midpoint rule on N cells, and activations below 1e-6 do not fire, as in
+    /// fuzzylite), `centroid-trapezoid:N` (Octave), `centroid-samples:N` (MATLAB); also
+    /// bisector-, som-, mom-, lom- with the same integrations, weighted_average, weighted_sum.
+    #[arg(long)]
+    defuzzifier: Option<String>,
+}
+
+/// The format `name` names, or the one `path`'s extension says.
+pub fn format_of(path: &Path, name: Option<&str>) -> Result<Format> {
+    match name {
+        Some(n) => {
+            Format::from_name(n).ok_or_else(|| CliError::usage(format!("unknown format `{n}`")))
+        }
+        None => Format::from_path(path).ok_or_else(|| {
+            CliError::usage(format!(
+                "{}: unknown extension (use {}, or --format)",
+                path.display(),
+                Format::extensions_text()
+            ))
+        }),
+    }
+}
+
+impl Load {
+    /// Reads a rule base's specification, the defuzzifier override applied.
+    pub fn spec(&self, path: &Path) -> Result<EngineSpec> {
+        let format = format_of(path, self.format.as_deref())?;
+        let mut spec = fuzzy_core::io::read_file(path, Some(format))
+            .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+        if let Some(text) = &self.defuzzifier {
+            let d: Defuzzifier = text
+                .parse()
+                .map_err(|e| CliError::usage(format!("--defuzzifier: {e}")))?;
+            spec.use_defuzzifier(d);
+        }
+        Ok(spec)
+    }
+
+    /// Reads and builds an engine.
+    pub fn engine(&self, path: &Path) -> Result<Engine> {
+        Engine::new(self.spec(path)?)
+            .map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+    }
+}
