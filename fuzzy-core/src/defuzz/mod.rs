@@ -212,73 +212,88 @@ impl Defuzzifier {
 
 impl FromStr for Defuzzifier {
     type Err = SyntaxError;
-    fn from_str(s: &str) -> Result<Self, SyntaxError> {
-        parse(s).map_err(|message| SyntaxError::new(0, message))
-    }
-}
 
-/// Parses `METHOD[-INTEGRATION[:N]]`; the error is the message.
-fn parse(s: &str) -> Result<Defuzzifier, String> {
-    let s = s.trim();
-    let (method_s, rest) = match s.find('-') {
-        Some(i) => (&s[..i], Some(&s[i + 1..])),
-        None => (s, None),
-    };
-    let lower = method_s.to_ascii_lowercase();
-    let Some(method) = Method::ALL
-        .into_iter()
-        .find(|m| m.names().contains(&lower.as_str()))
-    else {
-        return Err(format!(
-            "unknown defuzzifier `{lower}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
-        ));
-    };
-    if method.is_weighted() && rest.is_some() {
-        return Err(format!(
-            "`{s}`: a weighted defuzzifier integrates nothing, so it takes no integration"
-        ));
-    }
-    let integration = match rest {
-        None => Integration::Exact,
-        Some(r) => {
-            let (kind, n) = match r.find(':') {
-                Some(i) => (&r[..i], Some(&r[i + 1..])),
-                None => (r, None),
-            };
-            let n = match n {
-                None => None,
-                Some(t) => Some(
-                    t.trim()
-                        .parse::<usize>()
-                        .map_err(|_| format!("`{t}` in `{s}` is not a whole number of points"))?,
+    /// Parses `METHOD[-INTEGRATION[:N]]`; the error's position is where in the trimmed text
+    /// the problem starts.
+    fn from_str(s: &str) -> Result<Self, SyntaxError> {
+        let s = s.trim();
+        let (method_s, rest) = match s.find('-') {
+            Some(i) => (&s[..i], Some(&s[i + 1..])),
+            None => (s, None),
+        };
+        let lower = method_s.to_ascii_lowercase();
+        let Some(method) = Method::ALL
+            .into_iter()
+            .find(|m| m.names().contains(&lower.as_str()))
+        else {
+            return Err(SyntaxError::new(
+                0,
+                format!(
+                    "unknown defuzzifier `{lower}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
                 ),
-            };
-            let need = |min: usize| -> Result<usize, String> {
-                match n {
-                    Some(v) if v >= min => Ok(v),
-                    Some(v) => Err(format!("`{s}`: {v} points is too few (at least {min})")),
-                    None => Err(format!(
-                        "`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"
-                    )),
-                }
-            };
-            match kind.to_ascii_lowercase().as_str() {
-                "exact" if n.is_none() => Integration::Exact,
-                "midpoint" => Integration::Midpoint { cells: need(1)? },
-                "trapezoid" => Integration::Trapezoid { points: need(2)? },
-                "samples" => Integration::Samples { points: need(2)? },
-                other => {
-                    return Err(format!(
-                        "unknown integration `{other}` in `{s}`: expected exact, midpoint:N, trapezoid:N or samples:N"
-                    ));
-                }
-            }
+            ));
+        };
+        let Some(r) = rest else {
+            return Ok(Defuzzifier {
+                method,
+                integration: Integration::Exact,
+            });
+        };
+        let at = method_s.len() + 1;
+        if method.is_weighted() {
+            return Err(SyntaxError::new(
+                at,
+                format!(
+                    "`{s}`: a weighted defuzzifier integrates nothing, so it takes no integration"
+                ),
+            ));
         }
-    };
-    Ok(Defuzzifier {
-        method,
-        integration,
-    })
+        let (kind, n) = match r.find(':') {
+            Some(i) => (&r[..i], Some(&r[i + 1..])),
+            None => (r, None),
+        };
+        let n_at = at + kind.len() + 1;
+        let n = match n {
+            None => None,
+            Some(t) => Some(t.trim().parse::<usize>().map_err(|_| {
+                SyntaxError::new(
+                    n_at,
+                    format!("`{t}` in `{s}` is not a whole number of points"),
+                )
+            })?),
+        };
+        let need = |min: usize| -> Result<usize, SyntaxError> {
+            match n {
+                Some(v) if v >= min => Ok(v),
+                Some(v) => Err(SyntaxError::new(
+                    n_at,
+                    format!("`{s}`: {v} points is too few (at least {min})"),
+                )),
+                None => Err(SyntaxError::new(
+                    at,
+                    format!("`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"),
+                )),
+            }
+        };
+        let integration = match kind.to_ascii_lowercase().as_str() {
+            "exact" if n.is_none() => Integration::Exact,
+            "midpoint" => Integration::Midpoint { cells: need(1)? },
+            "trapezoid" => Integration::Trapezoid { points: need(2)? },
+            "samples" => Integration::Samples { points: need(2)? },
+            other => {
+                return Err(SyntaxError::new(
+                    at,
+                    format!(
+                        "unknown integration `{other}` in `{s}`: expected exact, midpoint:N, trapezoid:N or samples:N"
+                    ),
+                ));
+            }
+        };
+        Ok(Defuzzifier {
+            method,
+            integration,
+        })
+    }
 }
 
 impl TryFrom<String> for Defuzzifier {
