@@ -4,7 +4,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use robot_6pus_upu::config::Config;
-use robot_6pus_upu::sim::{ForceLaw, Simulation};
+use robot_6pus_upu::control::ForceLaw;
+use robot_6pus_upu::sim::Simulation;
 use std::hint::black_box;
 
 const PAPER: &str = fuzzy_core::io::yaml::PAPER_TABLE1;

@@ -43,6 +43,6 @@ pub use controller::{Controller, Limits};
 pub const PAPER_CONTROLLER: &str = include_str!("../controllers/paper_fuzzy_pi.yaml");
 pub use error::{Error, Result};
 pub use fuzzy_pi::{ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Rate};
-pub use pid::{Pi, Pid, PidGains, ZieglerNichols};
+pub use pid::{DerivativeOf, Pi, Pid, PidGains, ZieglerNichols};
 pub use stability::{LoopForm, StabilityReport, Time};
 pub use state_space::StateSpace;

@@ -12,6 +12,7 @@ use crate::error::Result;
 
 /// Parallel-form PID gains.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PidGains {
     /// Proportional gain.
     pub kp: f64,
@@ -108,10 +109,23 @@ pub struct Pid {
     ts: f64,
     tf: f64,
     limits: Limits,
+    derivative_of: DerivativeOf,
     integral: f64,
     derivative: f64,
-    last_y: Option<f64>,
+    /// The last measurement (derivative on the measurement) or error (on the error).
+    last: Option<f64>,
     initial_integral: f64,
+}
+
+/// What a [`Pid`]'s derivative acts on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DerivativeOf {
+    /// `-y`: no kick when the setpoint steps (the default).
+    #[default]
+    Measurement,
+    /// The error `r - y`, as the textbook law `kp e + ki integral(e) + kd e'` writes it (the
+    /// paper's eq. 18).
+    Error,
 }
 
 impl Pid {
@@ -144,11 +158,19 @@ impl Pid {
             ts,
             tf,
             limits,
+            derivative_of: DerivativeOf::Measurement,
             integral: 0.0,
             derivative: 0.0,
-            last_y: None,
+            last: None,
             initial_integral: 0.0,
         })
+    }
+
+    /// The same PID with its derivative on `source` (the first sample gives no derivative
+    /// either way).
+    pub fn derivative_of(mut self, source: DerivativeOf) -> Pid {
+        self.derivative_of = source;
+        self
     }
 
     /// Starts bumplessly from output `u0`: the integrator is set so that the first command, at
@@ -175,10 +197,20 @@ impl Controller for Pid {
     fn update(&mut self, setpoint: f64, measurement: f64) -> Result<f64> {
         check_finite(setpoint, measurement)?;
         let e = setpoint - measurement;
-        // Derivative of -y, filtered (backward Euler); no kick on the first sample.
-        let dy = measurement - self.last_y.unwrap_or(measurement);
-        self.derivative = (self.tf * self.derivative - self.gains.kd * dy) / (self.tf + self.ts);
-        self.last_y = Some(measurement);
+        // Derivative of -y (or of e), filtered (backward Euler); none on the first sample.
+        let slope = match self.derivative_of {
+            DerivativeOf::Measurement => {
+                let dy = measurement - self.last.unwrap_or(measurement);
+                self.last = Some(measurement);
+                -(self.gains.kd * dy)
+            }
+            DerivativeOf::Error => {
+                let de = e - self.last.unwrap_or(e);
+                self.last = Some(e);
+                self.gains.kd * de
+            }
+        };
+        self.derivative = (self.tf * self.derivative + slope) / (self.tf + self.ts);
         let step = self.gains.ki * e * self.ts;
         let p = self.gains.kp * e;
         self.integral = integrate_unless_winding(
@@ -193,7 +225,7 @@ impl Controller for Pid {
     fn reset(&mut self) {
         self.integral = self.initial_integral;
         self.derivative = 0.0;
-        self.last_y = None;
+        self.last = None;
     }
 }
 
@@ -288,6 +320,28 @@ mod tests {
             (pid.update(5.0, 1.0).unwrap() + 10.0).abs() < 1e-12,
             "-kd dy/dt"
         );
+    }
+
+    #[test]
+    fn derivative_on_the_error_kicks_on_a_setpoint_step() {
+        let gains = PidGains {
+            kp: 0.0,
+            ki: 0.0,
+            kd: 1.0,
+        };
+        let mut pid = Pid::with_filter(gains, 0.1, 0.0, Limits::NONE)
+            .unwrap()
+            .derivative_of(DerivativeOf::Error);
+        assert_eq!(
+            pid.update(0.0, 0.0).unwrap(),
+            0.0,
+            "none on the first sample"
+        );
+        assert!(
+            (pid.update(5.0, 0.0).unwrap() - 50.0).abs() < 1e-12,
+            "kd de/dt"
+        );
+        assert!((pid.update(5.0, 1.0).unwrap() + 10.0).abs() < 1e-12);
     }
 
     #[test]

@@ -35,7 +35,8 @@ control:
   position_gain: 15.0                                  # K_pp (1/s), paper Table 3 K_p
   velocity_feedforward: 1.0                            # k_ff
   speed_bandwidth: 300.0                               # omega_c (rad/s): K_pv = J_m omega_c / K_t, K_iv = K_pv omega_c / 4
-  position_law: p_pi                                   # `p_pi` (P/PI/PI cascade) or `paper_pid` (15, 50, 1.5, no feedforward)
+  position_law: p_pi                                   # `p_pi` (P/PI/PI cascade) or `paper_pid` (position_pid, no feedforward)
+  position_pid: { kp: 15.0, ki: 50.0, kd: 1.5 }        # paper Table 3, on the slider error (m -> m/s of the screw)
   force_pi: { kp: 0.65, ki: 5.7 }                      # paper Table 3, u_F in N
   fuzzy:                                               # the force branch's fuzzy PI (robot-model.md 7.2)
     rule_base: builtin:paper_table1                    # fuzzy-core's copy, or a path relative to this file

@@ -2,7 +2,8 @@
 //! `cargo run --release -p robot-6pus-upu --example profile_sim -- N`.
 #![allow(clippy::unwrap_used, clippy::expect_used)] // a profiling driver stops on a broken fixture
 use robot_6pus_upu::config::Config;
-use robot_6pus_upu::sim::{ForceLaw, Simulation};
+use robot_6pus_upu::control::ForceLaw;
+use robot_6pus_upu::sim::Simulation;
 
 fn main() {
     let n: usize = std::env::args()

@@ -68,7 +68,8 @@ pub struct NominalModel {
 pub enum PositionLaw {
     /// P position / PI speed / PI current with velocity feedforward.
     PPi,
-    /// The paper's PID (15, 50, 1.5) on the slider error, no feedforward.
+    /// The paper's PID (`position_pid`, Table 3: 15, 50, 1.5) on the slider error, no
+    /// feedforward.
     PaperPid,
 }
 
@@ -112,6 +113,9 @@ pub struct Control {
     pub speed_bandwidth: f64,
     /// Position law.
     pub position_law: PositionLaw,
+    /// The gains of the paper's position PID (`position_law: paper_pid`), on the slider error
+    /// (m) giving the slider speed command (m/s).
+    pub position_pid: fuzzy_pi::PidGains,
     /// Conventional force PI.
     pub force_pi: ForcePi,
     /// Fuzzy force PI.
@@ -286,6 +290,9 @@ impl Config {
                 "control.velocity_feedforward",
                 self.control.velocity_feedforward,
             ),
+            ("control.position_pid.kp", self.control.position_pid.kp),
+            ("control.position_pid.ki", self.control.position_pid.ki),
+            ("control.position_pid.kd", self.control.position_pid.kd),
             ("control.force_pi.kp", self.control.force_pi.kp),
             ("control.force_pi.ki", self.control.force_pi.ki),
             ("trajectory.dwell_time", self.trajectory.dwell_time),

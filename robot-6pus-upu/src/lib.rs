@@ -1,23 +1,24 @@
 //! # robot-6pus-upu
 //!
 //! The reference application of the workspace: the 5-DOF redundantly actuated 6PUS-UPU parallel
-//! robot of Wen et al., modelled as `shared/design/robot-model.md` describes it.
+//! robot of Wen et al., modelled as this crate's `MODEL.md` describes it.
 //!
 //! - [`config`] / [`params`]: every number, shipped as `config/robot.yaml` (copy and edit);
-//! - [`kinematics`]: the UPU constraint as five generalised coordinates, closed-form inverse
-//!   kinematics, analytic Jacobians, Newton forward kinematics and the controller's
-//!   `PoseTracker`;
-//! - [`dynamics`]: `M(q)`, `n(q, q')`, the weighted minimum-norm force distribution; [`linalg5`]:
-//!   the Cholesky factorisation of the hot path's 5 x 5 matrices;
-//! - [`friction`]: the plant's guide friction; [`elementary`]: inline `tanh` and `sin_cos`;
-//! - [`servo`]: PMSM + inverter + current loop, reduced or full;
-//! - [`sim`]: the hybrid position/force control loop (branches 1-5 cascade position control,
-//!   branch 6 force control by PI, fuzzy PI or feedforward only) on the plant ODE;
+//! - [`model`]: the plant side: kinematics (the UPU constraint as five generalised coordinates,
+//!   closed-form inverse kinematics, analytic Jacobians, Newton forward kinematics), dynamics
+//!   (`M(q)`, `n(q, q')`, the weighted minimum-norm force distribution), guide friction, PMSM
+//!   servos, and the [`model::plant::Plant`] that integrates them as one ODE;
+//! - [`control`]: the controller side: branches 1-5 under cascade position control on
+//!   `fuzzy_pi::Pi` (and the paper's PID on `fuzzy_pi::Pid`), branch 6 under force control by
+//!   PI, fuzzy PI or feedforward only, and the [`control::PoseTracker`] that estimates the pose
+//!   from the encoders;
+//! - [`trajectory`]: the test trajectory; [`sim`]: the plant and the controller on one clock,
+//!   with the interference;
 //! - [`scenario`] and [`report`]: the showcase's runs, figures of merit, summary, CSV and SVG.
 //!
 //! The binary's `compare` subcommand is the project's main job.
 //!
-//! ## Where the implementation departs from robot-model.md, and why
+//! ## Where the implementation departs from MODEL.md, and why
 //!
 //! - The Jacobian rates `J_rho' q'`, `J_omega' q'` come from each leg's second-order kinematics
 //!   (`rho'' = (d'.d' + d.a_B)/d_z`) and a central difference of `J_omega` alone, checked
@@ -45,16 +46,12 @@
 #![forbid(unsafe_code)]
 
 pub mod config;
-pub mod dynamics;
-pub mod elementary;
+pub mod control;
 pub mod error;
-pub mod friction;
-pub mod kinematics;
-pub mod linalg5;
+pub mod model;
 pub mod params;
 pub mod report;
 pub mod scenario;
-pub mod servo;
 pub mod sim;
 pub mod trajectory;
 

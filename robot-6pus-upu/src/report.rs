@@ -1,8 +1,9 @@
 //! The showcase's outputs: `summary.json` (figures of merit and the paper's claims), one CSV of
 //! time series per scenario, and SVG figures like the paper's Figs. 4, 5 and 7-11.
 
+use crate::control::ForceLaw;
 use crate::scenario::{Metrics, Outcome};
-use crate::sim::{ForceLaw, Sample};
+use crate::sim::Sample;
 use plotters::prelude::*;
 use std::io::Write;
 use std::path::Path;

@@ -1,8 +1,9 @@
 //! The showcase's scenarios and figures of merit (robot-model.md section 8.3).
 
 use crate::config::Config;
+use crate::control::ForceLaw;
 use crate::error::Result;
-use crate::sim::{ForceLaw, Sample, Simulation};
+use crate::sim::{Sample, Simulation};
 
 /// One scenario: a force law, with or without interference.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

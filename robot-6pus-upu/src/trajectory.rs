@@ -2,7 +2,11 @@
 //! home height, level, each segment a rest-to-rest quintic (minimum jerk), with dwells.
 
 use crate::config::Trajectory as Spec;
-use crate::kinematics::Pose;
+use crate::error::{Error, Result};
+use crate::model::kinematics::{Kinematics, Pose};
+
+/// The largest condition number of `J_rho` a trajectory may reach.
+pub const MAX_CONDITION: f64 = 50.0;
 
 /// A piecewise-quintic trajectory in x and y.
 #[derive(Clone, Debug)]
@@ -52,6 +56,27 @@ impl Trajectory {
     /// The duration (s).
     pub fn duration(&self) -> f64 {
         self.total
+    }
+
+    /// Checks that the trajectory stays away from singularities: `cond(J_rho)` below
+    /// [`MAX_CONDITION`] every 10 ms (MODEL.md: at most 6.3 on the test trajectory).
+    pub fn check_conditioning(&self, kin: &Kinematics) -> Result<()> {
+        let mut t = 0.0;
+        while t <= self.duration() {
+            let q = self.at(t).q;
+            let s = kin.state(&q)?;
+            let cond = Kinematics::condition(&s.j);
+            if !(cond < MAX_CONDITION) {
+                return Err(Error::Singular {
+                    pose: [q[0], q[1], q[2], q[3], q[4]],
+                    reason: format!(
+                        "cond(J_rho) = {cond:.1} at t = {t:.2} s (limit {MAX_CONDITION})"
+                    ),
+                });
+            }
+            t += 0.01;
+        }
+        Ok(())
     }
 
     /// The desired motion at time `t`.

@@ -4,8 +4,8 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use robot_6pus_upu::dynamics::{self, Dynamics, Generalised};
-use robot_6pus_upu::kinematics::{self, Kinematics, Pose, Sliders};
+use robot_6pus_upu::model::dynamics::{self, Dynamics, Generalised};
+use robot_6pus_upu::model::kinematics::{self, Kinematics, Pose, Sliders};
 use robot_6pus_upu::{Error, RobotParams};
 
 fn model() -> (RobotParams, Kinematics, Dynamics) {
@@ -143,7 +143,7 @@ proptest! {
 #[test]
 fn the_pose_tracker_follows_the_measured_sliders() {
     let (p, k, _) = model();
-    let mut tracker = kinematics::PoseTracker::new(kinematics::home(&p), 4);
+    let mut tracker = robot_6pus_upu::control::PoseTracker::new(kinematics::home(&p), 4);
     let mut out = kinematics::PoseState::zeros();
     let path = |t: f64| {
         Pose::from([

@@ -4,8 +4,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use robot_6pus_upu::config::{Config, CurrentModel};
+use robot_6pus_upu::control::ForceLaw;
 use robot_6pus_upu::scenario;
-use robot_6pus_upu::sim::{ForceLaw, Simulation};
+use robot_6pus_upu::sim::Simulation;
 
 /// The default configuration on a 1.2 s trajectory: one 0.8 s move of 30 mm.
 fn short() -> Config {

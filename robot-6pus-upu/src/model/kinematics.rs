@@ -6,8 +6,8 @@
 //! `theta1 = atan2(-y, z)`: level for `alpha = beta = 0` at every position, and no spin about the
 //! UPU leg (its constraint couple does no work, so it leaves the 5-coordinate equations).
 
-use crate::elementary::sin_cos;
 use crate::error::{Error, Result};
+use crate::model::elementary::sin_cos;
 use crate::params::RobotParams;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -283,7 +283,7 @@ impl Kinematics {
 
     /// Newton's method for the forward kinematics; with the pose, the factored 5 x 5 slider
     /// Jacobian of the state left in `out` when the last iteration computed it.
-    fn newton(
+    pub(crate) fn newton(
         &self,
         rho_measured: &[f64; 5],
         guess: &Pose,
@@ -386,7 +386,7 @@ impl Kinematics {
     /// of `J^T J` (the 5 x 5 symmetric eigenproblem costs half the 6 x 5 SVD); `inf` for a
     /// rank-deficient `J`.
     pub fn condition(j: &Jacobian) -> f64 {
-        let ev = crate::dynamics::gram(j, &[1.0; 6]).symmetric_eigenvalues();
+        let ev = crate::model::dynamics::gram(j, &[1.0; 6]).symmetric_eigenvalues();
         let (lo, hi) = (ev.min(), ev.max());
         if lo > 0.0 {
             (hi / lo).sqrt()
@@ -397,92 +397,11 @@ impl Kinematics {
 }
 
 /// The factored 5 x 5 Jacobian of sliders 1-5.
-type SliderLu = nalgebra::LU<f64, nalgebra::U5, nalgebra::U5>;
+pub(crate) type SliderLu = nalgebra::LU<f64, nalgebra::U5, nalgebra::U5>;
 
-fn slider_lu(s: &PoseState) -> SliderLu {
+/// The factored Jacobian of sliders 1-5 at a pose state.
+pub(crate) fn slider_lu(s: &PoseState) -> SliderLu {
     s.j.fixed_rows::<5>(0).into_owned().lu()
-}
-
-/// Forward kinematics for a pose that moves little between calls, as a controller's measured
-/// pose does at its sample rate. Each call starts from the extrapolation of the last two
-/// solutions, corrected by one chord step (the last solution's factored Jacobian, with the
-/// sliders alone at the extrapolation), and finishes by Newton: on a smooth motion one pose
-/// state and one factorisation per call, which also give the pose rate.
-#[derive(Clone, Debug)]
-pub struct PoseTracker {
-    last: Pose,
-    before: Option<Pose>,
-    lu: Option<SliderLu>,
-    iterations: usize,
-}
-
-impl PoseTracker {
-    /// Starts at `start`, with at most `iterations` Newton iterations per call.
-    pub fn new(start: Pose, iterations: usize) -> PoseTracker {
-        PoseTracker {
-            last: start,
-            before: None,
-            lu: None,
-            iterations,
-        }
-    }
-
-    /// The pose whose sliders 1-5 are `rho_measured`; `out` receives its state (to within
-    /// 1e-10 m of the pose).
-    ///
-    /// ```
-    /// use robot_6pus_upu::kinematics::{home, Kinematics, PoseState, PoseTracker};
-    /// use robot_6pus_upu::params::RobotParams;
-    /// let p = RobotParams::default_model().unwrap();
-    /// let k = Kinematics::new(&p);
-    /// let mut tracker = PoseTracker::new(home(&p), 4);
-    /// let mut out = PoseState::zeros();
-    /// for step in 0..5 {
-    ///     let mut q = home(&p);
-    ///     q[0] = 1e-4 * step as f64;
-    ///     let rho = k.sliders(&q).unwrap();
-    ///     let found = tracker
-    ///         .track(&k, &[rho[0], rho[1], rho[2], rho[3], rho[4]], &mut out)
-    ///         .unwrap();
-    ///     assert!((found - q).amax() < 1e-12);
-    /// }
-    /// ```
-    pub fn track(
-        &mut self,
-        kin: &Kinematics,
-        rho_measured: &[f64; 5],
-        out: &mut PoseState,
-    ) -> Result<Pose> {
-        let guess = match self.before {
-            Some(before) => self.last * 2.0 - before,
-            None => self.last,
-        };
-        let start = match (&self.lu, kin.sliders(&guess)) {
-            (Some(lu), Ok(rho)) => {
-                let f = rho.fixed_rows::<5>(0) - SVector::<f64, 5>::from(*rho_measured);
-                lu.solve(&f).map_or(guess, |dq| guess - dq)
-            }
-            (None, Ok(_)) => guess,
-            // The extrapolation leaves the workspace (a sharp turn at a boundary): start from
-            // the last solution instead.
-            (_, Err(_)) => self.last,
-        };
-        self.lu = None;
-        let (q, lu) = kin.newton(rho_measured, &start, self.iterations, out)?;
-        self.lu = Some(lu.unwrap_or_else(|| slider_lu(out)));
-        self.before = Some(self.last);
-        self.last = q;
-        Ok(q)
-    }
-
-    /// The pose rate `q'` for slider rates `rhod` of legs 1-5 at the last pose tracked (zero
-    /// before the first call or at a singular Jacobian).
-    pub fn rate(&self, rhod: &[f64; 5]) -> Pose {
-        self.lu
-            .as_ref()
-            .and_then(|lu| lu.solve(&SVector::<f64, 5>::from(*rhod)))
-            .unwrap_or_else(Pose::zeros)
-    }
 }
 
 /// The error of leg `i` too far from vertical (cold: off the hot path).

@@ -9,7 +9,7 @@
 // Triangular factors read clearest, and compile tightest, with indices.
 #![allow(clippy::needless_range_loop)]
 
-use crate::dynamics::{Generalised, Matrix5};
+use crate::model::dynamics::{Generalised, Matrix5};
 
 /// The Cholesky factor of a 5 x 5 symmetric positive definite matrix.
 #[derive(Clone, Copy, Debug)]
@@ -25,8 +25,8 @@ impl Cholesky5 {
     /// (a NaN anywhere also gives `None`).
     ///
     /// ```
-    /// use robot_6pus_upu::dynamics::{Generalised, Matrix5};
-    /// use robot_6pus_upu::linalg5::Cholesky5;
+    /// use robot_6pus_upu::model::dynamics::{Generalised, Matrix5};
+    /// use robot_6pus_upu::model::linalg5::Cholesky5;
     /// let m = Matrix5::from_fn(|i, j| if i == j { 4.0 } else { 1.0 });
     /// let b = Generalised::from([1.0, 2.0, 3.0, 4.0, 5.0]);
     /// let x = Cholesky5::new(&m).unwrap().solve(&b);

@@ -4,8 +4,8 @@
 //! `G f = F'` with `G = J_rho^T` (5 x 6), `F' = M(q) q'' + n(q, q')`, `f` the six screw thrusts.
 
 use crate::error::{Error, Result};
-use crate::kinematics::{Jacobian, Kinematics, Pose, PoseState, Sliders};
-use crate::linalg5::Cholesky5;
+use crate::model::kinematics::{Jacobian, Kinematics, Pose, PoseState, Sliders};
+use crate::model::linalg5::Cholesky5;
 use crate::params::RobotParams;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 

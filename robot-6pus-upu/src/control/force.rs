@@ -1,0 +1,154 @@
+//! Branch 6 under force control: its reference thrust is the weighted minimum-norm split of the
+//! nominal model's generalised force at the measured pose, and its current command that thrust
+//! with the feedback `u_F` of the force law (PI, fuzzy PI or none) and the rotor inertia's
+//! feedforward.
+
+use super::position::config;
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::model::dynamics::{self, Dynamics, Generalised};
+use crate::model::kinematics::{Pose, PoseState};
+use crate::model::plant::Rates;
+use fuzzy_pi::{Controller, ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Limits, Pi, Rate};
+
+/// The branch-6 force controller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForceLaw {
+    /// Model feedforward only (`u_F = 0`).
+    Feedforward,
+    /// The conventional PI of Table 3.
+    Pi,
+    /// The fuzzy PI over the paper's rule base.
+    FuzzyPi,
+}
+
+enum Feedback {
+    None,
+    Pi(Pi),
+    Fuzzy(Box<FuzzyPi>),
+}
+
+/// The force-controlled branch.
+pub struct ForceBranch {
+    law: ForceLaw,
+    feedback: Feedback,
+    /// The controllers' model of the mechanism (a mismatched platform mass).
+    nominal: Dynamics,
+    /// Screw ratio (m/rad), torque constant (N m/A), current limit (A).
+    ks: f64,
+    kt: f64,
+    current_limit: f64,
+    /// The nominal rotor inertia (kg m^2), for the feedforward of the slider's acceleration.
+    rotor_inertia: f64,
+    /// The last reference thrust (N).
+    reference: f64,
+}
+
+impl ForceBranch {
+    /// The branch of `cfg` under `law`; the fuzzy PI runs `rule_base` (inputs E, EC).
+    pub fn new(
+        cfg: &Config,
+        law: ForceLaw,
+        rule_base: Option<&fuzzy_core::Engine>,
+    ) -> Result<ForceBranch> {
+        let ts = cfg.control.sample_time;
+        let feedback = match law {
+            ForceLaw::Feedforward => Feedback::None,
+            ForceLaw::Pi => Feedback::Pi(
+                Pi::new(
+                    cfg.control.force_pi.kp,
+                    cfg.control.force_pi.ki,
+                    ts,
+                    Limits::NONE,
+                )
+                .map_err(config)?,
+            ),
+            ForceLaw::FuzzyPi => {
+                let engine = rule_base
+                    .ok_or_else(|| Error::Config("the fuzzy PI needs a rule base".into()))?
+                    .clone();
+                let slope = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
+                    .map_err(config)?
+                    .k1
+                    .abs();
+                let f = &cfg.control.fuzzy;
+                // u'_F = G k_du U with U = -F / |slope| and G = factor K_FI / (k_du k_e |slope|):
+                // equal linearisation with the PI for factor 1 (robot-6pus-upu/MODEL.md 7.2).
+                let g = f.gain_factor * cfg.control.force_pi.ki / (f.k_du * f.k_e * slope);
+                let k_du = -g * f.k_du * ts / slope;
+                let fc = FuzzyPiConfig {
+                    k_e: f.k_e,
+                    k_ec: f.k_ec,
+                    form: Form::Incremental { k_du },
+                    ts,
+                    error_sign: ErrorSign::SetpointMinusMeasurement,
+                    rate: Rate::PerSecond,
+                    ec_filter: Some(f.ec_filter),
+                    limits: Limits::NONE,
+                    initial_output: 0.0,
+                };
+                Feedback::Fuzzy(Box::new(FuzzyPi::new(engine, fc).map_err(config)?))
+            }
+        };
+        let mut nominal_robot = cfg.robot.clone();
+        nominal_robot.masses.platform *= cfg.nominal_model.platform_mass_factor;
+        let sv = &cfg.servo;
+        Ok(ForceBranch {
+            law,
+            feedback,
+            nominal: Dynamics::new(&nominal_robot),
+            ks: sv.screw_ratio,
+            kt: sv.torque_constant,
+            current_limit: sv.current_limit,
+            rotor_inertia: sv.rotor_inertia * cfg.nominal_model.rotor_inertia_factor,
+            reference: 0.0,
+        })
+    }
+
+    /// The force law.
+    pub fn law(&self) -> ForceLaw {
+        self.law
+    }
+
+    /// The last reference thrust (N).
+    pub fn reference(&self) -> f64 {
+        self.reference
+    }
+
+    /// Starts from a reference thrust (the plant at rest).
+    pub fn start_from(&mut self, reference: f64) {
+        self.reference = reference;
+    }
+
+    /// The current command (A) of branch 6 at the measured pose `(qm, qdm)` whose state is
+    /// `sm` and Jacobian rates `rates`, for the desired pose's acceleration `qdd` and its
+    /// slider 6's `rhodd6` (without the Jacobian rate), the thrust measured `f6_meas`.
+    pub fn current(
+        &mut self,
+        sm: &PoseState,
+        qdm: &Pose,
+        (jd_qd, jwd_qd): Rates,
+        qdd: &Pose,
+        rhodd6: f64,
+        f6_meas: f64,
+    ) -> Result<f64> {
+        let mm = self.nominal.model(sm, qdm, &jd_qd, &jwd_qd);
+        let fprime: Generalised = mm.m * qdd + mm.n;
+        let tau = dynamics::min_norm(sm, &fprime, &[1.0; 6])?;
+        self.reference = tau[5];
+        let u_f = match &mut self.feedback {
+            Feedback::None => 0.0,
+            Feedback::Pi(pi) => pi.update(self.reference, f6_meas).map_err(config)?,
+            Feedback::Fuzzy(fz) => fz.update(self.reference, f6_meas).map_err(config)?,
+        };
+        // Feedforward of the rotor inertia along the desired slider acceleration, with the
+        // Jacobian rate of the measured pose (micrometres from the desired one).
+        let rhodd6 = rhodd6 + jd_qd[5];
+        let (ks, kt) = (self.ks, self.kt);
+        Ok(
+            ((ks * (self.reference + u_f) + self.rotor_inertia * rhodd6 / ks) / kt)
+                .clamp(-self.current_limit, self.current_limit),
+        )
+    }
+}
