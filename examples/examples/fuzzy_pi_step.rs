@@ -2,7 +2,7 @@
 //! `cargo run -p examples --example fuzzy_pi_step [OUT_DIR]` (default `out/`). Prints overshoot,
 //! settling time and IAE, and writes `fuzzy_pi_step.svg`.
 //!
-//! The plant is the one of `testdata/fuzzy-pi` (tau = 0.05 s, Ts = 1 ms). The fuzzy PI uses the
+//! The plant is the one of `fuzzy-pi/testdata` (tau = 0.05 s, Ts = 1 ms). The fuzzy PI uses the
 //! paper's rule base with k_e = 0.1, k_ec = 0.17, k_du = 0.75 (ec as a difference, the stable
 //! reading); the PI has the fuzzy PI's linearised gains, so the two differ only by the surface's
 //! nonlinearity.

@@ -1,5 +1,5 @@
 //! The stable region of the sampled fuzzy-PI loop over (K1, K2), for the first-order plant of
-//! `testdata/fuzzy-pi`: `cargo run -p examples --example stability_region [OUT_DIR]` writes
+//! `fuzzy-pi/testdata`: `cargo run -p examples --example stability_region [OUT_DIR]` writes
 //! `stability_region.svg` (default `out/`) and marks where the paper's Table 3 gains fall.
 //!
 //! The loop is `u(k) = u(k-1) + K1 Ts e(k) + K2 (e(k) - e(k-1))` on the zero-order-hold plant.

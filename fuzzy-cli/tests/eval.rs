@@ -15,7 +15,8 @@ fn paper() -> PathBuf {
 
 /// `(e, ec, u)` rows of a reference file.
 fn reference(name: &str) -> Vec<[f64; 3]> {
-    let text = std::fs::read_to_string(root().join("testdata/paper-engine").join(name)).unwrap();
+    let text = std::fs::read_to_string(root().join("fuzzy-core/testdata/paper-engine").join(name))
+        .unwrap();
     text.lines()
         .skip(1)
         .map(|l| {

@@ -1,6 +1,6 @@
 //! Conformance of the paper engine against fuzzylite 7, Octave 7.3 (fuzzy-logic-toolkit 0.4.6),
 //! an independent closed-form computation, and (for comparison only) scikit-fuzzy 0.5.
-//! The data are in `testdata/paper-engine/` (see its README for provenance).
+//! The data are in the crate's `testdata/paper-engine/` (see its README for provenance).
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 

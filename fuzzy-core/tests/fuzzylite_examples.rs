@@ -7,20 +7,23 @@
 use fuzzy_core::io::fld::{self, Dataset};
 use fuzzy_core::io::fll;
 use fuzzy_core::{Engine, EngineSpec};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 const TOLERANCE: f64 = 1e-6;
 
-fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata/fuzzylite-examples")
+mod common;
+
+/// The examples' folder; the tests are skipped (and say so) where it is absent.
+fn dir() -> Option<PathBuf> {
+    common::fuzzylite_examples_dir()
 }
 
-fn dataset(name: &str) -> Dataset {
-    fld::read_file(dir().join(format!("{name}.fld"))).unwrap()
+fn dataset(dir: &Path, name: &str) -> Dataset {
+    fld::read_file(dir.join(format!("{name}.fld"))).unwrap()
 }
 
-fn spec(name: &str) -> EngineSpec {
-    fll::read_file(dir().join(format!("{name}.fll"))).unwrap()
+fn spec(dir: &Path, name: &str) -> EngineSpec {
+    fll::read_file(dir.join(format!("{name}.fll"))).unwrap()
 }
 
 fn same(a: f64, b: f64) -> bool {
@@ -50,8 +53,9 @@ fn run(engine: &Engine, data: &Dataset) -> Vec<(usize, Vec<f64>, Vec<f64>)> {
 }
 
 fn check(name: &str) {
-    let engine = Engine::new(spec(name)).unwrap();
-    let data = dataset(name);
+    let Some(dir) = dir() else { return };
+    let engine = Engine::new(spec(&dir, name)).unwrap();
+    let data = dataset(&dir, name);
     assert_eq!(data.rows.len(), 1024, "{name}");
     let bad = run(&engine, &data);
     assert!(
@@ -112,9 +116,10 @@ fn takagi_sugeno_octave_linear_tip_calculator() {
 /// (Cycle always, Detergent elsewhere, the empty sets' nan) matches the dataset to 1e-6.
 #[test]
 fn mamdani_laundry() {
-    let spec = spec("mamdani_Laundry");
+    let Some(dir) = dir() else { return };
+    let spec = spec(&dir, "mamdani_Laundry");
     let engine = Engine::new(spec.clone()).unwrap();
-    let data = dataset("mamdani_Laundry");
+    let data = dataset(&dir, "mamdani_Laundry");
     let bad = run(&engine, &data);
     let mf = |var: usize, term: &str, out: bool| {
         let v = if out {

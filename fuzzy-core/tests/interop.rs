@@ -99,8 +99,11 @@ fn imported_paper_engines_reproduce_the_references() {
     }
 }
 
+/// fuzzylite's example engines (none, saying so, where the workspace's folder is absent).
 fn fuzzylite_examples() -> Vec<(String, EngineSpec)> {
-    let dir = testdata().join("fuzzylite-examples");
+    let Some(dir) = fuzzylite_examples_dir() else {
+        return Vec::new();
+    };
     let mut v: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -310,13 +313,16 @@ fn sample_files() -> Vec<(Format, String)> {
             std::fs::read_to_string(testdata().join("paper-engine/paper.fis")).unwrap(),
         ),
     ];
+    let Some(dir) = fuzzylite_examples_dir() else {
+        return v;
+    };
     for name in [
         "mamdani_AllTerms",
         "mamdani_Laundry",
         "takagi-sugeno_approximation",
         "mamdani_matlab_tipper",
     ] {
-        let p = testdata().join(format!("fuzzylite-examples/{name}.fll"));
+        let p = dir.join(format!("{name}.fll"));
         v.push((Format::Fll, std::fs::read_to_string(p).unwrap()));
     }
     v
@@ -376,12 +382,14 @@ proptest! {
 /// .fll (with fuzzylite's firing threshold).
 #[test]
 fn shipped_sugeno_yaml_matches_its_fll_original() {
-    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut y = yaml::read_file(root.join("examples/rule-bases/sugeno_tip.yaml")).unwrap();
+    let (Some(tip), Some(dir)) = (
+        workspace_path("examples/rule-bases/sugeno_tip.yaml"),
+        fuzzylite_examples_dir(),
+    ) else {
+        return;
+    };
+    let mut y = yaml::read_file(tip).unwrap();
     y.rules.firing_threshold = 1e-6;
-    let f = fll::read_file(
-        testdata().join("fuzzylite-examples/takagi-sugeno_octave_linear_tip_calculator.fll"),
-    )
-    .unwrap();
+    let f = fll::read_file(dir.join("takagi-sugeno_octave_linear_tip_calculator.fll")).unwrap();
     same_numbers(&f, &y);
 }

@@ -1,4 +1,4 @@
-//! The two closed-loop reference runs of `testdata/fuzzy-pi/` reproduced sample by sample, and
+//! The two closed-loop reference runs of `testdata/` reproduced sample by sample, and
 //! the sampled-loop analysis predicting which is stable.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -8,7 +8,7 @@ use fuzzy_pi::{Controller, FuzzyPi, FuzzyPiConfig, Rate, StateSpace, analysis};
 use std::path::PathBuf;
 
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn engine(defuzzifier: &str) -> Engine {
@@ -20,7 +20,7 @@ fn engine(defuzzifier: &str) -> Engine {
 
 /// `(t, r, y, u)` rows.
 fn reference(name: &str) -> Vec<[f64; 4]> {
-    let text = std::fs::read_to_string(root().join("testdata/fuzzy-pi").join(name)).unwrap();
+    let text = std::fs::read_to_string(root().join("testdata").join(name)).unwrap();
     text.lines()
         .skip(1)
         .map(|l| {

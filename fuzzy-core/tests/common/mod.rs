@@ -5,9 +5,29 @@
 use fuzzy_core::Engine;
 use std::path::PathBuf;
 
-/// The workspace's `testdata/` folder.
+/// The crate's `testdata/` folder (in the packaged crate too).
 pub fn testdata() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../testdata")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("testdata")
+}
+
+/// A file or folder of the workspace outside the crate (`relative` to the workspace root):
+/// fuzzylite's GPL-3.0 examples and the workspace's example rule bases, which no published
+/// crate carries. `None`, saying so, where it is absent (as in the packaged crate).
+pub fn workspace_path(relative: &str) -> Option<PathBuf> {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(relative);
+    if p.exists() {
+        Some(p)
+    } else {
+        println!("skipped: `{relative}` is not here (it stays outside the published crate)");
+        None
+    }
+}
+
+/// The folder of fuzzylite's example engines (`testdata/fuzzylite-examples` of the workspace).
+pub fn fuzzylite_examples_dir() -> Option<PathBuf> {
+    workspace_path("testdata/fuzzylite-examples")
 }
 
 /// The shipped paper rule base.
