@@ -10,7 +10,7 @@
 //! - `fuzzy check ENGINE` ([`check`]): validate and describe (variables, terms, rules, unused
 //!   terms, rules that can never fire).
 //! - `fuzzy surface ENGINE --out FILE.svg|FILE.csv [--resolution N] [--terms]` ([`surface`]).
-//! - `fuzzy bench ENGINE --input POINTS [--runs N]` ([`bench`]): one JSON line with
+//! - `fuzzy bench ENGINE --input POINTS [--runs N]` ([`mod@bench`]): one JSON line with
 //!   `ns_per_eval`.
 //! - `fuzzy stability PLANT.yaml --k1 X --k2 Y [--ts T] [--form paper|pi]` ([`stability`]): the
 //!   linearised loop's stability report as JSON, or with `--map` the stable region as CSV.

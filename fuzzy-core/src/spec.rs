@@ -1,6 +1,7 @@
 //! The specification of an engine as a file states it: names, numbers and rule text, nothing
-//! resolved. [`EngineSpec`] mirrors the YAML schema one to one (see
-//! `examples/rule-bases/paper_table1.yaml`); [`crate::Engine::new`] validates it once and compiles it.
+//! resolved. [`EngineSpec`] mirrors the YAML schema one to one (its reference page is
+//! [`crate::io::yaml`]'s documentation); [`crate::Engine::new`] validates it once and compiles
+//! it.
 
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration};

@@ -2,7 +2,7 @@
 //! engine: `E = sat(k_e e)`, `EC = sat(k_ec ec)` on the input universes, `F = engine(E, EC)`, and
 //!
 //! - the **incremental** law (paper eqs. 22-23): `u(k) = u(k-1) + k_du F(E, EC)`;
-//! - the **positional** PI form (eq. 25 as corrected in robot-model.md section 9, item 8):
+//! - the **positional** PI form (eq. 25 as corrected in robot-6pus-upu/MODEL.md section 9, item 8):
 //!   `u = K_FP F + K_FI integral(F dt)`: the paper's eq. 25 integrates both terms and lacks a `dt`,
 //!   which is neither P nor PI.
 //!

@@ -46,3 +46,8 @@ pub use fuzzy_pi::{ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Rate};
 pub use pid::{DerivativeOf, Pi, Pid, PidGains, ZieglerNichols};
 pub use stability::{LoopForm, StabilityReport, Time};
 pub use state_space::StateSpace;
+
+/// The crate README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctest;

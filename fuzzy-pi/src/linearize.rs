@@ -62,7 +62,7 @@ fn f(engine: &Engine, s: &mut Scratch, e: f64, ec: f64) -> Result<f64> {
 /// ```
 /// # let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
 /// // The paper's surface with the exact centroid: slope -1.0707 at the origin. (MATLAB's
-/// // 101-sample centroid gives the -1.094 quoted in robot-model.md section 7.2.)
+/// // 101-sample centroid gives the -1.094 quoted in robot-6pus-upu/MODEL.md section 7.2.)
 /// let g = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0).unwrap();
 /// assert!((g.k1 + 1.0707).abs() < 1e-4 && (g.k2 + 1.0707).abs() < 1e-4);
 /// ```

@@ -6,7 +6,7 @@
 //!   **PD** law on the plant (defined only when `1 + K2 C B != 0`);
 //! - [`LoopForm::Pi`]: the loop the incremental fuzzy PI really forms, `u' = K1 e + K2 e'`, with
 //!   the controller's state appended: `d/dt [x; u] = [[A, B], [-K1 C - K2 C A, -K2 C B]] [x; u]`
-//!   (robot-model.md section 10).
+//!   (robot-6pus-upu/MODEL.md section 10).
 //!
 //! Either in continuous time, or — as a digital controller really runs — sampled: the plant by
 //! its zero-order-hold equivalent and the law in its discrete form

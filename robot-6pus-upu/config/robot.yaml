@@ -1,4 +1,4 @@
-# The 6PUS-UPU robot of robot-model.md (sections 1 and 5): copy and edit. SI units, angles in degrees.
+# The 6PUS-UPU robot of MODEL.md (sections 1 and 5): copy and edit. SI units, angles in degrees.
 # Every number is an assumption of the engineering model ([A] there): the paper gives none.
 geometry:
   base_radius: 0.600                                   # R_b, radius of the column axes
@@ -26,7 +26,7 @@ servo:                                                 # PMSM + inverter + ball 
   current_limit: 25.0                                  # |i_ref| (A)
   current_model: reduced                               # `reduced` (first-order lag 2 tau_v) or `full` (dq loop at 10 kHz)
 plant:                                                 # what the controllers do not know
-  viscous_friction: 0.001                              # b_m (N m s/rad), mismatch set of robot-model.md 8.3
+  viscous_friction: 0.001                              # b_m (N m s/rad), mismatch set of MODEL.md 8.3
   coulomb_friction: 20.0                               # F_c per slider (N)
 nominal_model:                                         # the controllers' model, as fractions of the plant's
   platform_mass_factor: 0.9                            # m_p -10 %
@@ -38,7 +38,7 @@ control:
   position_law: p_pi                                   # `p_pi` (P/PI/PI cascade) or `paper_pid` (position_pid, no feedforward)
   position_pid: { kp: 15.0, ki: 50.0, kd: 1.5 }        # paper Table 3, on the slider error (m -> m/s of the screw)
   force_pi: { kp: 0.65, ki: 5.7 }                      # paper Table 3, u_F in N
-  fuzzy:                                               # the force branch's fuzzy PI (robot-model.md 7.2)
+  fuzzy:                                               # the force branch's fuzzy PI (MODEL.md 7.2)
     rule_base: builtin:paper_table1                    # fuzzy-core's copy, or a path relative to this file
     k_e: 0.1                                           # 1/N
     k_ec: 0.011403508771929825                         # s/N = k_e K_FP / K_FI
@@ -46,13 +46,13 @@ control:
     gain_factor: 2.0                                   # G_du = factor * K_FI / (k_du k_e |slope|): "fuzzy 2x"
     ec_filter: 0.005                                   # s
   sample_time: 0.0005                                  # controllers and min-norm reference (s): 2 kHz
-trajectory:                                            # robot-model.md 8.1 (mm); z fixed at home_height
+trajectory:                                            # MODEL.md 8.1 (mm); z fixed at home_height
   waypoints_mm: [[0, 0], [-100, -11], [0, 0], [100, 100]]
   segment_time: 2.0
   dwell_time: 0.5
   initial_hold: 0.5
   final_hold: 1.0
-interference:                                          # robot-model.md 8.2
+interference:                                          # MODEL.md 8.2
   process_sigma: 20.0                                  # N, on slider 6, white noise through a first-order filter
   process_bandwidth: 20.0                              # Hz
   sensor_sigma: 5.0                                    # N, on the branch-6 force sensor

@@ -4,7 +4,7 @@
 use crate::error::{Error, Result};
 use crate::params::{Geometry, Masses, RobotParams};
 
-/// PMSM + inverter + ball screw, per axis (paper Table 2, read as robot-model.md section 6 does).
+/// PMSM + inverter + ball screw, per axis (paper Table 2, read as MODEL.md section 6 does).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Servo {

@@ -1,4 +1,4 @@
-//! The robot's parameters (robot-model.md sections 1 and 5), read from YAML and validated.
+//! The robot's parameters (MODEL.md sections 1 and 5), read from YAML and validated.
 
 use crate::error::{Error, Result};
 use nalgebra::Vector3;

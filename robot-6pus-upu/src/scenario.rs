@@ -1,4 +1,4 @@
-//! The showcase's scenarios and figures of merit (robot-model.md section 8.3).
+//! The showcase's scenarios and figures of merit (MODEL.md section 8.3).
 
 use crate::config::Config;
 use crate::control::ForceLaw;

@@ -1,4 +1,4 @@
-//! The test trajectory (robot-model.md section 8.1): O_B through the paper's waypoints at the
+//! The test trajectory (MODEL.md section 8.1): O_B through the paper's waypoints at the
 //! home height, level, each segment a rest-to-rest quintic (minimum jerk), with dwells.
 
 use crate::config::Trajectory as Spec;

@@ -1,4 +1,4 @@
-//! The checks of robot-model.md section 11 on the kinematics and dynamics.
+//! The checks of MODEL.md section 11 on the kinematics and dynamics.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 

@@ -1,5 +1,4 @@
-//! YAML rule bases: [`parse`] a string into an [`EngineSpec`], [`write()`] one back. The schema is
-//! documented, with comments, in `examples/rule-bases/paper_table1.yaml`.
+#![doc = include_str!("yaml.md")]
 
 use crate::engine::Engine;
 use crate::error::{Error, Result};
@@ -7,8 +6,7 @@ use crate::spec::EngineSpec;
 use alloc::string::{String, ToString};
 
 /// The seed paper's rule base (Wen et al., Table 1: inputs E and EC, output U, seven Gaussian
-/// terms each) as this crate ships it in `rule-bases/paper_table1.yaml`, a YAML document that
-/// also explains the schema in its comments.
+/// terms each) as this crate ships it in `rule-bases/paper_table1.yaml`.
 ///
 /// ```
 /// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
@@ -74,5 +72,67 @@ impl Engine {
     /// The engine's specification as YAML.
     pub fn to_yaml(&self) -> Result<alloc::string::String> {
         write(self.spec())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::MembershipFunction;
+    use alloc::format;
+    use alloc::vec::Vec;
+
+    const REFERENCE: &str = include_str!("yaml.md");
+
+    /// Every shape has its row in the reference page, with its parameters: a new shape fails
+    /// here until it is documented.
+    #[test]
+    fn the_reference_documents_every_shape() {
+        for f in MembershipFunction::examples() {
+            let row = REFERENCE
+                .lines()
+                .find(|l| l.starts_with(&format!("| `{}` |", f.kind())))
+                .unwrap_or_else(|| panic!("no row for `{}` in yaml.md", f.kind()));
+            for p in f.param_names() {
+                assert!(
+                    row.contains(&format!("`{p}")),
+                    "`{}`: `{p}` is not in its row",
+                    f.kind()
+                );
+            }
+        }
+    }
+
+    /// Every key a specification can hold is in the reference page.
+    #[test]
+    fn the_reference_documents_every_key() {
+        let mut spec = parse(PAPER_TABLE1).unwrap();
+        let i = &mut spec.inputs[0];
+        i.out_of_range = crate::OutOfRange::Clamp;
+        i.enabled = false;
+        let o = &mut spec.outputs[0];
+        (o.default, o.lock_previous, o.lock_range, o.enabled) = (Some(0.0), true, true, false);
+        let r = &mut spec.rules;
+        r.firing_threshold = 1e-6;
+        r.activation = crate::Activation::Highest { rules: 2 };
+        r.text.push("if E is NB then U is PB".into());
+        let t = &mut r.tables[0];
+        t.row_terms = Some(Vec::new());
+        t.column_terms = Some(Vec::new());
+        spec.description = "d".into();
+        let text = write(&spec).unwrap();
+        let keys: Vec<&str> = text
+            .lines()
+            .filter_map(|l| l.trim_start().trim_start_matches("- ").split_once(':'))
+            .map(|(k, _)| k.trim())
+            .filter(|k| !k.is_empty() && !k.contains(' '))
+            .collect();
+        assert!(keys.len() > 20, "{keys:?}");
+        for k in keys {
+            assert!(
+                REFERENCE.contains(&format!("`{k}`")),
+                "`{k}` is not in yaml.md"
+            );
+        }
     }
 }

@@ -1,4 +1,4 @@
-//! Rigid-body dynamics in the five generalised coordinates (robot-model.md section 5.2) and the
+//! Rigid-body dynamics in the five generalised coordinates (MODEL.md section 5.2) and the
 //! weighted minimum-norm force distribution (the paper's eqs. 2-6, corrected in section 5.4).
 //!
 //! `G f = F'` with `G = J_rho^T` (5 x 6), `F' = M(q) q'' + n(q, q')`, `f` the six screw thrusts.

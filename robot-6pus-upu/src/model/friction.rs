@@ -1,4 +1,4 @@
-//! The guide friction of the plant (robot-model.md section 5.3): `F_c tanh(rho' / 1 mm/s)` on
+//! The guide friction of the plant (MODEL.md section 5.3): `F_c tanh(rho' / 1 mm/s)` on
 //! every slider, six times per RK4 stage, with the inline [`crate::model::elementary::tanh`].
 
 /// Slider speed at which the smooth sign reaches `tanh(1)` (m/s).

@@ -1,4 +1,4 @@
-//! Kinematics of the 6PUS-UPU (robot-model.md sections 2-4): the UPU constraint as five
+//! Kinematics of the 6PUS-UPU (MODEL.md sections 2-4): the UPU constraint as five
 //! generalised coordinates `q = (x, y, z, alpha, beta)`, closed-form inverse kinematics of the six
 //! PUS legs, the analytic Jacobians, and forward kinematics by Newton from five sliders.
 //!
@@ -23,7 +23,7 @@ pub type AngularJacobian = SMatrix<f64, 3, 5>;
 /// How many times the forward kinematics halve a Newton step that leaves the workspace.
 const MAX_HALVINGS: usize = 30;
 
-/// Below this link direction cosine a leg counts as near-singular (robot-model.md section 3).
+/// Below this link direction cosine a leg counts as near-singular (MODEL.md section 3).
 pub const MIN_LINK_COSINE: f64 = 0.3;
 
 /// The geometry, precomputed for kinematics.
@@ -97,7 +97,7 @@ impl Kinematics {
         Self::rotation_with(s1, c1, sin_cos(q[3]), sin_cos(q[4]))
     }
 
-    /// `J_omega(q)` (robot-model.md section 2). It does not depend on `alpha`.
+    /// `J_omega(q)` (MODEL.md section 2). It does not depend on `alpha`.
     pub fn angular_jacobian(q: &Pose) -> AngularJacobian {
         let (s1, c1) = theta1(q[1], q[2]);
         let (sb, cb) = sin_cos(q[4]);
@@ -372,7 +372,7 @@ impl Kinematics {
         (out, jwd_qd)
     }
 
-    /// `J_rho(q)' q'` by a central difference along `q'` (robot-model.md section 4).
+    /// `J_rho(q)' q'` by a central difference along `q'` (MODEL.md section 4).
     pub fn jacobian_rate_times(&self, q: &Pose, qd: &Pose) -> Result<(Sliders, Vector3<f64>)> {
         let eps = 1e-6;
         let (plus, minus) = (q + qd * eps, q - qd * eps);

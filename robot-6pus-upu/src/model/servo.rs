@@ -1,4 +1,4 @@
-//! PMSM + inverter + current loop per axis (robot-model.md section 6): the reduced first-order
+//! PMSM + inverter + current loop per axis (MODEL.md section 6): the reduced first-order
 //! current model, or the q-axis circuit with inverter lag and a PI current controller at 10 kHz.
 
 use crate::config::{CurrentModel, Servo};
