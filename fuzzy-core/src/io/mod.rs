@@ -42,11 +42,6 @@ impl Format {
         self.names()[0]
     }
 
-    /// The formats' names, for a command line's choices.
-    pub fn names_all() -> Vec<&'static str> {
-        Format::ALL.iter().map(|f| f.name()).collect()
-    }
-
     /// The format a file name's extension says (`.yaml`/`.yml`, `.fll`, `.fis`).
     pub fn from_path(path: &std::path::Path) -> Option<Format> {
         Format::from_name(path.extension()?.to_str()?)
@@ -221,4 +216,26 @@ pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
         return Err(err(alloc::format!("larger than {max} bytes")));
     }
     std::fs::read_to_string(path).map_err(|e| err(alloc::format!("{e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every format is in `Format::ALL` and found by its name and extensions. (A new format
+    /// makes the `match` below fail to compile: add it to `ALL` too.)
+    #[test]
+    fn every_format_is_listed_and_named() {
+        for f in Format::ALL {
+            match f {
+                Format::Yaml | Format::Fll | Format::Fis => {}
+            }
+            for n in f.names() {
+                assert_eq!(Format::from_name(n), Some(f));
+                let file = alloc::format!("rule-base.{}", n.to_ascii_uppercase());
+                assert_eq!(Format::from_path(std::path::Path::new(&file)), Some(f));
+            }
+        }
+        assert_eq!(Format::extensions_text(), ".yaml, .yml, .fll or .fis");
+    }
 }

@@ -103,6 +103,18 @@ mod tests {
         }
     }
 
+    /// Every defuzzifier's name is in the reference page.
+    #[test]
+    fn the_reference_documents_every_defuzzifier() {
+        for m in crate::Method::ALL {
+            assert!(
+                REFERENCE.contains(&format!("`{}`", m.name())),
+                "`{}`",
+                m.name()
+            );
+        }
+    }
+
     /// Every key a specification can hold is in the reference page.
     #[test]
     fn the_reference_documents_every_key() {

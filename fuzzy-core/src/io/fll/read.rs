@@ -1,26 +1,11 @@
-//! The fuzzylite language (`.fll`): [`parse`] an engine into an [`EngineSpec`], [`write()`] one
-//! back.
-//!
-//! Read: `Engine`, `InputVariable` and `OutputVariable` with every option (`enabled`, `range`,
-//! `lock-range`, `aggregation`, `defuzzifier` with its resolution or Takagi-Sugeno type,
-//! `default`, `lock-previous`, `description`), every term type of fuzzylite but `Binary`, and
-//! `RuleBlock`s with `conjunction`, `disjunction`, `implication`, `activation` and text rules
-//! with hedges and weights. An engine read from `.fll` fires a rule only above 1e-6, as
-//! fuzzylite does (`firing_threshold`), and a defuzzifier without resolution takes fuzzylite's
-//! default, 100.
-//!
-//! Not expressible, and so an error rather than a silent change: disabled rule blocks,
-//! `Binary` terms, Tsukamoto defuzzification, several rule blocks with different
-//! operators. (`NormalizedSum` is read as `BoundedSum`, which it equals in fuzzylite 6 and 7.)
-//! Written: an exact, trapezoid or sampled integration (fuzzylite
-//! integrates only by the midpoint rule). Written with a change of meaning, and so documented
-//! here: an output without a default is written with `default: nan` (fuzzylite has no "error
-//! when nothing fires"), and the firing threshold is fuzzylite's own whatever the engine's.
+//! Reading a `.fll` engine: its sections and keys, line by line, its terms (a term's height
+//! as its last parameter), and its rule blocks merged into one rule base.
 
-use super::{ShapeName, located, shape_arity, shape_from, shape_to};
+use super::{DEFAULT_RESOLUTION, MAX_BYTES, SHAPES, method_name, snorm, tnorm};
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
+use crate::io::{located, shape_arity, shape_from};
 use crate::membership::MembershipFunction as M;
 use crate::membership::shapes::{Discrete, Function, Linear, Scaled};
 use crate::norm::{SNorm, TNorm};
@@ -28,40 +13,6 @@ use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, T
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
-use core::fmt::Write as _;
-
-/// fuzzylite's names and parameter orders of the shapes.
-const SHAPES: &[ShapeName] = &[
-    ("Triangle", "triangle", &[0, 1, 2]),
-    ("Trapezoid", "trapezoid", &[0, 1, 2, 3]),
-    ("Rectangle", "rectangle", &[0, 1]),
-    ("Gaussian", "gaussian", &[0, 1]),
-    ("GaussianProduct", "gaussian2", &[0, 1, 2, 3]),
-    // Bell center width slope; Sigmoid inflection slope; Sigmoid* left rising falling right.
-    ("Bell", "bell", &[1, 2, 0]),
-    ("Sigmoid", "sigmoid", &[1, 0]),
-    ("SigmoidDifference", "diff_sigmoid", &[1, 0, 2, 3]),
-    ("SigmoidProduct", "prod_sigmoid", &[1, 0, 2, 3]),
-    ("SShape", "s_shape", &[0, 1]),
-    ("ZShape", "z_shape", &[0, 1]),
-    ("PiShape", "pi_shape", &[0, 1, 2, 3]),
-    ("Ramp", "ramp", &[0, 1]),
-    ("Concave", "concave", &[0, 1]),
-    ("Cosine", "cosine", &[0, 1]),
-    ("Spike", "spike", &[0, 1]),
-    ("Constant", "constant", &[0]),
-];
-
-/// The shapes without a row in [`SHAPES`], which `term` and `term_body` read and write by
-/// their own code (a list of points or coefficients, a formula, a height).
-#[cfg(test)]
-const WRITTEN_OTHERWISE: &[&str] = &["discrete", "linear", "function", "scaled"];
-
-/// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
-pub const DEFAULT_RESOLUTION: usize = 100;
-
-/// The largest document accepted.
-pub const MAX_BYTES: usize = super::yaml::MAX_BYTES;
 
 #[derive(PartialEq)]
 enum Section {
@@ -79,80 +30,6 @@ struct Block {
     disjunction: Option<SNorm>,
     implication: Option<TNorm>,
     activation: Option<Activation>,
-}
-
-/// fuzzylite's names of a t-norm: the one it writes, then any other it reads.
-fn tnorm_names(t: TNorm) -> &'static [&'static str] {
-    match t {
-        TNorm::Minimum => &["Minimum"],
-        TNorm::Product => &["AlgebraicProduct"],
-        TNorm::BoundedDifference => &["BoundedDifference"],
-        TNorm::DrasticProduct => &["DrasticProduct"],
-        TNorm::EinsteinProduct => &["EinsteinProduct"],
-        TNorm::HamacherProduct => &["HamacherProduct"],
-        TNorm::NilpotentMinimum => &["NilpotentMinimum"],
-    }
-}
-
-/// fuzzylite's names of an s-norm: the one it writes, then any other it reads.
-fn snorm_names(s: SNorm) -> &'static [&'static str] {
-    match s {
-        SNorm::Maximum => &["Maximum"],
-        SNorm::ProbabilisticSum => &["AlgebraicSum"],
-        // fuzzylite 6 and 7 compute NormalizedSum as (a + b) / max(1, a + b): BoundedSum.
-        SNorm::BoundedSum => &["BoundedSum", "NormalizedSum"],
-        SNorm::DrasticSum => &["DrasticSum"],
-        SNorm::EinsteinSum => &["EinsteinSum"],
-        SNorm::HamacherSum => &["HamacherSum"],
-        SNorm::NilpotentMaximum => &["NilpotentMaximum"],
-        SNorm::Sum => &["UnboundedSum"],
-    }
-}
-
-/// A norm by its fuzzylite name: `Some(None)` for none (`none` or empty), `None` if unknown.
-fn norm<N: Copy>(
-    all: &[N],
-    names: fn(N) -> &'static [&'static str],
-    name: &str,
-) -> Option<Option<N>> {
-    if name == "none" || name.is_empty() {
-        return Some(None);
-    }
-    all.iter()
-        .copied()
-        .find(|n| names(*n).contains(&name))
-        .map(Some)
-}
-
-fn tnorm(name: &str) -> Option<Option<TNorm>> {
-    norm(&TNorm::ALL, tnorm_names, name)
-}
-
-fn snorm(name: &str) -> Option<Option<SNorm>> {
-    norm(&SNorm::ALL, snorm_names, name)
-}
-
-/// fuzzylite's name of a t-norm.
-fn tnorm_name(t: TNorm) -> &'static str {
-    tnorm_names(t)[0]
-}
-
-/// fuzzylite's name of an s-norm.
-fn snorm_name(s: SNorm) -> &'static str {
-    snorm_names(s)[0]
-}
-
-/// fuzzylite's name of a defuzzifier.
-fn method_name(m: Method) -> &'static str {
-    match m {
-        Method::Centroid => "Centroid",
-        Method::Bisector => "Bisector",
-        Method::SmallestOfMaximum => "SmallestOfMaximum",
-        Method::MeanOfMaximum => "MeanOfMaximum",
-        Method::LargestOfMaximum => "LargestOfMaximum",
-        Method::WeightedAverage => "WeightedAverage",
-        Method::WeightedSum => "WeightedSum",
-    }
 }
 
 fn number(s: &str, line: usize, col: usize) -> Result<f64> {
@@ -245,7 +122,7 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
     })
 }
 
-fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifier>> {
+pub(super) fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifier>> {
     let mut w = value.split_whitespace();
     let Some(name) = w.next() else {
         return Ok(None);
@@ -619,180 +496,5 @@ fn merge(into: &mut Block, b: &Block, line: usize, col: usize) -> Result<()> {
             col,
             "rule blocks with different operators are not supported (one rule base per engine)",
         ))
-    }
-}
-
-/// A number as fuzzylite reads it back exactly: shortest round-trip digits, `nan`, `inf`.
-pub(crate) fn num(x: f64) -> String {
-    if x.is_nan() {
-        "nan".into()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf".into() } else { "-inf".into() }
-    } else {
-        format!("{x}")
-    }
-}
-
-fn term_line(t: &TermSpec) -> Result<String> {
-    let body = term_body(&t.function).ok_or_else(|| {
-        Error::Unsupported(format!(
-            "term `{}`: a `{}` term has no .fll form",
-            t.name,
-            t.function.kind()
-        ))
-    })?;
-    Ok(format!("  term: {} {body}\n", t.name))
-}
-
-/// `TYPE PARAMETERS` of a term, its height last.
-fn term_body(f: &M) -> Option<String> {
-    let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
-    Some(match f {
-        M::Discrete(Discrete { points }) => {
-            let flat: Vec<f64> = points.iter().flatten().copied().collect();
-            format!("Discrete {}", p(&flat))
-        }
-        M::Linear(Linear { coefficients }) => format!("Linear {}", p(coefficients)),
-        M::Function(Function { expression }) => format!("Function {expression}"),
-        M::Scaled(Scaled { height, function }) => {
-            format!("{} {}", term_body(function)?, num(*height))
-        }
-        // Every other shape has its fuzzylite name.
-        _ => {
-            let (name, params) = shape_to(SHAPES, f)?;
-            format!("{name} {}", p(&params))
-        }
-    })
-}
-
-fn activation_text(a: Activation) -> String {
-    let t = a.to_string();
-    let mut c = t.chars();
-    c.next().map_or(String::new(), |f| {
-        f.to_ascii_uppercase().to_string() + c.as_str()
-    })
-}
-
-/// Writes an engine as `.fll`. Rule tables are written as the text rules they stand for.
-/// Errors for what fuzzylite cannot express (see the module documentation).
-pub fn write(spec: &EngineSpec) -> Result<String> {
-    let rules = crate::rule::expanded_rules(spec)?;
-    let mut s = String::new();
-    let _ = writeln!(s, "Engine: {}", spec.name);
-    if !spec.description.is_empty() {
-        let _ = writeln!(s, "description: {}", spec.description.replace('\n', " "));
-    }
-    for v in &spec.inputs {
-        let _ = writeln!(s, "InputVariable: {}", v.name);
-        let _ = writeln!(s, "  enabled: {}", v.enabled);
-        let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
-        let _ = writeln!(s, "  lock-range: {}", v.out_of_range == OutOfRange::Clamp);
-        for t in &v.terms {
-            s.push_str(&term_line(t)?);
-        }
-    }
-    for v in &spec.outputs {
-        let d = v.defuzzifier;
-        let defuzz = if d.method.is_weighted() {
-            format!("{} TakagiSugeno", method_name(d.method))
-        } else {
-            let Integration::Midpoint { cells } = d.integration else {
-                return Err(Error::Unsupported(format!(
-                    "output `{}`: fuzzylite integrates by the midpoint rule only, `{d}` cannot be written as .fll (convert with a `-midpoint:N` defuzzifier)",
-                    v.name
-                )));
-            };
-            format!("{} {cells}", method_name(d.method))
-        };
-        let aggregation = if d.method.is_weighted() && v.aggregation == SNorm::Sum {
-            "none"
-        } else {
-            snorm_name(v.aggregation)
-        };
-        let _ = writeln!(s, "OutputVariable: {}", v.name);
-        let _ = writeln!(s, "  enabled: {}", v.enabled);
-        let _ = writeln!(s, "  range: {} {}", num(v.range[0]), num(v.range[1]));
-        let _ = writeln!(s, "  lock-range: {}", v.lock_range);
-        let _ = writeln!(s, "  aggregation: {aggregation}");
-        let _ = writeln!(s, "  defuzzifier: {defuzz}");
-        let _ = writeln!(s, "  default: {}", num(v.default.unwrap_or(f64::NAN)));
-        let _ = writeln!(s, "  lock-previous: {}", v.lock_previous);
-        for t in &v.terms {
-            s.push_str(&term_line(t)?);
-        }
-    }
-    let r = &spec.rules;
-    let _ = writeln!(s, "RuleBlock: rules");
-    let _ = writeln!(s, "  enabled: true");
-    let _ = writeln!(s, "  conjunction: {}", tnorm_name(r.conjunction));
-    let _ = writeln!(s, "  disjunction: {}", snorm_name(r.disjunction));
-    let _ = writeln!(s, "  implication: {}", tnorm_name(r.implication));
-    let _ = writeln!(s, "  activation: {}", activation_text(r.activation));
-    for rule in rules {
-        if rule.contains('\n') || rule.contains('#') {
-            return Err(Error::Unsupported(format!(
-                "rule `{rule}` holds a line break or `#`, which .fll cannot carry"
-            )));
-        }
-        let _ = writeln!(s, "  rule: {rule}");
-    }
-    Ok(s)
-}
-
-/// Reads a `.fll` engine from a file.
-pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
-    parse(&super::read_text(path.as_ref(), MAX_BYTES)?)
-}
-
-/// What writing `spec` as `.fll` says differently from the engine (each a sentence).
-pub fn notes(spec: &EngineSpec) -> Vec<String> {
-    let mut n = Vec::new();
-    if spec.rules.firing_threshold != crate::spec::FUZZYLITE_THRESHOLD {
-        n.push(format!(
-            "the firing threshold {} is not written: fuzzylite fires a rule only above 1e-6",
-            spec.rules.firing_threshold
-        ));
-    }
-    for o in &spec.outputs {
-        if o.default.is_none() {
-            n.push(format!(
-                "output `{}` has no default (an error when no rule fires): written as `default: nan`",
-                o.name
-            ));
-        }
-    }
-    n
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Every shape has a fuzzylite name, or its own code: a new shape fails here until it
-    /// has one of the two.
-    #[test]
-    fn every_shape_has_a_fll_form() {
-        for kind in M::KINDS {
-            let named = SHAPES.iter().any(|s| s.1 == *kind);
-            assert!(
-                named != WRITTEN_OTHERWISE.contains(kind),
-                "`{kind}`: give it a row in fll::SHAPES or list it in WRITTEN_OTHERWISE"
-            );
-        }
-    }
-
-    /// Every norm and defuzzifier is read back by the name it is written with.
-    #[test]
-    fn names_round_trip() {
-        for t in TNorm::ALL {
-            assert_eq!(tnorm(tnorm_name(t)), Some(Some(t)));
-        }
-        for s in SNorm::ALL {
-            assert_eq!(snorm(snorm_name(s)), Some(Some(s)));
-        }
-        for m in Method::ALL {
-            let d = defuzzifier(method_name(m), 1, 1).unwrap().unwrap();
-            assert_eq!(d.method, m);
-        }
     }
 }
