@@ -99,11 +99,9 @@ fn imported_paper_engines_reproduce_the_references() {
     }
 }
 
-/// fuzzylite's example engines (none, saying so, where the workspace's folder is absent).
-fn fuzzylite_examples() -> Vec<(String, EngineSpec)> {
-    let Some(dir) = fuzzylite_examples_dir() else {
-        return Vec::new();
-    };
+/// fuzzylite's example engines (`None`, saying so, where the workspace's folder is absent).
+fn fuzzylite_examples() -> Option<Vec<(String, EngineSpec)>> {
+    let dir = fuzzylite_examples_dir()?;
     let mut v: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -115,7 +113,7 @@ fn fuzzylite_examples() -> Vec<(String, EngineSpec)> {
         .collect();
     v.sort_by(|a, b| a.0.cmp(&b.0));
     assert_eq!(v.len(), 9);
-    v
+    Some(v)
 }
 
 /// Inputs spread over (and a little beyond) each input's range.
@@ -160,7 +158,10 @@ fn same_numbers(a: &EngineSpec, b: &EngineSpec) {
 
 #[test]
 fn fll_to_yaml_to_fll_round_trips() {
-    for (name, spec) in fuzzylite_examples() {
+    let Some(examples) = fuzzylite_examples() else {
+        return;
+    };
+    for (name, spec) in examples {
         let y = yaml::write(&spec).unwrap();
         let back = yaml::parse(&y).unwrap();
         // (Specs hold NaN defaults, so compare their YAML.)
@@ -191,7 +192,10 @@ fn fis_to_yaml_to_fis_round_trips() {
 #[test]
 fn fll_to_fis_converts_what_fis_can_say_and_refuses_the_rest() {
     let mut written = Vec::new();
-    for (name, spec) in fuzzylite_examples() {
+    let Some(examples) = fuzzylite_examples() else {
+        return;
+    };
+    for (name, spec) in examples {
         match fis::write(&spec) {
             Ok(text) => {
                 let back = fis::parse(&text).unwrap();
