@@ -126,21 +126,21 @@ struct EngineRules<'a> {
 }
 
 impl Rules for EngineRules<'_> {
-    #[inline]
+    #[inline(always)]
     fn len(&self) -> usize {
         self.engine.program.rules.len()
     }
-    #[inline]
+    #[inline(always)]
     fn activation(&mut self, i: usize) -> f64 {
         self.engine
             .rule_activation(&self.engine.program.rules[i], self.s)
     }
-    #[inline]
+    #[inline(always)]
     fn fire(&mut self, i: usize, a: f64) {
         self.engine
             .trigger(&self.engine.program.rules[i], a, self.s)
     }
-    #[inline]
+    #[inline(always)]
     fn memo(&mut self) -> &mut [f64] {
         &mut self.s.rule_acts
     }

@@ -20,8 +20,9 @@ impl Shape for Discrete {
     const PARAMS: &'static [&'static str] = &["points"];
     const CONSEQUENT: bool = false;
 
-    /// Linear interpolation through the sorted points, flat beyond the ends.
-    #[inline]
+    /// Linear interpolation through the sorted points, flat beyond the ends. (Out of line: its
+    /// search would cost every other shape's degree two saved registers.)
+    #[inline(never)]
     fn degree(&self, x: f64) -> f64 {
         let points = &self.points[..];
         let (Some(first), Some(last)) = (points.first(), points.last()) else {

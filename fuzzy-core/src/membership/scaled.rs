@@ -24,7 +24,8 @@ impl Shape for Scaled {
     const PARAMS: &'static [&'static str] = &["height", "function"];
     const CONSEQUENT: bool = false;
 
-    #[inline]
+    // Out of line: the recursion would cost every other shape's degree a saved register.
+    #[inline(never)]
     fn degree(&self, x: f64) -> f64 {
         self.height * self.function.degree(x)
     }
