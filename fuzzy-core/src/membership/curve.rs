@@ -1,12 +1,14 @@
 //! Smooth bumps and curves without a closed-form envelope: MATLAB's generalised bell and
 //! fuzzylite's concave, cosine and spike.
 
-use super::shape::{Shape, finite, positive};
+use super::shape::{Shape, finite, params, positive};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use crate::math::{cos, exp, powf};
 use alloc::format;
+#[cfg(test)]
 use alloc::vec;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -23,7 +25,7 @@ pub struct Bell {
 }
 
 impl Shape for Bell {
-    const PARAMS: &'static [&'static str] = &["width", "slope", "center"];
+    params!(Bell: width, slope, center);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -47,21 +49,6 @@ impl Shape for Bell {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.width, self.slope, self.center])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [width, slope, center] => Some(Bell {
-                width,
-                slope,
-                center,
-            }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]
@@ -94,7 +81,7 @@ pub struct Concave {
 }
 
 impl Shape for Concave {
-    const PARAMS: &'static [&'static str] = &["inflection", "end"];
+    params!(Concave: inflection, end);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -139,17 +126,6 @@ impl Shape for Concave {
         false
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.inflection, self.end])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [inflection, end] => Some(Concave { inflection, end }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![
@@ -178,7 +154,7 @@ pub struct Cosine {
 }
 
 impl Shape for Cosine {
-    const PARAMS: &'static [&'static str] = &["center", "width"];
+    params!(Cosine: center, width);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -210,17 +186,6 @@ impl Shape for Cosine {
         false
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.center, self.width])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [center, width] => Some(Cosine { center, width }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![Cosine {
@@ -241,7 +206,7 @@ pub struct Spike {
 }
 
 impl Shape for Spike {
-    const PARAMS: &'static [&'static str] = &["center", "width"];
+    params!(Spike: center, width);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -264,17 +229,6 @@ impl Shape for Spike {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.center, self.width])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [center, width] => Some(Spike { center, width }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]

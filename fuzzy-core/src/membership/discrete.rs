@@ -1,6 +1,6 @@
 //! fuzzylite's `Discrete`: a membership function given by its points.
 
-use super::shape::{Shape, finite};
+use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use alloc::format;
@@ -17,7 +17,7 @@ pub struct Discrete {
 }
 
 impl Shape for Discrete {
-    const PARAMS: &'static [&'static str] = &["points"];
+    params!(not numbers: "points");
     const CONSEQUENT: bool = false;
 
     /// Linear interpolation through the sorted points, flat beyond the ends. (Out of line: its
@@ -106,14 +106,6 @@ impl Shape for Discrete {
             shape: Elementary::Const(last[1]),
         });
         !out.overflowed()
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        None
-    }
-
-    fn from_params(_: &[f64]) -> Option<Self> {
-        None
     }
 
     #[cfg(test)]

@@ -1,10 +1,12 @@
 //! Gaussians: the seed paper's terms, and MATLAB's two-sided Gaussian.
 
-use super::shape::{Shape, finite, positive};
+use super::shape::{Shape, finite, params, positive};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use crate::math::{exp, sqrt};
+#[cfg(test)]
 use alloc::vec;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +22,7 @@ pub struct Gaussian {
 }
 
 impl Shape for Gaussian {
-    const PARAMS: &'static [&'static str] = &["mean", "sigma"];
+    params!(Gaussian: mean, sigma);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -51,17 +53,6 @@ impl Shape for Gaussian {
             },
         });
         true
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.mean, self.sigma])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [mean, sigma] => Some(Gaussian { mean, sigma }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]
@@ -96,7 +87,7 @@ pub struct Gaussian2 {
 }
 
 impl Shape for Gaussian2 {
-    const PARAMS: &'static [&'static str] = &["mean1", "sigma1", "mean2", "sigma2"];
+    params!(Gaussian2: mean1, sigma1, mean2, sigma2);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -179,22 +170,6 @@ impl Shape for Gaussian2 {
             });
         }
         true
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.mean1, self.sigma1, self.mean2, self.sigma2])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [mean1, sigma1, mean2, sigma2] => Some(Gaussian2 {
-                mean1,
-                sigma1,
-                mean2,
-                sigma2,
-            }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]

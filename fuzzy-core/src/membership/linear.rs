@@ -1,10 +1,12 @@
 //! Piecewise-linear shapes: triangle, trapezoid, rectangle and fuzzylite's ramp.
 
-use super::shape::{Shape, finite, ordered};
+use super::shape::{Shape, finite, ordered, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use alloc::format;
+#[cfg(test)]
 use alloc::vec;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -42,7 +44,7 @@ pub struct Triangle {
 }
 
 impl Shape for Triangle {
-    const PARAMS: &'static [&'static str] = &["a", "b", "c"];
+    params!(Triangle: a, b, c);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -94,17 +96,6 @@ impl Shape for Triangle {
         true
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.a, self.b, self.c])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [a, b, c] => Some(Triangle { a, b, c }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![
@@ -138,7 +129,7 @@ pub struct Trapezoid {
 }
 
 impl Shape for Trapezoid {
-    const PARAMS: &'static [&'static str] = &["a", "b", "c", "d"];
+    params!(Trapezoid: a, b, c, d);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -185,17 +176,6 @@ impl Shape for Trapezoid {
         true
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.a, self.b, self.c, self.d])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [a, b, c, d] => Some(Trapezoid { a, b, c, d }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![
@@ -227,7 +207,7 @@ pub struct Rectangle {
 }
 
 impl Shape for Rectangle {
-    const PARAMS: &'static [&'static str] = &["start", "end"];
+    params!(Rectangle: start, end);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -262,17 +242,6 @@ impl Shape for Rectangle {
         true
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.start, self.end])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [start, end] => Some(Rectangle { start, end }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![Rectangle {
@@ -294,7 +263,7 @@ pub struct Ramp {
 }
 
 impl Shape for Ramp {
-    const PARAMS: &'static [&'static str] = &["start", "end"];
+    params!(Ramp: start, end);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -355,17 +324,6 @@ impl Shape for Ramp {
         out.push(ramp(a, ya, b, yb));
         out.push(flat(b, INF, yb));
         true
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.start, self.end])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [start, end] => Some(Ramp { start, end }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]

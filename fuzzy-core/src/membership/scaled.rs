@@ -1,11 +1,12 @@
 //! A term's height (fuzzylite's optional last parameter): another shape times a factor.
 
 use super::MembershipFunction;
-use super::shape::{Shape, finite};
+use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use alloc::boxed::Box;
 use alloc::format;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -21,7 +22,7 @@ pub struct Scaled {
 }
 
 impl Shape for Scaled {
-    const PARAMS: &'static [&'static str] = &["height", "function"];
+    params!(not numbers: "height", "function");
     const CONSEQUENT: bool = false;
 
     // Out of line: the recursion would cost every other shape's degree a saved register.
@@ -63,14 +64,6 @@ impl Shape for Scaled {
         }
         out.scale(self.height);
         true
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        None
-    }
-
-    fn from_params(_: &[f64]) -> Option<Self> {
-        None
     }
 
     #[cfg(test)]

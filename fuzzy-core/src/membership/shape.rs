@@ -53,6 +53,41 @@ pub(crate) trait Shape: Sized {
     fn examples() -> Vec<Self>;
 }
 
+/// The parameter items of a [`Shape`] impl ([`Shape::PARAMS`], [`Shape::params`],
+/// [`Shape::from_params`]), written once:
+/// - `params!(Bell: width, slope, center)` for a shape whose fields are its numbers: the
+///   parameters are the fields, named and ordered as listed (a field left out does not compile);
+/// - `params!(not numbers: "points")` for a shape that is not a fixed list of numbers (discrete
+///   points, coefficients, a formula, a scaled shape): only the names.
+macro_rules! params {
+    (not numbers: $($name:literal),+) => {
+        const PARAMS: &'static [&'static str] = &[$($name),+];
+
+        fn params(&self) -> Option<alloc::vec::Vec<f64>> {
+            None
+        }
+
+        fn from_params(_: &[f64]) -> Option<Self> {
+            None
+        }
+    };
+    ($shape:ident: $($field:ident),+ $(,)?) => {
+        const PARAMS: &'static [&'static str] = &[$(stringify!($field)),+];
+
+        fn params(&self) -> Option<alloc::vec::Vec<f64>> {
+            Some(alloc::vec![$(self.$field),+])
+        }
+
+        fn from_params(p: &[f64]) -> Option<Self> {
+            match *p {
+                [$($field),+] => Some($shape { $($field),+ }),
+                _ => None,
+            }
+        }
+    };
+}
+pub(crate) use params;
+
 /// `name` is finite.
 pub(crate) fn finite(name: &str, v: f64) -> Result<(), ParameterError> {
     if v.is_finite() {

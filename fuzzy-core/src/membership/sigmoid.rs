@@ -1,11 +1,13 @@
 //! Sigmoids (MATLAB `sigmf`, `dsigmf`, `psigmf`): smooth, without a closed-form envelope, so
 //! their centroids are integrated by quadrature or on a grid.
 
-use super::shape::{Shape, finite};
+use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use crate::math::exp;
+#[cfg(test)]
 use alloc::vec;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -32,7 +34,7 @@ pub struct Sigmoid {
 }
 
 impl Shape for Sigmoid {
-    const PARAMS: &'static [&'static str] = &["slope", "center"];
+    params!(Sigmoid: slope, center);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -53,17 +55,6 @@ impl Shape for Sigmoid {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.slope, self.center])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [slope, center] => Some(Sigmoid { slope, center }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]
@@ -96,7 +87,7 @@ pub struct DiffSigmoid {
 }
 
 impl Shape for DiffSigmoid {
-    const PARAMS: &'static [&'static str] = &["slope1", "center1", "slope2", "center2"];
+    params!(DiffSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -118,22 +109,6 @@ impl Shape for DiffSigmoid {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.slope1, self.center1, self.slope2, self.center2])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [slope1, center1, slope2, center2] => Some(DiffSigmoid {
-                slope1,
-                center1,
-                slope2,
-                center2,
-            }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]
@@ -162,7 +137,7 @@ pub struct ProdSigmoid {
 }
 
 impl Shape for ProdSigmoid {
-    const PARAMS: &'static [&'static str] = &["slope1", "center1", "slope2", "center2"];
+    params!(ProdSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -182,22 +157,6 @@ impl Shape for ProdSigmoid {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.slope1, self.center1, self.slope2, self.center2])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [slope1, center1, slope2, center2] => Some(ProdSigmoid {
-                slope1,
-                center1,
-                slope2,
-                center2,
-            }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]

@@ -1,10 +1,12 @@
 //! MATLAB's spline-based shapes: S, Z and Pi (`smf`, `zmf`, `pimf`).
 
-use super::shape::{Shape, ordered};
+use super::shape::{Shape, ordered, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use alloc::format;
+#[cfg(test)]
 use alloc::vec;
+#[cfg(test)]
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -47,7 +49,7 @@ pub struct SShape {
 }
 
 impl Shape for SShape {
-    const PARAMS: &'static [&'static str] = &["start", "end"];
+    params!(SShape: start, end);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -73,17 +75,6 @@ impl Shape for SShape {
         false
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.start, self.end])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [start, end] => Some(SShape { start, end }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![SShape {
@@ -104,7 +95,7 @@ pub struct ZShape {
 }
 
 impl Shape for ZShape {
-    const PARAMS: &'static [&'static str] = &["start", "end"];
+    params!(ZShape: start, end);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -128,17 +119,6 @@ impl Shape for ZShape {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.start, self.end])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [start, end] => Some(ZShape { start, end }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]
@@ -166,7 +146,7 @@ pub struct PiShape {
 }
 
 impl Shape for PiShape {
-    const PARAMS: &'static [&'static str] = &["a", "b", "c", "d"];
+    params!(PiShape: a, b, c, d);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -197,17 +177,6 @@ impl Shape for PiShape {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.a, self.b, self.c, self.d])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [a, b, c, d] => Some(PiShape { a, b, c, d }),
-            _ => None,
-        }
     }
 
     #[cfg(test)]

@@ -1,12 +1,13 @@
 //! Takagi-Sugeno consequents: a constant (also a Mamdani term), a linear function of the
 //! inputs, and a formula (fuzzylite's `Function`).
 
-use super::shape::{Shape, finite};
+use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use crate::expression::Expression;
 use alloc::format;
 use alloc::string::String;
+#[cfg(test)]
 use alloc::vec;
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
@@ -20,7 +21,7 @@ pub struct Constant {
 }
 
 impl Shape for Constant {
-    const PARAMS: &'static [&'static str] = &["value"];
+    params!(Constant: value);
     const CONSEQUENT: bool = false;
 
     #[inline]
@@ -47,17 +48,6 @@ impl Shape for Constant {
         true
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        Some(vec![self.value])
-    }
-
-    fn from_params(p: &[f64]) -> Option<Self> {
-        match *p {
-            [value] => Some(Constant { value }),
-            _ => None,
-        }
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![Constant { value: 0.4 }, Constant { value: 1.0 }]
@@ -75,7 +65,7 @@ pub struct Linear {
 }
 
 impl Shape for Linear {
-    const PARAMS: &'static [&'static str] = &["coefficients"];
+    params!(not numbers: "coefficients");
     const CONSEQUENT: bool = true;
 
     /// No degree: a consequent's value depends on the inputs (NaN).
@@ -101,14 +91,6 @@ impl Shape for Linear {
         false
     }
 
-    fn params(&self) -> Option<Vec<f64>> {
-        None
-    }
-
-    fn from_params(_: &[f64]) -> Option<Self> {
-        None
-    }
-
     #[cfg(test)]
     fn examples() -> Vec<Self> {
         vec![Linear {
@@ -129,7 +111,7 @@ pub struct Function {
 }
 
 impl Shape for Function {
-    const PARAMS: &'static [&'static str] = &["expression"];
+    params!(not numbers: "expression");
     const CONSEQUENT: bool = true;
 
     /// No degree: a consequent's value depends on the variables (NaN).
@@ -157,14 +139,6 @@ impl Shape for Function {
 
     fn segments(&self, _: &mut Segments) -> bool {
         false
-    }
-
-    fn params(&self) -> Option<Vec<f64>> {
-        None
-    }
-
-    fn from_params(_: &[f64]) -> Option<Self> {
-        None
     }
 
     #[cfg(test)]
