@@ -7,7 +7,7 @@ use super::fuzzify::Input;
 use super::output::Output;
 use super::plan::Plan;
 use super::scratch::ScratchShape;
-use super::validate::{check_name, check_range, check_terms, param, refuse_consequents};
+use super::validate::{check_variable, param, refuse_consequents};
 use crate::error::{Error, Result};
 use crate::rule::program::{Names, Offsets, RuleCode};
 use crate::rule::{self, expanded_rules};
@@ -63,13 +63,7 @@ impl Engine {
         let mut n_mu = 0;
         for (i, v) in spec.inputs.iter().enumerate() {
             let path = format!("inputs[{i}] ({})", v.name);
-            check_name(&path, &v.name)?;
-            if all_names.contains(&v.name.as_str()) {
-                return Err(param(path, "duplicate variable name"));
-            }
-            all_names.push(&v.name);
-            check_range(&path, v.range)?;
-            check_terms(&path, &v.terms)?;
+            check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
             refuse_consequents(&path, &v.terms, "inputs need membership functions")?;
             inputs.push(Input::new(v, n_mu));
             n_mu += v.terms.len();
@@ -85,13 +79,7 @@ impl Engine {
         let mut n_cuts = 0;
         for (i, v) in spec.outputs.iter().enumerate() {
             let path = format!("outputs[{i}] ({})", v.name);
-            check_name(&path, &v.name)?;
-            if all_names.contains(&v.name.as_str()) {
-                return Err(param(path, "duplicate variable name"));
-            }
-            all_names.push(&v.name);
-            check_range(&path, v.range)?;
-            check_terms(&path, &v.terms)?;
+            check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
             if let Some(d) = v.default {
                 if d.is_infinite() {
                     return Err(param(format!("{path}.default"), "must be finite or NaN"));

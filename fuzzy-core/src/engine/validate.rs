@@ -6,6 +6,7 @@ use crate::rule;
 use crate::spec::TermSpec;
 use alloc::format;
 use alloc::string::{String, ToString};
+use alloc::vec::Vec;
 
 /// A parameter error at `path`.
 pub(super) fn param(path: String, message: impl Into<String>) -> Error {
@@ -34,8 +35,26 @@ pub(super) fn check_name(path: &str, name: &str) -> Result<()> {
     }
 }
 
+/// What inputs and outputs share: a usable name not taken by an earlier variable (`taken`, to
+/// which it is added), a range and valid terms.
+pub(super) fn check_variable<'a>(
+    path: &str,
+    name: &'a str,
+    range: [f64; 2],
+    terms: &[TermSpec],
+    taken: &mut Vec<&'a str>,
+) -> Result<()> {
+    check_name(path, name)?;
+    if taken.contains(&name) {
+        return Err(param(path.to_string(), "duplicate variable name"));
+    }
+    taken.push(name);
+    check_range(path, range)?;
+    check_terms(path, terms)
+}
+
 /// A range `[lo, hi]`: finite, `lo < hi`.
-pub(super) fn check_range(path: &str, r: [f64; 2]) -> Result<()> {
+fn check_range(path: &str, r: [f64; 2]) -> Result<()> {
     if !(r[0].is_finite() && r[1].is_finite()) || r[0] >= r[1] {
         return Err(param(
             format!("{path}.range"),
@@ -46,7 +65,7 @@ pub(super) fn check_range(path: &str, r: [f64; 2]) -> Result<()> {
 }
 
 /// A variable's terms: at least one, named, distinct, each valid.
-pub(super) fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
+fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
     if terms.is_empty() {
         return Err(param(
             format!("{path}.terms"),
