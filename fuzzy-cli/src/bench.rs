@@ -15,17 +15,24 @@ pub struct Args {
     /// The points' format (default: by extension, CSV for stdin).
     #[arg(long, value_enum)]
     input_format: Option<crate::points::Table>,
-    /// How many runs; each evaluates every point once. The median run is reported.
+    /// How many runs (1 to 1000000); each evaluates every point once. The median run is
+    /// reported.
     #[arg(long, default_value_t = 10)]
     runs: usize,
     #[command(flatten)]
     load: crate::load::Load,
 }
 
+/// The most runs: each keeps one number.
+const MAX_RUNS: usize = 1_000_000;
+
 /// Runs the command: prints one JSON line.
 pub fn run(args: &Args) -> Result {
-    if args.runs == 0 {
-        return Err(CliError::usage("--runs must be at least 1"));
+    if args.runs == 0 || args.runs > MAX_RUNS {
+        return Err(CliError::usage(format!(
+            "--runs {}: must be 1 to {MAX_RUNS}",
+            args.runs
+        )));
     }
     let engine = args.load.engine(&args.engine)?;
     let points = crate::points::read(&engine, &args.input, args.input_format)?;

@@ -3,7 +3,7 @@
 
 use crate::error::Result;
 use crate::load::Load;
-use fuzzy_core::{Antecedent, Hedge};
+use fuzzy_core::Antecedent;
 use fuzzy_core::{Engine, EngineSpec, MembershipFunction};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -67,10 +67,7 @@ fn bounds(a: &Antecedent, spec: &EngineSpec) -> (f64, f64) {
             hedges
                 .iter()
                 .rev()
-                .fold((lo, hi), |(l, h), hedge| match hedge {
-                    Hedge::Not => (1.0 - h, 1.0 - l),
-                    _ => (hedge.apply(l), hedge.apply(h)),
-                })
+                .fold((lo, hi), |bounds, hedge| hedge.apply_to_bounds(bounds))
         }
         // min <= any t-norm <= min, and max <= any s-norm: the min/max bounds are sound for
         // "never fires" (upper bound of a conjunction <= the smaller upper bound).

@@ -29,6 +29,7 @@ mod number;
 mod points;
 mod stability;
 mod surface;
+mod text;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -6,7 +6,6 @@ use crate::error::{CliError, Result};
 use crate::number::g17;
 use fuzzy_core::Engine;
 use fuzzy_core::io::fld::Dataset;
-use std::io::Read;
 use std::path::Path;
 
 /// A table format for points.
@@ -48,17 +47,8 @@ pub fn read(engine: &Engine, path: &Path, format: Option<Table>) -> Result<Point
         path.display().to_string()
     };
     let format = format.unwrap_or(if stdin { Table::Csv } else { Table::of(path) });
-    let mut text = String::new();
     let bad = |e: &dyn std::fmt::Display| CliError::input(format!("{source}: {e}"));
-    if stdin {
-        std::io::stdin()
-            .lock()
-            .take(fuzzy_core::io::fld::MAX_BYTES as u64)
-            .read_to_string(&mut text)
-            .map_err(|e| bad(&e))?;
-    } else {
-        text = std::fs::read_to_string(path).map_err(|e| bad(&e))?;
-    }
+    let text = crate::text::read(path, &source)?;
     let table = match format {
         Table::Csv => csv_table(&text).map_err(|e| CliError::input(format!("{source}{e}")))?,
         Table::Fld => fuzzy_core::io::fld::parse(&text).map_err(|e| bad(&e))?,

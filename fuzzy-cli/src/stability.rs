@@ -1,8 +1,8 @@
 //! `fuzzy stability`: the linearised loop of a plant and the gains `K1`, `K2`.
 
 use crate::error::{CliError, Result};
+use fuzzy_pi::PlantFile;
 use fuzzy_pi::stability::{self, LoopForm, Time};
-use fuzzy_pi::state_space::PlantFile;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -57,10 +57,29 @@ fn axis(s: &str) -> Result<Vec<f64>> {
         .collect())
 }
 
+/// The most points of a `--map` grid (each is an eigenvalue problem).
+const MAX_MAP_POINTS: usize = 1_000_000;
+
+/// The `--map` grid's axes, checked before any work.
+fn map_axes(map: &str) -> Result<(Vec<f64>, Vec<f64>)> {
+    let (a, b) = map.split_once(',').ok_or_else(|| {
+        CliError::usage(format!("--map: `{map}` is not K1MIN:K1MAX:N,K2MIN:K2MAX:N"))
+    })?;
+    let (k1s, k2s) = (axis(a)?, axis(b)?);
+    if k1s.len() * k2s.len() > MAX_MAP_POINTS {
+        return Err(CliError::usage(format!(
+            "--map: {} x {} points, at most {MAX_MAP_POINTS}",
+            k1s.len(),
+            k2s.len()
+        )));
+    }
+    Ok((k1s, k2s))
+}
+
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result {
-    let text = std::fs::read_to_string(&args.plant)
-        .map_err(|e| CliError::input(format!("{}: {e}", args.plant.display())))?;
+    let map = args.map.as_deref().map(map_axes).transpose()?;
+    let text = crate::text::read(&args.plant, &args.plant.display().to_string())?;
     let plant = PlantFile::parse(&text)
         .and_then(|f| f.to_state_space())
         .map_err(|e| CliError::input(format!("{}: {e}", args.plant.display())))?;
@@ -76,11 +95,8 @@ pub fn run(args: &Args) -> Result {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let io = CliError::writing;
-    if let Some(map) = &args.map {
-        let (a, b) = map.split_once(',').ok_or_else(|| {
-            CliError::usage(format!("--map: `{map}` is not K1MIN:K1MAX:N,K2MIN:K2MAX:N"))
-        })?;
-        let points = stability::region(&plant, &axis(a)?, &axis(b)?, form, time)
+    if let Some((k1s, k2s)) = map {
+        let points = stability::region(&plant, &k1s, &k2s, form, time)
             .map_err(|e| CliError::input(e.to_string()))?;
         writeln!(out, "k1,k2,stable,margin").map_err(io)?;
         for p in points {

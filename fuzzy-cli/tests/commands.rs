@@ -238,4 +238,23 @@ fn help_and_usage_exit_codes() {
             .code(),
         Some(2)
     );
+    // Sizes that would exhaust memory are usage errors, found before any work.
+    let runs = fuzzy(&[
+        "bench",
+        "x.fll",
+        "--runs",
+        "18446744073709551615",
+        "--input",
+        "p",
+    ]);
+    assert_eq!(runs.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&runs.stderr).contains("--runs"));
+    let map = fuzzy(&["stability", "p.yaml", "--map", "0:1:100000,0:1:100000"]);
+    assert_eq!(
+        map.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&map.stderr)
+    );
+    assert!(String::from_utf8_lossy(&map.stderr).contains("at most"));
 }

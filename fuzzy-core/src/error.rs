@@ -11,7 +11,8 @@ use alloc::sync::Arc;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// The file is not well-formed, or does not match the schema.
+    /// The text is not well-formed, or does not match the schema (the file's own problems are
+    /// [`Error::File`]).
     #[error("{}{message}", location_prefix(*line, *column))]
     Parse {
         /// 1-based line, when known.
@@ -19,6 +20,14 @@ pub enum Error {
         /// 1-based column, when known.
         column: Option<usize>,
         /// What the parser says.
+        message: String,
+    },
+    /// A file could not be read (missing, unreadable, too large, of an unknown extension).
+    #[error("{path}: {message}")]
+    File {
+        /// The file's path, as given.
+        path: String,
+        /// What went wrong.
         message: String,
     },
     /// A membership function, range or setting has a value it cannot have.
@@ -142,5 +151,13 @@ impl ParameterError {
         ParameterError {
             message: message.into(),
         }
+    }
+}
+
+/// Words for a message that lists the choices: `a, b or c`.
+pub(crate) fn alternatives(words: &[String]) -> String {
+    match words.split_last() {
+        Some((last, rest)) if !rest.is_empty() => alloc::format!("{} or {last}", rest.join(", ")),
+        _ => words.concat(),
     }
 }

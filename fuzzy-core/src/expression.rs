@@ -536,7 +536,7 @@ fn precedence(n: &Node) -> u8 {
             BinOp::Pow => 7,
         },
         Node::Neg(_) | Node::Not(_) => 6,
-        _ => 8,
+        Node::Num(_) | Node::Var(_) | Node::Call1(..) | Node::Call2(..) => 8,
     }
 }
 
@@ -570,7 +570,13 @@ fn fmt_node(
                 BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge => {
                     (p + 1, p + 1)
                 }
-                _ => (p, p + 1),
+                BinOp::Or
+                | BinOp::And
+                | BinOp::Add
+                | BinOp::Sub
+                | BinOp::Mul
+                | BinOp::Div
+                | BinOp::Rem => (p, p + 1),
             };
             fmt_node(a, vars, l, f)?;
             write!(f, " {} ", op.symbol())?;

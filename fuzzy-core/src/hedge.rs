@@ -74,6 +74,17 @@ impl Hedge {
             Hedge::Any => 1.0,
         }
     }
+
+    /// The bounds of the hedged degree when the degree lies in `[lo, hi]`: each hedge is
+    /// monotone, so the bounds map through it (`not`, decreasing, swaps them).
+    pub fn apply_to_bounds(self, (lo, hi): (f64, f64)) -> (f64, f64) {
+        match self {
+            Hedge::Not => (self.apply(hi), self.apply(lo)),
+            Hedge::Very | Hedge::Somewhat | Hedge::Extremely | Hedge::Seldom | Hedge::Any => {
+                (self.apply(lo), self.apply(hi))
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -95,5 +106,21 @@ mod tests {
             assert_eq!(Hedge::from_word(h.word()), Some(h));
         }
         assert_eq!(Hedge::from_word("rather"), None);
+    }
+
+    #[test]
+    fn bounds_hold_every_hedged_degree() {
+        let grid: alloc::vec::Vec<f64> = (0..=20).map(|i| f64::from(i) / 20.0).collect();
+        for h in Hedge::ALL {
+            for (i, &lo) in grid.iter().enumerate() {
+                for &hi in &grid[i..] {
+                    let (l, u) = h.apply_to_bounds((lo, hi));
+                    for &mu in grid.iter().filter(|&&m| lo <= m && m <= hi) {
+                        let v = h.apply(mu);
+                        assert!(l <= v && v <= u, "{h:?}: {v} outside [{l}, {u}]");
+                    }
+                }
+            }
+        }
     }
 }

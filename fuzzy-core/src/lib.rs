@@ -28,6 +28,8 @@
 //! and file I/O need `std`.
 
 #![cfg_attr(not(feature = "std"), no_std)]
+// Without `std` there is no `io` module, which the overview links to.
+#![cfg_attr(not(feature = "std"), allow(rustdoc::broken_intra_doc_links))]
 #![forbid(unsafe_code)]
 
 extern crate alloc;
@@ -63,7 +65,7 @@ pub use rule::{Antecedent, Rule, parse_rule};
 pub use spec::{
     EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec, TermSpec, Variable,
 };
-pub use surface::Surface;
+pub use surface::{MAX_SURFACE_POINTS, Surface};
 
 /// The crate README's example, compiled and run as a doctest.
 #[cfg(all(doctest, feature = "std"))]

@@ -70,7 +70,7 @@ impl TNorm {
         }
     }
 
-    /// Every t-norm, for tests and documentation.
+    /// Every t-norm: the table the file formats' readers look names up in, and the tests.
     pub const ALL: [TNorm; 7] = [
         TNorm::Minimum,
         TNorm::Product,
@@ -151,7 +151,8 @@ impl SNorm {
         }
     }
 
-    /// Every s-norm (and the unbounded sum), for tests and documentation.
+    /// Every s-norm (and the unbounded sum): the table the file formats' readers look names up
+    /// in, and the tests.
     pub const ALL: [SNorm; 8] = [
         SNorm::Maximum,
         SNorm::ProbabilisticSum,

@@ -235,7 +235,7 @@ fn is_zero(x: &f64) -> bool {
 
 /// A two-input rule table like the paper's Table 1: cell `(r, c)` is the output term of the rule
 /// `if COLUMNS is column_terms[c] and ROWS is row_terms[r] then OUTPUT is cells[r][c]`.
-/// A cell `-` (or empty) holds no rule.
+/// A cell `-`, `~` (or empty) holds no rule.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RuleTableSpec {

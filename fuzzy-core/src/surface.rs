@@ -7,6 +7,9 @@ use alloc::format;
 use alloc::vec;
 use alloc::vec::Vec;
 
+/// The most points [`Engine::surface`] evaluates (2^24, a 4096 x 4096 grid).
+pub const MAX_SURFACE_POINTS: usize = 1 << 24;
+
 /// One output sampled over a rectangular grid of two inputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Surface {
@@ -79,6 +82,12 @@ impl Engine {
                 got: held.len(),
             });
         }
+        let points = nx.checked_mul(ny).filter(|&n| n <= MAX_SURFACE_POINTS);
+        let Some(points) = points else {
+            return Err(Error::Unsupported(format!(
+                "a surface of {nx} x {ny} points: at most {MAX_SURFACE_POINTS} points"
+            )));
+        };
         let (rx, ry) = (
             self.input_range(x).unwrap_or([0.0, 1.0]),
             self.input_range(y).unwrap_or([0.0, 1.0]),
@@ -88,7 +97,7 @@ impl Engine {
         let mut inputs = held.to_vec();
         let mut outs = vec![0.0; self.output_count()];
         let mut scratch = self.scratch();
-        let mut values = Vec::with_capacity(nx * ny);
+        let mut values = Vec::with_capacity(points);
         for &yv in &ys {
             for &xv in &xs {
                 inputs[x] = xv;

@@ -205,6 +205,43 @@ fn exact_bisector_on_bells_asks_for_a_grid() {
     assert!(err.to_string().contains("bisector-midpoint:1000"), "{err}");
 }
 
+/// A grid too small to integrate on, built in code (the text parser refuses it earlier), is an
+/// error of the engine's construction, not a panic at evaluation.
+#[test]
+fn a_grid_of_too_few_points_is_refused_at_construction() {
+    use fuzzy_core::{Defuzzifier, Integration, Method};
+    for integration in [
+        Integration::Midpoint { cells: 0 },
+        Integration::Trapezoid { points: 1 },
+        Integration::Samples { points: 0 },
+    ] {
+        for method in [Method::Centroid, Method::Bisector, Method::MeanOfMaximum] {
+            let mut spec: fuzzy_core::EngineSpec =
+                fuzzy_core::io::yaml::from_str(&common::paper_yaml()).unwrap();
+            spec.use_defuzzifier(Defuzzifier {
+                method,
+                integration,
+            });
+            let err = Engine::new(spec).unwrap_err();
+            assert!(
+                matches!(&err, Error::Parameter { path, .. } if path.contains("defuzzifier"))
+                    && err.to_string().contains("too few"),
+                "{err}"
+            );
+        }
+    }
+}
+
+/// A surface too large to hold is refused before anything is allocated.
+#[test]
+fn an_oversized_surface_is_refused() {
+    let engine = Engine::from_yaml_str(&common::paper_yaml()).unwrap();
+    for (nx, ny) in [(usize::MAX, 2), (1 << 13, 1 << 13)] {
+        let err = engine.surface(0, 1, 0, nx, ny, &[0.0, 0.0]).unwrap_err();
+        assert!(err.to_string().contains("at most"), "{err}");
+    }
+}
+
 #[test]
 fn bad_inputs_at_evaluation() {
     let engine = common::paper_engine("centroid");

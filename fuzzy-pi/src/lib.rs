@@ -25,15 +25,18 @@
 
 #![forbid(unsafe_code)]
 
+// The controllers and their parts, each reached at the root.
+mod controller;
+mod error;
+mod fuzzy_pi;
+mod pid;
+mod state_space;
+
+// The analyses, each a module of functions (`stability::analyse`, `lyapunov::continuous`, ...).
 pub mod analysis;
-pub mod controller;
-pub mod error;
-pub mod fuzzy_pi;
 pub mod linearize;
 pub mod lyapunov;
-pub mod pid;
 pub mod stability;
-pub mod state_space;
 
 pub use controller::{Controller, Limits};
 
@@ -44,8 +47,7 @@ pub const PAPER_CONTROLLER: &str = include_str!("../controllers/paper_fuzzy_pi.y
 pub use error::{Error, Result};
 pub use fuzzy_pi::{ErrorSign, Form, FuzzyPi, FuzzyPiConfig, Rate};
 pub use pid::{DerivativeOf, Pi, Pid, PidGains, ZieglerNichols};
-pub use stability::{LoopForm, StabilityReport, Time};
-pub use state_space::StateSpace;
+pub use state_space::{PlantFile, StateSpace, Vector};
 
 /// The crate README's example, compiled and run as a doctest.
 #[cfg(doctest)]

@@ -139,8 +139,8 @@ fn critical_k_ec_is_about_0_12() {
             &plant,
             k1,
             k2,
-            fuzzy_pi::LoopForm::Pi,
-            fuzzy_pi::Time::Discrete { ts: TS },
+            fuzzy_pi::stability::LoopForm::Pi,
+            fuzzy_pi::stability::Time::Discrete { ts: TS },
         )
         .unwrap()
         .stable

@@ -47,7 +47,7 @@
 
 pub mod config;
 pub mod control;
-pub mod error;
+mod error;
 pub mod model;
 pub mod params;
 pub mod report;
@@ -56,4 +56,3 @@ pub mod sim;
 pub mod trajectory;
 
 pub use error::{Error, Result};
-pub use params::RobotParams;

@@ -4,9 +4,10 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
+use robot_6pus_upu::Error;
 use robot_6pus_upu::model::dynamics::{self, Dynamics, Generalised};
 use robot_6pus_upu::model::kinematics::{self, Kinematics, Pose, Sliders};
-use robot_6pus_upu::{Error, RobotParams};
+use robot_6pus_upu::params::RobotParams;
 
 fn model() -> (RobotParams, Kinematics, Dynamics) {
     let p = RobotParams::default_model().unwrap();

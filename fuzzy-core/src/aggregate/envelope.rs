@@ -414,8 +414,8 @@ fn overtake(s: &Elementary, d: &Elementary, a: f64, b: f64, eps: f64) -> Option<
 pub struct Envelope {
     /// The pieces, left to right, covering `[lo, hi]`.
     pub pieces: alloc::vec::Vec<Piece>,
-    /// Work space of the equal-width walk: `(term, start)` of the terms on the envelope.
-    pub(crate) stack: alloc::vec::Vec<(u32, f64, u8)>,
+    /// Work space of the equal-width walk: `(term, start, how)` of the terms on the envelope.
+    pub(crate) stack: alloc::vec::Vec<(u32, f64, super::equal_width::Crossing)>,
     /// Per term: the cut of the equal-width walk.
     pub(crate) cuts: alloc::vec::Vec<super::equal_width::TermCut>,
     /// The active terms' clipped segments: slots reused from one build to the next (a

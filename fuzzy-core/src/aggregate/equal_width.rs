@@ -53,13 +53,18 @@ struct PairTable {
     g: f64,
 }
 
-// Crossing kinds, stored with the term that starts at the crossing.
-const START: u8 = 0;
-const MID: u8 = 1;
-/// The right term's flank meets the left term's plateau.
-const LEFT_PLATEAU: u8 = 2;
-/// The left term's flank meets the right term's plateau.
-const RIGHT_PLATEAU: u8 = 3;
+/// How a term takes over the envelope from the one before it on the walk's stack.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Crossing {
+    /// It is the first term: nothing before it.
+    Start,
+    /// The two flanks cross, half-way between the centres.
+    Mid,
+    /// Its flank meets the left term's plateau.
+    LeftPlateau,
+    /// The left term's flank meets its plateau.
+    RightPlateau,
+}
 
 impl EqualWidth {
     /// Tables for terms `(mean, sigma)`, or `None` unless all sigmas are equal.
@@ -109,7 +114,7 @@ impl EqualWidth {
     fn visible(
         &self,
         st: &mut [TermCut],
-        stack: &mut Vec<(u32, f64, u8)>,
+        stack: &mut Vec<(u32, f64, Crossing)>,
         level: impl Fn(usize) -> TermCut,
     ) {
         let n = st.len();
@@ -129,7 +134,7 @@ impl EqualWidth {
             let mk = terms[k].mean;
             loop {
                 let Some(&(t, start, _)) = stack.last() else {
-                    stack.push((k as u32, f64::NEG_INFINITY, START));
+                    stack.push((k as u32, f64::NEG_INFINITY, Crossing::Start));
                     break;
                 };
                 let t = t as usize;
@@ -144,11 +149,11 @@ impl EqualWidth {
                 // Where k (centred right of t) overtakes t: the midpoint of the centres when
                 // both are on their flanks there, else a flank meets a plateau.
                 let (x, kind) = if pairs[t * n + k].lg <= fmin(lt, lk) {
-                    (0.5 * (mt + mk), MID)
+                    (0.5 * (mt + mk), Crossing::Mid)
                 } else if lt <= lk {
-                    (mk - w_unit * st[t].h, LEFT_PLATEAU)
+                    (mk - w_unit * st[t].h, Crossing::LeftPlateau)
                 } else {
-                    (mt + w_unit * st[k].h, RIGHT_PLATEAU)
+                    (mt + w_unit * st[k].h, Crossing::RightPlateau)
                 };
                 if x <= start {
                     stack.pop();
@@ -173,20 +178,30 @@ impl EqualWidth {
         }
         let (st, stack) = (&mut env.cuts[..n], &mut env.stack);
         let order = &self.order[..];
+        // The engine passes one level per term; fewer would be its own mistake, never the
+        // user's, and show nothing.
         match levels {
-            Levels::Cuts(c) if c.len() >= n => {
+            Levels::Cuts(c) => {
+                if c.len() < n {
+                    return false;
+                }
                 self.visible(st, stack, |k| TermCut::from_cut(c[order[k] as usize]));
             }
-            Levels::Logs(l) if l.len() >= n => {
+            Levels::Logs(l) => {
+                if l.len() < n {
+                    return false;
+                }
                 self.visible(st, stack, |k| TermCut::from_log(l[order[k] as usize]));
             }
-            Levels::Both { cuts, logs } if cuts.len() >= n && logs.len() >= n => {
+            Levels::Both { cuts, logs } => {
+                if cuts.len() < n || logs.len() < n {
+                    return false;
+                }
                 self.visible(st, stack, |k| {
                     let t = order[k] as usize;
                     TermCut::from_both(cuts[t], logs[t])
                 });
             }
-            _ => return false,
         }
         true
     }
@@ -275,9 +290,10 @@ impl EqualWidth {
                 } else {
                     let j = stack[i - 1].0 as usize;
                     match kind {
-                        MID => (-pairs[j * n + p].e, pairs[j * n + p].g),
-                        LEFT_PLATEAU => (-st[j].edge_erfc(), st[j].cut()),
-                        _ => (f64::NAN, f64::NAN),
+                        Crossing::Mid => (-pairs[j * n + p].e, pairs[j * n + p].g),
+                        Crossing::LeftPlateau => (-st[j].edge_erfc(), st[j].cut()),
+                        // Not known in closed form here: computed by the sink.
+                        Crossing::Start | Crossing::RightPlateau => (f64::NAN, f64::NAN),
                     }
                 };
                 le = if end >= hi {
@@ -286,9 +302,9 @@ impl EqualWidth {
                     let (k, _, kind_next) = stack[i + 1];
                     let k = k as usize;
                     match kind_next {
-                        MID => (pairs[p * n + k].e, pairs[p * n + k].g),
-                        RIGHT_PLATEAU => (st[k].edge_erfc(), st[k].cut()),
-                        _ => (f64::NAN, f64::NAN),
+                        Crossing::Mid => (pairs[p * n + k].e, pairs[p * n + k].g),
+                        Crossing::RightPlateau => (st[k].edge_erfc(), st[k].cut()),
+                        Crossing::Start | Crossing::LeftPlateau => (f64::NAN, f64::NAN),
                     }
                 };
             }
@@ -329,7 +345,7 @@ struct Span {
     /// Its term's centre position.
     p: usize,
     /// How it takes over from the entry before.
-    kind: u8,
+    kind: Crossing,
     /// Where it takes over, and where the next entry does (`-inf`, `inf` at the ends).
     start: f64,
     end: f64,
@@ -340,7 +356,7 @@ struct Span {
 
 /// Entry `i` of `stack` where it shows on `[lo, hi]`, or `None`.
 #[inline(always)]
-fn span(stack: &[(u32, f64, u8)], i: usize, (lo, hi): (f64, f64)) -> Option<Span> {
+fn span(stack: &[(u32, f64, Crossing)], i: usize, (lo, hi): (f64, f64)) -> Option<Span> {
     let (p, start, kind) = *stack.get(i)?;
     let end = stack.get(i + 1).map_or(f64::INFINITY, |s| s.1);
     let (xs, xe) = (fmax(start, lo), fmin(end, hi));

@@ -11,9 +11,10 @@
 pub(crate) mod maxima;
 pub(crate) mod weighted;
 
-use crate::error::SyntaxError;
+use crate::error::{SyntaxError, alternatives};
 use alloc::format;
 use alloc::string::String;
+use alloc::vec::Vec;
 use core::fmt;
 use core::str::FromStr;
 use serde::{Deserialize, Serialize};
@@ -52,6 +53,33 @@ impl Integration {
             Integration::Exact => None,
             Integration::Midpoint { cells } => Some(cells),
             Integration::Trapezoid { points } | Integration::Samples { points } => Some(points),
+        }
+    }
+
+    /// The fewest grid points it takes: one cell for the midpoint rule, two points (the ends)
+    /// for the others.
+    pub fn min_points(&self) -> usize {
+        match self {
+            Integration::Exact => 0,
+            Integration::Midpoint { .. } => 1,
+            Integration::Trapezoid { .. } | Integration::Samples { .. } => 2,
+        }
+    }
+
+    /// What is wrong with its number of points, if it has fewer than [`Self::min_points`].
+    pub fn too_few_points(&self) -> Option<String> {
+        let (n, min) = (self.points()?, self.min_points());
+        (n < min).then(|| format!("{n} points is too few (at least {min})"))
+    }
+
+    /// Whether the sum over the grid weighs the two end points by one half (the trapezoid
+    /// rule); the midpoint rule and MATLAB's samples weigh every point alike.
+    pub fn halves_the_ends(&self) -> bool {
+        match self {
+            Integration::Trapezoid { .. } => true,
+            Integration::Exact | Integration::Midpoint { .. } | Integration::Samples { .. } => {
+                false
+            }
         }
     }
 
@@ -226,10 +254,12 @@ impl FromStr for Defuzzifier {
             .into_iter()
             .find(|m| m.names().contains(&lower.as_str()))
         else {
+            let known: Vec<String> = Method::ALL.iter().map(|m| m.name().into()).collect();
             return Err(SyntaxError::new(
                 0,
                 format!(
-                    "unknown defuzzifier `{lower}` in `{s}`: expected centroid, bisector, som, mom, lom, weighted_average or weighted_sum"
+                    "unknown defuzzifier `{lower}` in `{s}`: expected {}",
+                    alternatives(&known)
                 ),
             ));
         };
@@ -262,24 +292,19 @@ impl FromStr for Defuzzifier {
                 )
             })?),
         };
-        let need = |min: usize| -> Result<usize, SyntaxError> {
-            match n {
-                Some(v) if v >= min => Ok(v),
-                Some(v) => Err(SyntaxError::new(
-                    n_at,
-                    format!("`{s}`: {v} points is too few (at least {min})"),
-                )),
-                None => Err(SyntaxError::new(
+        let given = || {
+            n.ok_or_else(|| {
+                SyntaxError::new(
                     at,
                     format!("`{s}`: give the number of points, e.g. `{method_s}-{kind}:1000`"),
-                )),
-            }
+                )
+            })
         };
         let integration = match kind.to_ascii_lowercase().as_str() {
             "exact" if n.is_none() => Integration::Exact,
-            "midpoint" => Integration::Midpoint { cells: need(1)? },
-            "trapezoid" => Integration::Trapezoid { points: need(2)? },
-            "samples" => Integration::Samples { points: need(2)? },
+            "midpoint" => Integration::Midpoint { cells: given()? },
+            "trapezoid" => Integration::Trapezoid { points: given()? },
+            "samples" => Integration::Samples { points: given()? },
             other => {
                 return Err(SyntaxError::new(
                     at,
@@ -289,6 +314,9 @@ impl FromStr for Defuzzifier {
                 ));
             }
         };
+        if let Some(message) = integration.too_few_points() {
+            return Err(SyntaxError::new(n_at, format!("`{s}`: {message}")));
+        }
         Ok(Defuzzifier {
             method,
             integration,

@@ -110,7 +110,10 @@ impl Engine {
                 *c = fmax(*c, a);
             } else {
                 *c = out.aggregation.apply(*c, a);
+                // The scratch holds one place per consequent (`Engine::scratch`), so the guard
+                // only keeps the push from allocating.
                 let is_set = matches!(out.reader, Reader::Set(_));
+                debug_assert!(!is_set || s.acts.len() < s.acts.capacity());
                 if is_set && s.acts.len() < s.acts.capacity() {
                     s.acts.push((o, t, a));
                 }

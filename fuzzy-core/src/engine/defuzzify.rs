@@ -126,7 +126,12 @@ impl Engine {
                 };
                 ratio(m1, m0)
             }
-            (SetReading::Centroid, integration) => {
+            (
+                SetReading::Centroid,
+                integration @ (Integration::Midpoint { .. }
+                | Integration::Trapezoid { .. }
+                | Integration::Samples { .. }),
+            ) => {
                 let g = r.grid.as_ref()?;
                 let (mut m0, mut m1);
                 let sum = GridSum::new(g, out.lo, out.hi);
@@ -148,7 +153,7 @@ impl Engine {
                         m1 += v * x;
                     }
                 }
-                if let Integration::Trapezoid { .. } = integration {
+                if integration.halves_the_ends() {
                     let n = g.n;
                     let (e0, e1) = (set.grid_value(g, 0), set.grid_value(g, n - 1));
                     m0 -= 0.5 * (e0 + e1);
@@ -162,13 +167,23 @@ impl Engine {
             (SetReading::Maxima(which), Integration::Exact) => {
                 maxima::exact_maxima(which, walked(out, r, env, cuts, lcuts, pieces)?)
             }
-            (SetReading::Bisector, _) => {
+            (
+                SetReading::Bisector,
+                Integration::Midpoint { .. }
+                | Integration::Trapezoid { .. }
+                | Integration::Samples { .. },
+            ) => {
                 let g = r.grid.as_ref()?;
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);
                 maxima::grid_bisector(e, &g.xs, out.lo, out.hi)
             }
-            (SetReading::Maxima(which), _) => {
+            (
+                SetReading::Maxima(which),
+                Integration::Midpoint { .. }
+                | Integration::Trapezoid { .. }
+                | Integration::Samples { .. },
+            ) => {
                 let g = r.grid.as_ref()?;
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);

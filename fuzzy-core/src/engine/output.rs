@@ -180,6 +180,12 @@ impl SetReader {
                 ),
             ));
         }
+        if let Some(message) = d.integration.too_few_points() {
+            return Err(param(
+                format!("{path}.defuzzifier"),
+                format!("`{d}`: {message}"),
+            ));
+        }
         let grid = match d.integration.points() {
             None => None,
             Some(n) => {

@@ -90,12 +90,7 @@ impl Format {
             .flat_map(|f| f.names())
             .map(|e| alloc::format!(".{e}"))
             .collect();
-        match all.split_last() {
-            Some((last, rest)) if !rest.is_empty() => {
-                alloc::format!("{} or {last}", rest.join(", "))
-            }
-            _ => all.concat(),
-        }
+        crate::error::alternatives(&all)
     }
 }
 
@@ -142,12 +137,10 @@ pub fn read_file(path: impl AsRef<std::path::Path>, format: Option<Format>) -> R
     let format = match format.or_else(|| Format::from_path(path)) {
         Some(f) => f,
         None => {
-            return Err(Error::Parse {
-                line: None,
-                column: None,
+            return Err(Error::File {
+                path: path.display().to_string(),
                 message: alloc::format!(
-                    "{}: unknown extension (expected {}, or give the format)",
-                    path.display(),
+                    "unknown extension (expected {}, or give the format)",
                     Format::extensions_text()
                 ),
             });
@@ -206,10 +199,9 @@ pub(crate) fn located(line: usize, column: usize, message: impl Into<String>) ->
 
 /// A file's text, at most `max` bytes.
 pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
-    let err = |m: String| Error::Parse {
-        line: None,
-        column: None,
-        message: alloc::format!("{}: {m}", path.display()),
+    let err = |message: String| Error::File {
+        path: path.display().to_string(),
+        message,
     };
     let meta = std::fs::metadata(path).map_err(|e| err(alloc::format!("{e}")))?;
     if meta.len() > max as u64 {

@@ -1,5 +1,6 @@
-//! erf and erfc, ported from FreeBSD msun (via the `libm` crate) to call the platform `exp`:
-//! the `libm` crate's own exp makes its erf three times slower in the tails we integrate.
+//! erf and erfc, ported from FreeBSD msun (via the `libm` crate) to call this crate's
+//! [`super::exp`]: the `libm` crate's own exp makes its erf three times slower in the tails we
+//! integrate.
 #![allow(
     clippy::excessive_precision,
     clippy::approx_constant,

@@ -44,7 +44,7 @@ pub(crate) fn is_reserved(w: &str) -> bool {
 pub enum Antecedent {
     /// `VARIABLE is hedges... TERM`.
     Is {
-        /// Input variable name.
+        /// The variable's name: an input, or an output whose activation so far the rule reads.
         variable: String,
         /// Hedges in the order written (the last one applies first).
         hedges: Vec<Hedge>,

@@ -1,10 +1,11 @@
 //! The hybrid position/force controller, sampled at `control.sample_time`: the desired pose
-//! from the trajectory, the measured pose from the encoders ([`estimator`]), branches 1-5 under
-//! cascade position control ([`position`]) and branch 6 under force control ([`force`]).
+//! from the trajectory, the measured pose from the encoders ([`PoseTracker`], `estimator.rs`),
+//! branches 1-5 under cascade position control (`position.rs`) and branch 6 under force control
+//! ([`ForceLaw`], `force.rs`).
 
-pub mod estimator;
-pub mod force;
-pub mod position;
+mod estimator;
+mod force;
+mod position;
 
 pub use estimator::PoseTracker;
 pub use force::ForceLaw;

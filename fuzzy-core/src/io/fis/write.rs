@@ -32,11 +32,15 @@ fn mf_text(f: &M) -> Option<(&'static str, Vec<f64>)> {
     }
 }
 
-/// A rule as index lists: `(inputs, outputs, weight, connection)`.
-fn rule_indices(spec: &EngineSpec, text: &str) -> Result<(Vec<String>, Vec<String>, f64, u8)> {
+/// Rule `index` as index lists: `(inputs, outputs, weight, connection)`.
+fn rule_indices(
+    spec: &EngineSpec,
+    index: usize,
+    text: &str,
+) -> Result<(Vec<String>, Vec<String>, f64, u8)> {
     let unsupported = |m: &str| Error::Unsupported(format!("rule `{text}`: {m} in .fis"));
     let rule = crate::rule::parse_rule(text).map_err(|e| Error::RuleSyntax {
-        index: 0,
+        index,
         rule: text.into(),
         position: e.position,
         message: e.message,
@@ -225,8 +229,8 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         }
     }
     let _ = writeln!(s, "\n[Rules]");
-    for text in &rules {
-        let (ins, outs, weight, conn) = rule_indices(spec, text)?;
+    for (index, text) in rules.iter().enumerate() {
+        let (ins, outs, weight, conn) = rule_indices(spec, index, text)?;
         let _ = writeln!(
             s,
             "{}, {} ({}) : {conn}",
