@@ -100,71 +100,65 @@ impl Integration {
     }
 }
 
-/// Which number is read off the aggregated set.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
-pub enum Method {
+/// Makes [`Method`], `Method::ALL`, `Method::names` and `Method::reading` from one table, a line
+/// per method, so that a method cannot be half-added.
+macro_rules! methods {
+    ($($(#[$attr:meta])* $variant:ident: [$($name:literal),+] => $reading:expr,)+) => {
+        /// Which number is read off the aggregated set.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+        pub enum Method {
+            $($(#[$attr])* $variant,)+
+        }
+
+        impl Method {
+            /// Every method, in the order of the declaration.
+            pub const ALL: [Method; [$(Method::$variant),+].len()] = [$(Method::$variant),+];
+
+            /// How the method reads an output: the one place that sorts the methods, so that
+            /// every algorithm matches on the reading.
+            pub(crate) fn reading(self) -> Reading {
+                match self {
+                    $(Method::$variant => $reading,)+
+                }
+            }
+
+            /// The name the method is written with (YAML, the command line), then the other
+            /// names it is read by.
+            fn names(self) -> &'static [&'static str] {
+                match self {
+                    $(Method::$variant => &[$($name),+],)+
+                }
+            }
+        }
+    };
+}
+
+methods! {
     /// Centre of gravity `integral x mu / integral mu`.
     #[default]
-    Centroid,
+    Centroid: ["centroid", "cog"] => Reading::Set(SetReading::Centroid),
     /// The point that splits the area in two halves.
-    Bisector,
+    Bisector: ["bisector"] => Reading::Set(SetReading::Bisector),
     /// The smallest point where the set is maximal.
-    SmallestOfMaximum,
+    SmallestOfMaximum: ["som", "smallest_of_maximum"]
+        => Reading::Set(SetReading::Maxima(Maxima::Smallest)),
     /// The mean of the points where the set is maximal.
-    MeanOfMaximum,
+    MeanOfMaximum: ["mom", "mean_of_maximum"] => Reading::Set(SetReading::Maxima(Maxima::Mean)),
     /// The largest point where the set is maximal.
-    LargestOfMaximum,
+    LargestOfMaximum: ["lom", "largest_of_maximum"]
+        => Reading::Set(SetReading::Maxima(Maxima::Largest)),
     /// Takagi-Sugeno: `sum(w z) / sum(w)` over the fired consequent terms, `w` a term's
     /// activation (the rules into one term aggregated), `z` its value (a constant, a linear
     /// function of the inputs, a formula, or another shape's degree at `w`).
-    WeightedAverage,
+    WeightedAverage: ["weighted_average", "wtaver"] => Reading::Weighted(Weighting::Average),
     /// Takagi-Sugeno: `sum(w z)`.
-    WeightedSum,
+    WeightedSum: ["weighted_sum", "wtsum"] => Reading::Weighted(Weighting::Sum),
 }
 
 impl Method {
-    /// Every method.
-    pub const ALL: [Method; 7] = [
-        Method::Centroid,
-        Method::Bisector,
-        Method::SmallestOfMaximum,
-        Method::MeanOfMaximum,
-        Method::LargestOfMaximum,
-        Method::WeightedAverage,
-        Method::WeightedSum,
-    ];
-
     /// Whether this is a Takagi-Sugeno (weighted) method, which reads no set and needs no grid.
     pub fn is_weighted(self) -> bool {
         matches!(self.reading(), Reading::Weighted(_))
-    }
-
-    /// How the method reads an output: the one place that sorts the methods, so that a new one
-    /// is placed here (the compiler asks) and every algorithm matches on the reading.
-    pub(crate) fn reading(self) -> Reading {
-        match self {
-            Method::Centroid => Reading::Set(SetReading::Centroid),
-            Method::Bisector => Reading::Set(SetReading::Bisector),
-            Method::SmallestOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Smallest)),
-            Method::MeanOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Mean)),
-            Method::LargestOfMaximum => Reading::Set(SetReading::Maxima(Maxima::Largest)),
-            Method::WeightedAverage => Reading::Weighted(Weighting::Average),
-            Method::WeightedSum => Reading::Weighted(Weighting::Sum),
-        }
-    }
-
-    /// The name the method is written with (YAML, the command line), then the other names it
-    /// is read by.
-    fn names(self) -> &'static [&'static str] {
-        match self {
-            Method::Centroid => &["centroid", "cog"],
-            Method::Bisector => &["bisector"],
-            Method::SmallestOfMaximum => &["som", "smallest_of_maximum"],
-            Method::MeanOfMaximum => &["mom", "mean_of_maximum"],
-            Method::LargestOfMaximum => &["lom", "largest_of_maximum"],
-            Method::WeightedAverage => &["weighted_average", "wtaver"],
-            Method::WeightedSum => &["weighted_sum", "wtsum"],
-        }
     }
 
     /// The name the method is written with.
@@ -376,21 +370,15 @@ mod tests {
         );
     }
 
-    /// Every method is read by each of its names and written by the first. (A new method makes
-    /// the `match` below fail to compile: add it to `Method::ALL` too.)
+    /// Every method is read by each of its names and written by the first, and no two share
+    /// a name.
     #[test]
     fn every_method_is_named() {
+        let mut seen = Vec::new();
         for m in Method::ALL {
-            match m {
-                Method::Centroid
-                | Method::Bisector
-                | Method::SmallestOfMaximum
-                | Method::MeanOfMaximum
-                | Method::LargestOfMaximum
-                | Method::WeightedAverage
-                | Method::WeightedSum => {}
-            }
             for name in m.names() {
+                assert!(!seen.contains(name), "`{name}` names two methods");
+                seen.push(*name);
                 let d: Defuzzifier = name.parse().unwrap();
                 assert_eq!(d.method, m);
                 assert_eq!(d.to_string(), m.name());

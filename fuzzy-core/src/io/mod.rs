@@ -13,30 +13,64 @@ use crate::spec::EngineSpec;
 use alloc::string::String;
 use alloc::vec::Vec;
 
-/// A rule-base file format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
+/// Makes [`Format`], `Format::ALL`, `Format::names` and the reader, writer and notes of each
+/// from one table, a line per format naming its module (which must have `parse`, `write` and
+/// `notes`), so that a format cannot be half-added.
+macro_rules! formats {
+    ($($(#[$attr:meta])* $variant:ident: $module:ident [$($name:literal),+],)+) => {
+        /// A rule-base file format.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub enum Format {
+            $($(#[$attr])* $variant,)+
+        }
+
+        impl Format {
+            /// Every format, in the order of the declaration.
+            pub const ALL: [Format; [$(Format::$variant),+].len()] = [$(Format::$variant),+];
+
+            /// The format's name (`yaml`, `fll`, `fis`), then its file extensions.
+            fn names(self) -> &'static [&'static str] {
+                match self {
+                    $(Format::$variant => &[$($name),+],)+
+                }
+            }
+
+            /// Parses a document in this format.
+            pub fn parse(self, text: &str) -> Result<EngineSpec> {
+                match self {
+                    $(Format::$variant => $module::parse(text),)+
+                }
+            }
+
+            /// Writes a specification in this format (an error for what the format cannot
+            /// express).
+            pub fn write(self, spec: &EngineSpec) -> Result<String> {
+                match self {
+                    $(Format::$variant => $module::write(spec),)+
+                }
+            }
+
+            /// What writing `spec` in this format says differently from the engine, one
+            /// sentence each (settings the format leaves to the tool that reads it).
+            pub fn notes(self, spec: &EngineSpec) -> Vec<String> {
+                match self {
+                    $(Format::$variant => $module::notes(spec),)+
+                }
+            }
+        }
+    };
+}
+
+formats! {
     /// Our YAML schema.
-    Yaml,
+    Yaml: yaml ["yaml", "yml"],
     /// fuzzylite's `.fll`.
-    Fll,
+    Fll: fll ["fll"],
     /// MATLAB's and Octave's `.fis`.
-    Fis,
+    Fis: fis ["fis"],
 }
 
 impl Format {
-    /// Every format.
-    pub const ALL: [Format; 3] = [Format::Yaml, Format::Fll, Format::Fis];
-
-    /// The format's name (`yaml`, `fll`, `fis`), then its file extensions.
-    fn names(self) -> &'static [&'static str] {
-        match self {
-            Format::Yaml => &["yaml", "yml"],
-            Format::Fll => &["fll"],
-            Format::Fis => &["fis"],
-        }
-    }
-
     /// The format's name: `yaml`, `fll`, `fis`.
     pub fn name(self) -> &'static str {
         self.names()[0]
@@ -53,34 +87,6 @@ impl Format {
         Format::ALL
             .into_iter()
             .find(|f| f.names().contains(&lower.as_str()))
-    }
-
-    /// Parses a document in this format.
-    pub fn parse(self, text: &str) -> Result<EngineSpec> {
-        match self {
-            Format::Yaml => yaml::parse(text),
-            Format::Fll => fll::parse(text),
-            Format::Fis => fis::parse(text),
-        }
-    }
-
-    /// Writes a specification in this format (an error for what the format cannot express).
-    pub fn write(self, spec: &EngineSpec) -> Result<String> {
-        match self {
-            Format::Yaml => yaml::write(spec),
-            Format::Fll => fll::write(spec),
-            Format::Fis => fis::write(spec),
-        }
-    }
-
-    /// What writing `spec` in this format says differently from the engine, one sentence each
-    /// (settings the format leaves to the tool that reads it). Empty for YAML.
-    pub fn notes(self, spec: &EngineSpec) -> Vec<String> {
-        match self {
-            Format::Yaml => Vec::new(),
-            Format::Fll => fll::notes(spec),
-            Format::Fis => fis::notes(spec),
-        }
     }
 
     /// The extensions of every format, for messages: `.yaml, .yml, .fll or .fis`.
@@ -214,14 +220,10 @@ pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
 mod tests {
     use super::*;
 
-    /// Every format is in `Format::ALL` and found by its name and extensions. (A new format
-    /// makes the `match` below fail to compile: add it to `ALL` too.)
+    /// Every format is found by its name and extensions.
     #[test]
     fn every_format_is_listed_and_named() {
         for f in Format::ALL {
-            match f {
-                Format::Yaml | Format::Fll | Format::Fis => {}
-            }
             for n in f.names() {
                 assert_eq!(Format::from_name(n), Some(f));
                 let file = alloc::format!("rule-base.{}", n.to_ascii_uppercase());

@@ -4,6 +4,7 @@ use crate::engine::Engine;
 use crate::error::{Error, Result};
 use crate::spec::EngineSpec;
 use alloc::string::{String, ToString};
+use alloc::vec::Vec;
 
 /// The seed paper's rule base (Wen et al., Table 1: inputs E and EC, output U, seven Gaussian
 /// terms each) as this crate ships it in `rule-bases/paper_table1.yaml`.
@@ -42,6 +43,12 @@ pub fn from_str<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
             message: e.to_string(),
         }
     })
+}
+
+/// What writing `spec` as YAML says differently from the engine: nothing, since the schema
+/// states every setting (for the table of formats, [`super::Format::notes`]).
+pub fn notes(_spec: &EngineSpec) -> Vec<String> {
+    Vec::new()
 }
 
 /// Writes a specification as YAML; [`parse`] reads it back to an equal specification.
