@@ -144,6 +144,14 @@ pub fn report(engine: &Engine) -> String {
         );
     }
     let _ = writeln!(s, "rules: {}", engine.rule_count());
+    if spec.outputs.is_empty() {
+        let _ = writeln!(s, "warning: the engine has no outputs: it computes nothing");
+    } else if engine.rule_count() == 0 {
+        let _ = writeln!(
+            s,
+            "warning: the engine has no rules: every output is its default"
+        );
+    }
     let mut used: Vec<(String, String)> = Vec::new();
     let mut never = Vec::new();
     for (i, (t, rule)) in engine.rules().enumerate() {

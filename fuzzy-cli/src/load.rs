@@ -3,7 +3,7 @@
 
 use crate::error::{CliError, Result};
 use fuzzy_core::io::Format;
-use fuzzy_core::{Defuzzifier, Engine, EngineSpec};
+use fuzzy_core::{Defuzzifier, Engine, EngineSpec, Semantics};
 use std::path::Path;
 
 /// The formats' names, for `--format` and `--to`.
@@ -23,6 +23,16 @@ pub struct Load {
     /// bisector-, som-, mom-, lom- with the same integrations, weighted_average, weighted_sum.
     #[arg(long)]
     defuzzifier: Option<String>,
+    /// Evaluate as this tool does where tools differ (default: the file's own: .fll
+    /// fuzzylite, .fis matlab, YAML its `semantics` key, else exact); applied before
+    /// `--defuzzifier`.
+    #[arg(long, value_parser = semantics_names())]
+    semantics: Option<String>,
+}
+
+/// The semantics' names, for `--semantics`.
+fn semantics_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(Semantics::ALL.map(Semantics::name))
 }
 
 /// The format `name` names, or the one `path`'s extension says.
@@ -47,6 +57,12 @@ impl Load {
         let format = format_of(path, self.format.as_deref())?;
         let mut spec = fuzzy_core::io::read_file(path, Some(format))
             .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+        if let Some(name) = &self.semantics {
+            let semantics: Semantics = name
+                .parse()
+                .map_err(|e| CliError::usage(format!("--semantics: {e}")))?;
+            spec.use_semantics(semantics);
+        }
         if let Some(text) = &self.defuzzifier {
             let d: Defuzzifier = text
                 .parse()

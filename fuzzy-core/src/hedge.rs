@@ -19,6 +19,26 @@ pub enum Hedge {
     Seldom,
     /// Always 1.
     Any,
+    /// `mu^(numerator/denominator)`: what Octave's and MATLAB's hedges mean (a rule index's
+    /// fraction `.05`, `.2`, `.3` is the power 0.5, 2, 3); made by [`Hedge::meaning`], never
+    /// written in a rule.
+    Power {
+        /// The exponent's numerator.
+        numerator: u16,
+        /// The exponent's denominator.
+        denominator: u16,
+    },
+}
+
+/// Where a hedge stands, for its meaning under a semantics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Place {
+    /// On a proposition of the antecedent.
+    Antecedent,
+    /// On the consequent of a Takagi-Sugeno (weighted) output: it changes the activation.
+    WeightedConsequent,
+    /// On the consequent of a Mamdani output.
+    SetConsequent,
 }
 
 impl Hedge {
@@ -46,6 +66,7 @@ impl Hedge {
             Hedge::Extremely => "extremely",
             Hedge::Seldom => "seldom",
             Hedge::Any => "any",
+            Hedge::Power { .. } => "power",
         }
     }
 
@@ -72,6 +93,58 @@ impl Hedge {
                 }
             }
             Hedge::Any => 1.0,
+            Hedge::Power {
+                numerator,
+                denominator,
+            } => crate::math::powf(mu, f64::from(numerator) / f64::from(denominator)),
+        }
+    }
+
+    /// What the hedge written `self` means at `place` under `semantics`: fuzzylite's and
+    /// the exact semantics' formulas, or Octave's powers (MATLAB's files have no hedges; we
+    /// read them as Octave does): `very` mu^2, `somewhat` mu^0.5, `extremely` mu^3, `seldom`
+    /// mu^0.1 (the indices' `.2`, `.05`, `.3`, `.01`), and on a Takagi-Sugeno consequent the
+    /// activation to the inverse power (Octave's `w^(1/h)`). `Err` names what has no meaning
+    /// there: a hedge on a Mamdani consequent under Octave or MATLAB, which changes the output
+    /// term (`mu(x)^h`, `1 - mu(x)`), not the activation.
+    pub(crate) fn meaning(
+        self,
+        semantics: crate::spec::Semantics,
+        place: Place,
+    ) -> core::result::Result<Hedge, &'static str> {
+        use crate::spec::Semantics;
+        match semantics {
+            Semantics::Exact | Semantics::Fuzzylite => Ok(self),
+            Semantics::Matlab | Semantics::Octave => {
+                let tenths: u16 = match self {
+                    Hedge::Not | Hedge::Any | Hedge::Power { .. } => {
+                        return if place == Place::SetConsequent && self == Hedge::Not {
+                            Err(
+                                "`not` on a Mamdani consequent (MATLAB and Octave complement the output term) is not supported yet",
+                            )
+                        } else {
+                            Ok(self)
+                        };
+                    }
+                    Hedge::Very => 20,
+                    Hedge::Somewhat => 5,
+                    Hedge::Extremely => 30,
+                    Hedge::Seldom => 1,
+                };
+                match place {
+                    Place::Antecedent => Ok(Hedge::Power {
+                        numerator: tenths,
+                        denominator: 10,
+                    }),
+                    Place::WeightedConsequent => Ok(Hedge::Power {
+                        numerator: 10,
+                        denominator: tenths,
+                    }),
+                    Place::SetConsequent => Err(
+                        "a hedge on a Mamdani consequent (Octave raises the output term to its power) is not supported yet",
+                    ),
+                }
+            }
         }
     }
 
@@ -80,9 +153,12 @@ impl Hedge {
     pub fn apply_to_bounds(self, (lo, hi): (f64, f64)) -> (f64, f64) {
         match self {
             Hedge::Not => (self.apply(hi), self.apply(lo)),
-            Hedge::Very | Hedge::Somewhat | Hedge::Extremely | Hedge::Seldom | Hedge::Any => {
-                (self.apply(lo), self.apply(hi))
-            }
+            Hedge::Very
+            | Hedge::Somewhat
+            | Hedge::Extremely
+            | Hedge::Seldom
+            | Hedge::Any
+            | Hedge::Power { .. } => (self.apply(lo), self.apply(hi)),
         }
     }
 }

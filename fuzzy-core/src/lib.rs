@@ -61,9 +61,10 @@ pub use expression::Expression;
 pub use hedge::Hedge;
 pub use membership::{MembershipFunction, shapes};
 pub use norm::{SNorm, TNorm};
-pub use rule::{Antecedent, Rule, parse_rule};
+pub use rule::{Antecedent, Rule, RuleName, parse_rule};
 pub use spec::{
-    EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec, TermSpec, Variable,
+    EngineSpec, Inference, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, RuleTableSpec,
+    Semantics, TermSpec, Variable,
 };
 pub use surface::{MAX_SURFACE_POINTS, Surface};
 

@@ -24,9 +24,136 @@ pub struct EngineSpec {
     pub inputs: Vec<InputSpec>,
     /// Output variables, in the order `evaluate` writes them.
     pub outputs: Vec<OutputSpec>,
+    /// Whose evaluation the engine follows where the tools differ (default `exact`; the
+    /// `.fll` reader gives `fuzzylite`, the `.fis` reader `matlab`): see [`Semantics`].
+    #[serde(default, skip_serializing_if = "Semantics::is_exact")]
+    pub semantics: Semantics,
     /// The rules and the operators that combine them.
     pub rules: RuleBaseSpec,
 }
+
+/// Whose evaluation an engine follows where fuzzy tools differ. Set with
+/// [`EngineSpec::use_semantics`], which also gives every output that tool's integration.
+///
+/// | | exact | fuzzylite | matlab | octave |
+/// |---|---|---|---|---|
+/// | set outputs integrated | exactly | midpoint rule, `resolution` cells (100) | 101 samples, `sum(x mu)/sum(mu)` | trapezoid rule on 101 points |
+/// | a rule fires from | any activation > 0 | 1e-6 | any > 0 | any > 0 |
+/// | comparisons | exact | within 1e-6 (`fuzzylite::macheps`), as fuzzylite 7 | exact | exact |
+/// | `not` on a consequent | the activation's complement | the activation's complement | the term's complement `1 - mu(x)` | the term's complement |
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Semantics {
+    /// Our own: exact integration, exact comparisons.
+    #[default]
+    Exact,
+    /// fuzzylite 7's.
+    Fuzzylite,
+    /// MATLAB's Fuzzy Logic Toolbox's.
+    Matlab,
+    /// GNU Octave's fuzzy-logic-toolkit 0.4.6's.
+    Octave,
+}
+
+impl Semantics {
+    /// Every semantics, in the order of the declaration.
+    pub const ALL: [Semantics; 4] = [
+        Semantics::Exact,
+        Semantics::Fuzzylite,
+        Semantics::Matlab,
+        Semantics::Octave,
+    ];
+
+    /// Its name: `exact`, `fuzzylite`, `matlab`, `octave`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Semantics::Exact => "exact",
+            Semantics::Fuzzylite => "fuzzylite",
+            Semantics::Matlab => "matlab",
+            Semantics::Octave => "octave",
+        }
+    }
+
+    fn is_exact(&self) -> bool {
+        *self == Semantics::Exact
+    }
+
+    /// The integration this tool gives a set output that had `current`.
+    fn integration(self, current: Integration) -> Integration {
+        match (self, current) {
+            (Semantics::Exact, _) => Integration::Exact,
+            (Semantics::Fuzzylite, Integration::Midpoint { cells }) => {
+                Integration::Midpoint { cells }
+            }
+            (Semantics::Fuzzylite, _) => Integration::Midpoint {
+                cells: FUZZYLITE_RESOLUTION,
+            },
+            (Semantics::Matlab, Integration::Samples { points }) => Integration::Samples { points },
+            (Semantics::Matlab, _) => Integration::Samples {
+                points: TOOLBOX_POINTS,
+            },
+            (Semantics::Octave, Integration::Trapezoid { points }) => {
+                Integration::Trapezoid { points }
+            }
+            (Semantics::Octave, _) => Integration::Trapezoid {
+                points: TOOLBOX_POINTS,
+            },
+        }
+    }
+
+    /// What an output without a `default` is when no rule fires into it: MATLAB's midpoint of
+    /// the range, fuzzylite's NaN, Octave's NaN (its Mamdani centroid is 0/0; its Sugeno
+    /// `evalfis` stops with an error), and for the exact semantics an error.
+    pub fn no_rule_fired(self, range: [f64; 2]) -> Option<f64> {
+        match self {
+            Semantics::Exact => None,
+            Semantics::Matlab => Some(0.5 * (range[0] + range[1])),
+            Semantics::Fuzzylite | Semantics::Octave => Some(f64::NAN),
+        }
+    }
+
+    /// How output `o`'s activations of one term combine: its `aggregation`, except for a
+    /// Takagi-Sugeno output under MATLAB's semantics, where every rule counts (a sum) whatever
+    /// the file's `AggMethod` says; Octave merges equal outputs with the `AggMethod`.
+    pub(crate) fn aggregation_of(self, o: &OutputSpec) -> SNorm {
+        match self {
+            Semantics::Matlab if o.defuzzifier.method.is_weighted() => SNorm::Sum,
+            Semantics::Matlab | Semantics::Exact | Semantics::Fuzzylite | Semantics::Octave => {
+                o.aggregation
+            }
+        }
+    }
+
+    /// The activation from which a rule fires.
+    fn firing_threshold(self) -> f64 {
+        match self {
+            Semantics::Fuzzylite => FUZZYLITE_THRESHOLD,
+            Semantics::Exact | Semantics::Matlab | Semantics::Octave => 0.0,
+        }
+    }
+}
+
+impl core::str::FromStr for Semantics {
+    type Err = crate::error::Error;
+    fn from_str(s: &str) -> crate::error::Result<Semantics> {
+        Semantics::ALL
+            .into_iter()
+            .find(|m| m.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| {
+                let names: Vec<String> = Semantics::ALL.iter().map(|m| m.name().into()).collect();
+                crate::error::Error::Unsupported(alloc::format!(
+                    "semantics `{s}` (known: {})",
+                    crate::error::alternatives(&names)
+                ))
+            })
+    }
+}
+
+/// fuzzylite's default resolution of an integral defuzzifier.
+pub(crate) const FUZZYLITE_RESOLUTION: usize = 100;
+
+/// How many points MATLAB's and Octave's `evalfis` sample an output's set at by default.
+pub(crate) const TOOLBOX_POINTS: usize = 101;
 
 /// A variable of either kind, as the code that treats inputs and outputs alike sees it.
 #[derive(Clone, Copy, Debug)]
@@ -44,6 +171,12 @@ pub struct Variable<'a> {
 }
 
 impl EngineSpec {
+    /// What output `o` is when no rule fires into it: its `default`, else the semantics' own
+    /// ([`Semantics::no_rule_fired`]); `None` where that is an error.
+    pub fn no_rule_value(&self, o: &OutputSpec) -> Option<f64> {
+        o.default.or(self.semantics.no_rule_fired(o.range))
+    }
+
     /// Every variable, inputs first, in order.
     pub fn variables(&self) -> impl Iterator<Item = Variable<'_>> {
         let input = self.inputs.iter().enumerate().map(|(index, v)| Variable {
@@ -66,6 +199,26 @@ impl EngineSpec {
     /// The variable named `name`.
     pub fn variable(&self, name: &str) -> Option<Variable<'_>> {
         self.variables().find(|v| v.name == name)
+    }
+
+    /// Evaluates as `semantics` says (see [`Semantics`]): every output defuzzified by an
+    /// integral gets that tool's integration (fuzzylite keeps its resolution, MATLAB and Octave
+    /// their number of points), and the rules that tool's firing rule.
+    ///
+    /// ```
+    /// use fuzzy_core::{Integration, Semantics};
+    /// let mut spec = fuzzy_core::io::yaml::parse(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
+    /// spec.use_semantics(Semantics::Octave);
+    /// assert_eq!(spec.outputs[0].defuzzifier.integration, Integration::Trapezoid { points: 101 });
+    /// ```
+    pub fn use_semantics(&mut self, semantics: Semantics) {
+        self.semantics = semantics;
+        for o in &mut self.outputs {
+            if !o.defuzzifier.method.is_weighted() {
+                o.defuzzifier.integration = semantics.integration(o.defuzzifier.integration);
+            }
+        }
+        self.rules.firing_threshold = semantics.firing_threshold();
     }
 
     /// Gives every output the defuzzifier `d`. fuzzylite's midpoint rule comes with its firing
@@ -107,6 +260,29 @@ impl EngineSpec {
 /// fuzzylite's firing threshold: it compares activations with 0 to within 1e-6, so that a rule
 /// fires only from 1e-6 on.
 pub(crate) const FUZZYLITE_THRESHOLD: f64 = 1e-6;
+
+/// What a consequent term of a weighted output (`weighted_average`, `weighted_sum`) is worth at
+/// its activation `w`, as fuzzylite 7's `WeightedDefuzzifier` types say.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Inference {
+    /// Takagi-Sugeno terms (constant, linear, function) their value, monotonic terms (ramp,
+    /// sigmoid, s_shape, z_shape, concave) the point where they reach `w` (Tsukamoto); an
+    /// output that mixes the two, or has another shape, is refused (fuzzylite 7 throws).
+    #[default]
+    Automatic,
+    /// Every term its degree at `w`: a constant's value, a linear term's or a formula's value,
+    /// any other shape's membership at `w`.
+    TakagiSugeno,
+    /// Every term the point where it reaches `w`; only monotonic terms.
+    Tsukamoto,
+}
+
+impl Inference {
+    fn is_automatic(&self) -> bool {
+        *self == Inference::Automatic
+    }
+}
 
 /// What an input does with a value outside its range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -176,7 +352,11 @@ pub struct OutputSpec {
     /// How a number is read off the set (default `centroid`, exact).
     #[serde(default)]
     pub defuzzifier: Defuzzifier,
-    /// The value returned when no rule fires (NaN allowed); without one, that case is an error.
+    /// With a weighted defuzzifier, what a term is worth ([`Inference`]; default `automatic`).
+    #[serde(default, skip_serializing_if = "Inference::is_automatic")]
+    pub inference: Inference,
+    /// The value returned when no rule fires (NaN allowed); without one, the semantics' own
+    /// (MATLAB the middle of the range, fuzzylite and Octave NaN) or, for `exact`, an error.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub default: Option<f64>,
     /// When no rule fires, keep the last finite value this output had in an earlier evaluation

@@ -172,8 +172,11 @@ fn structural_mistakes_are_reported() {
     })
     .unwrap_err();
     assert!(err.to_string().contains("duplicate term name"), "{err}");
-    let err = Engine::from_yaml_str(&tiny("  text: []\n")).unwrap_err();
-    assert!(err.to_string().contains("no rules"), "{err}");
+    // A rule base without rules is accepted, as fuzzylite and MATLAB accept it: every output is
+    // its default, and without one (exact semantics) evaluating says no rule fired.
+    let e = Engine::from_yaml_str(&tiny("  text: []\n")).unwrap();
+    let err = e.eval(&[0.0]).unwrap_err();
+    assert!(err.to_string().contains("no rule fired"), "{err}");
     let err = paper_with(|y| {
         y.replacen(
             "defuzzifier: centroid",

@@ -112,8 +112,10 @@ fn takagi_sugeno_octave_linear_tip_calculator() {
 /// the set is maximal. Where the aggregated Detergent set has two separate maximal plateaus the
 /// two differ. The test recomputes Detergent's aggregated set independently from the engine's
 /// terms and rules, and checks that in every row that differs from the dataset (a) the fuzzylite
-/// 6 rule gives the dataset's value and (b) the fuzzylite 7 rule gives ours; every other row
-/// (Cycle always, Detergent elsewhere, the empty sets' nan) matches the dataset to 1e-6.
+/// 6 rule gives the dataset's value and (b) the fuzzylite 7 rule gives ours. Where no rule
+/// fires, fuzzylite 6 gave the default (nan) and fuzzylite 7 reads the maxima of the empty set,
+/// every grid point a maximum: the mean of the midpoints (40 and 10). Every other row (Cycle
+/// always, Detergent elsewhere) matches the dataset to 1e-6.
 #[test]
 fn mamdani_laundry() {
     let Some(dir) = dir() else { return };
@@ -137,7 +139,16 @@ fn mamdani_laundry() {
         mf(0, "more_than_usual", true),
     );
     let eq = |a: f64, b: f64| (a - b).abs() < 1e-6;
+    let mut empty = 0;
     for (r, expected, got) in &bad {
+        if expected.iter().all(|e| e.is_nan()) {
+            assert!(
+                (got[0] - 40.0).abs() < 1e-9 && (got[1] - 10.0).abs() < 1e-9,
+                "row {r}: {got:?}"
+            );
+            empty += 1;
+            continue;
+        }
         // Only Detergent differs.
         assert!(same(expected[1], got[1]), "row {r}: Cycle differs");
         let (load, dirt) = (data.rows[*r][0], data.rows[*r][1]);
@@ -185,6 +196,6 @@ fn mamdani_laundry() {
         );
         assert!((v6 - v7).abs() > 1.0, "row {r}: two plateaus far apart");
     }
-    // 44 of 1024 rows have two maximal plateaus; the rest match the dataset.
-    assert_eq!(bad.len(), 44);
+    // 44 of 1024 rows have two maximal plateaus, 32 no rule fired; the rest match the dataset.
+    assert_eq!((bad.len() - empty, empty), (44, 32));
 }

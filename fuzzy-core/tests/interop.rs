@@ -62,7 +62,12 @@ fn paper_fll_and_fis_import_to_the_yaml_engine() {
         fi.outputs[0].defuzzifier.to_string(),
         "centroid-samples:101"
     );
-    assert_eq!(fi.outputs[0].default, Some(0.0));
+    assert_eq!(fi.outputs[0].default, None);
+    assert_eq!(
+        fi.no_rule_value(&fi.outputs[0]),
+        Some(0.0),
+        "MATLAB's middle of the range"
+    );
 }
 
 #[test]

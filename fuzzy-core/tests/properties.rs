@@ -302,6 +302,7 @@ fn build_spec(
         .iter()
         .enumerate()
         .map(|(i, (fs, agg, d, default))| OutputSpec {
+            inference: fuzzy_core::Inference::Automatic,
             name: format!("out{i}"),
             range: [-3.0, 3.0],
             aggregation: *agg,
@@ -371,6 +372,7 @@ fn build_spec(
         });
     }
     EngineSpec {
+        semantics: fuzzy_core::Semantics::Exact,
         name: "random".into(),
         description: String::new(),
         inputs: ins,

@@ -125,6 +125,38 @@ pub(crate) fn grid_bisector(e: &[f64], xs: &[f64], lo: f64, hi: f64) -> Option<f
     }
 }
 
+/// fuzzylite 7's bisector of the set sampled as `e` at `xs` (its midpoints): the mean of every
+/// point whose cumulative area (non-finite values skipped) is, as a fraction of the whole,
+/// closest to one half, ties exact. `None` for an empty set.
+pub(crate) fn fuzzylite_bisector(e: &[f64], xs: &[f64]) -> Option<f64> {
+    let total: f64 = e.iter().filter(|v| v.is_finite()).sum();
+    let distance = |sum: f64| (sum / total - 0.5).abs();
+    let (mut best, mut sum) = (f64::INFINITY, 0.0);
+    for &v in e {
+        if v.is_finite() {
+            sum += v;
+        }
+        let d = distance(sum);
+        if d < best {
+            best = d;
+        }
+    }
+    let (mut at, mut count, mut sum) = (0.0, 0usize, 0.0);
+    for (&v, &x) in e.iter().zip(xs) {
+        if v.is_finite() {
+            sum += v;
+        }
+        if distance(sum) == best {
+            at += x;
+            count += 1;
+        }
+    }
+    if count == 0 {
+        return None;
+    }
+    Some(at / count as f64)
+}
+
 /// The maxima of the set sampled as `e` at `xs`: exact ties, as in fuzzylite 7 (fuzzylite 6
 /// took the first plateau to within 1e-6).
 pub(crate) fn grid_maxima(which: Maxima, e: &[f64], xs: &[f64]) -> Option<f64> {

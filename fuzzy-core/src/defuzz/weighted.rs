@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::expression::Expression;
 use crate::membership::MembershipFunction;
 use crate::membership::shapes::{Function, Linear};
-use crate::spec::EngineSpec;
+use crate::spec::{EngineSpec, Inference};
 use alloc::format;
 use alloc::vec::Vec;
 
@@ -25,6 +25,95 @@ pub(crate) enum TermValue {
         expression: Expression,
         slots: Vec<Slot>,
     },
+    /// A monotonic term's inverse (Tsukamoto): the point where it reaches the activation.
+    Inverse(Inverse),
+}
+
+/// A monotonic shape's inverse at height `h`, as fuzzylite 7's `Term::tsukamoto(y)`: exact, no
+/// clamping (a sigmoid reaches its height only at infinity).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Inverse {
+    Ramp { start: f64, end: f64, h: f64 },
+    Sigmoid { center: f64, slope: f64, h: f64 },
+    SShape { start: f64, end: f64, h: f64 },
+    ZShape { start: f64, end: f64, h: f64 },
+    Concave { inflection: f64, end: f64, h: f64 },
+}
+
+impl Inverse {
+    /// The shape's inverse, scaled by `h`, if it is monotonic.
+    fn of(f: &MembershipFunction, h: f64) -> Option<Inverse> {
+        use MembershipFunction as M;
+        Some(match f {
+            M::Ramp(r) => Inverse::Ramp {
+                start: r.start,
+                end: r.end,
+                h,
+            },
+            M::Sigmoid(g) => Inverse::Sigmoid {
+                center: g.center,
+                slope: g.slope,
+                h,
+            },
+            M::SShape(g) => Inverse::SShape {
+                start: g.start,
+                end: g.end,
+                h,
+            },
+            M::ZShape(g) => Inverse::ZShape {
+                start: g.start,
+                end: g.end,
+                h,
+            },
+            M::Concave(g) => Inverse::Concave {
+                inflection: g.inflection,
+                end: g.end,
+                h,
+            },
+            M::Scaled(g) => return Inverse::of(&g.function, h * g.height),
+            M::Gaussian(_)
+            | M::Gaussian2(_)
+            | M::Triangle(_)
+            | M::Trapezoid(_)
+            | M::Bell(_)
+            | M::DiffSigmoid(_)
+            | M::ProdSigmoid(_)
+            | M::PiShape(_)
+            | M::Rectangle(_)
+            | M::Constant(_)
+            | M::Cosine(_)
+            | M::Spike(_)
+            | M::Discrete(_)
+            | M::Linear(_)
+            | M::Function(_) => return None,
+        })
+    }
+
+    /// The point where the shape reaches `y`.
+    pub(crate) fn at(self, y: f64) -> f64 {
+        use crate::math::{ln, sqrt};
+        match self {
+            Inverse::Ramp { start, end, h } => start + (end - start) * y / h,
+            Inverse::Sigmoid { center, slope, h } => center + ln(h / y - 1.0) / -slope,
+            Inverse::SShape { start, end, h } => {
+                if y <= h / 2.0 {
+                    start + (end - start) * sqrt(y / (2.0 * h))
+                } else {
+                    end - (end - start) * sqrt((h - y) / (2.0 * h))
+                }
+            }
+            Inverse::ZShape { start, end, h } => {
+                if y <= h / 2.0 {
+                    end - (end - start) * sqrt(y / (2.0 * h))
+                } else {
+                    start + (end - start) * sqrt((h - y) / (2.0 * h))
+                }
+            }
+            Inverse::Concave { inflection, end, h } => {
+                h * (inflection - end) / y + 2.0 * end - inflection
+            }
+        }
+    }
 }
 
 /// Where a formula's name reads its value.
@@ -44,13 +133,67 @@ fn param(path: &str, message: impl Into<alloc::string::String>) -> Error {
     }
 }
 
+/// Whether fuzzylite 7 infers a Takagi-Sugeno term: a constant, linear or function term (with
+/// a height or not).
+fn is_takagi_sugeno(f: &MembershipFunction) -> bool {
+    match f {
+        MembershipFunction::Constant(_)
+        | MembershipFunction::Linear(_)
+        | MembershipFunction::Function(_) => true,
+        MembershipFunction::Scaled(s) => is_takagi_sugeno(&s.function),
+        MembershipFunction::Gaussian(_)
+        | MembershipFunction::Gaussian2(_)
+        | MembershipFunction::Triangle(_)
+        | MembershipFunction::Trapezoid(_)
+        | MembershipFunction::Bell(_)
+        | MembershipFunction::Sigmoid(_)
+        | MembershipFunction::DiffSigmoid(_)
+        | MembershipFunction::ProdSigmoid(_)
+        | MembershipFunction::SShape(_)
+        | MembershipFunction::ZShape(_)
+        | MembershipFunction::PiShape(_)
+        | MembershipFunction::Rectangle(_)
+        | MembershipFunction::Ramp(_)
+        | MembershipFunction::Concave(_)
+        | MembershipFunction::Cosine(_)
+        | MembershipFunction::Spike(_)
+        | MembershipFunction::Discrete(_) => false,
+    }
+}
+
 /// The value a Takagi-Sugeno output's term contributes, its names resolved.
 pub(crate) fn term_value(
     path: &str,
     f: &MembershipFunction,
     spec: &EngineSpec,
+    inference: Inference,
 ) -> Result<TermValue> {
     let n = spec.inputs.len();
+    let inverse = Inverse::of(f, 1.0);
+    match (inference, inverse) {
+        (Inference::Automatic | Inference::Tsukamoto, Some(inv)) => {
+            return Ok(TermValue::Inverse(inv));
+        }
+        (Inference::Tsukamoto, None) => {
+            return Err(param(
+                path,
+                format!(
+                    "a `{}` term is not monotonic: Tsukamoto inference needs ramp, sigmoid, s_shape, z_shape or concave terms",
+                    f.kind()
+                ),
+            ));
+        }
+        (Inference::Automatic, None) if !is_takagi_sugeno(f) => {
+            return Err(param(
+                path,
+                format!(
+                    "a `{}` term is neither a Takagi-Sugeno term nor monotonic (fuzzylite 7 cannot infer its type): say `inference: takagi_sugeno` to weigh its degree at the activation",
+                    f.kind()
+                ),
+            ));
+        }
+        (Inference::Automatic | Inference::TakagiSugeno, _) => {}
+    }
     Ok(match f {
         MembershipFunction::Linear(Linear { coefficients }) => {
             if coefficients.len() != n && coefficients.len() != n + 1 {
@@ -145,6 +288,7 @@ pub(crate) fn value(
                 Slot::Activation => w,
                 Slot::Constant(c) => c,
             }),
+            TermValue::Inverse(inverse) => inverse.at(w),
         };
         sw += w;
         swz += w * z;

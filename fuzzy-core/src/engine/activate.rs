@@ -98,10 +98,14 @@ impl Engine {
         if !(a > 0.0) {
             return;
         }
+        // Consequent hedges change the activation the term receives (as fuzzylite); fuzzylite
+        // hands the hedged activation on to the next conclusion (`Consequent::modify`).
+        let mut carried = a;
         for (&(o, t), hedges) in self.program.consequents(r) {
             let out = &self.outputs[o as usize];
-            // Consequent hedges change the activation the term receives (as fuzzylite).
-            let a = hedges.iter().rev().fold(a, |v, h| h.apply(v));
+            let start = if self.fuzzylite { carried } else { a };
+            let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
+            carried = a;
             if !(a > 0.0) || a < out.threshold {
                 continue;
             }

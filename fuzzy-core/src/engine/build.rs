@@ -39,6 +39,15 @@ impl Names for NameTable<'_> {
             .iter()
             .position(|t| t.name == term)
     }
+    fn semantics(&self) -> crate::spec::Semantics {
+        self.spec.semantics
+    }
+    fn weighted(&self, output: usize) -> bool {
+        self.spec
+            .outputs
+            .get(output)
+            .is_some_and(|v| v.defuzzifier.method.is_weighted())
+    }
     fn enabled(&self, output: bool, i: usize) -> bool {
         if output {
             self.spec.outputs.get(i).is_none_or(|v| v.enabled)
@@ -51,11 +60,10 @@ impl Names for NameTable<'_> {
 impl Engine {
     /// Validates and compiles a specification. Every problem is reported with its place.
     pub fn new(spec: EngineSpec) -> Result<Engine> {
-        if spec.inputs.is_empty() || spec.outputs.is_empty() {
-            return Err(param(
-                "engine".into(),
-                "needs at least one input and one output",
-            ));
+        // An engine without outputs computes nothing and one without rules gives every output
+        // its default: fuzzylite and MATLAB accept both (`fuzzy check` warns of them).
+        if spec.inputs.is_empty() {
+            return Err(param("engine".into(), "needs at least one input"));
         }
         // Variables.
         let mut all_names: Vec<&str> = Vec::new();
@@ -91,9 +99,6 @@ impl Engine {
         spec.rules.activation.validate()?;
         // Rules.
         let texts = expanded_rules(&spec)?;
-        if texts.is_empty() {
-            return Err(param("rules".into(), "the rule base has no rules"));
-        }
         let names = NameTable { spec: &spec };
         let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();
         let output_offsets: Vec<usize> = outputs.iter().map(|o| o.cut_offset).collect();
@@ -133,6 +138,7 @@ impl Engine {
         Ok(Engine {
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
+            fuzzylite: spec.semantics == crate::spec::Semantics::Fuzzylite,
             conjunction: spec.rules.conjunction,
             disjunction: spec.rules.disjunction,
             implication: spec.rules.implication,

@@ -11,7 +11,7 @@ use crate::aggregate::envelope::{Envelope, MomentSum, Piece, PieceSink};
 use crate::aggregate::equal_width::{LOG_TINY, Levels};
 use crate::aggregate::grid::GridSum;
 use crate::aggregate::{Activated, AggregatedSet};
-use crate::defuzz::{Integration, SetReading, maxima, weighted};
+use crate::defuzz::{Integration, Maxima, SetReading, maxima, weighted};
 use crate::error::{Error, Result};
 use crate::math::{fmax, fmin};
 use alloc::vec::Vec;
@@ -29,6 +29,10 @@ impl Engine {
             if !out.enabled {
                 s.values[o] = f64::NAN;
                 *y = f64::NAN;
+                continue;
+            }
+            if self.fuzzylite {
+                *y = self.fuzzylite_value(o, s);
                 continue;
             }
             let mut v = match self.read(o, s) {
@@ -59,6 +63,48 @@ impl Engine {
             *y = v;
         }
         Ok(())
+    }
+
+    /// Output `o`'s value as fuzzylite 7's `OutputVariable::defuzzify` makes it: the
+    /// defuzzifier's number (NaN for an empty set; the maxima of an empty set read off a flat
+    /// zero); if NaN, the previous value with lock-previous, which is the value *before* the
+    /// last one, as fuzzylite 7 keeps it; if still NaN, the default; bounded with lock-range.
+    fn fuzzylite_value(&self, o: usize, s: &mut Scratch) -> f64 {
+        let out = &self.outputs[o];
+        let mut v = match self.read(o, s) {
+            Some(v) => v,
+            None => self.empty_maxima(o).unwrap_or(f64::NAN),
+        };
+        if out.lock_previous && v.is_nan() {
+            v = s.previous[o];
+        }
+        if v.is_nan() {
+            v = out.default.unwrap_or(f64::NAN);
+        }
+        s.previous[o] = s.values[o];
+        if out.lock_range && !v.is_nan() {
+            v = fmin(fmax(v, out.lo), out.hi);
+        }
+        s.values[o] = v;
+        v
+    }
+
+    /// What fuzzylite 7's maxima read off an empty set on their grid: every point is a
+    /// maximum (of 0), so the smallest is the first midpoint, the largest the last and the
+    /// mean their mean. `None` for the other readings.
+    fn empty_maxima(&self, o: usize) -> Option<f64> {
+        let Reader::Set(r) = &self.outputs[o].reader else {
+            return None;
+        };
+        let (SetReading::Maxima(which), Some(g)) = (r.reading, r.grid.as_ref()) else {
+            return None;
+        };
+        let xs = &g.xs[..g.n];
+        Some(match which {
+            Maxima::Smallest => *xs.first()?,
+            Maxima::Largest => *xs.last()?,
+            Maxima::Mean => xs.iter().sum::<f64>() / xs.len() as f64,
+        })
     }
 
     /// Output `o`'s value, `None` when no rule fired or the set has no value (an empty set).
@@ -176,7 +222,14 @@ impl Engine {
                 let g = r.grid.as_ref()?;
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);
-                maxima::grid_bisector(e, &g.xs, out.lo, out.hi)
+                match r.integration {
+                    Integration::Midpoint { .. } => maxima::fuzzylite_bisector(e, &g.xs),
+                    Integration::Exact
+                    | Integration::Trapezoid { .. }
+                    | Integration::Samples { .. } => {
+                        maxima::grid_bisector(e, &g.xs, out.lo, out.hi)
+                    }
+                }
             }
             (
                 SetReading::Maxima(which),

@@ -81,6 +81,9 @@ pub struct Engine {
     implication: TNorm,
     activation: Activation,
     firing_threshold: f64,
+    /// Whether the engine follows fuzzylite 7 (`Semantics::Fuzzylite`): its output flow and its
+    /// consequent hedges, which carry over from one conclusion to the next.
+    fuzzylite: bool,
     shape: ScratchShape,
 }
 

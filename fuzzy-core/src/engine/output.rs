@@ -9,10 +9,10 @@ use crate::aggregate::grid::Grid;
 use crate::aggregate::segment::Segments;
 use crate::defuzz::weighted::{TermValue, term_value};
 use crate::defuzz::{Integration, Reading, SetReading, Weighting};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
 use crate::norm::{SNorm, TNorm};
-use crate::spec::{EngineSpec, OutputSpec};
+use crate::spec::{EngineSpec, Inference, OutputSpec};
 use alloc::format;
 use alloc::sync::Arc;
 use alloc::vec::Vec;
@@ -79,7 +79,8 @@ impl Output {
     /// Output `v` (at `path` in the specification), its cuts from `cut_offset` on.
     pub fn new(path: &str, v: &OutputSpec, spec: &EngineSpec, cut_offset: usize) -> Result<Output> {
         let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
-        let per_term = v.aggregation == SNorm::Maximum;
+        let aggregation = spec.semantics.aggregation_of(v);
+        let per_term = aggregation == SNorm::Maximum;
         let reader = match v.defuzzifier.method.reading() {
             Reading::Weighted(weighting) => {
                 let values = v
@@ -91,9 +92,20 @@ impl Output {
                             &format!("{path}.terms[{k}] ({})", t.name),
                             &t.function,
                             spec,
+                            v.inference,
                         )
                     })
                     .collect::<Result<Vec<TermValue>>>()?;
+                let inverses = values
+                    .iter()
+                    .filter(|t| matches!(t, TermValue::Inverse(_)))
+                    .count();
+                if v.inference == Inference::Automatic && inverses > 0 && inverses < values.len() {
+                    return Err(Error::Parameter {
+                        path: path.into(),
+                        message: "mixes Takagi-Sugeno and monotonic (Tsukamoto) terms: fuzzylite 7 cannot infer its type; say `inference: takagi_sugeno` or `tsukamoto`".into(),
+                    });
+                }
                 Reader::Weighted { weighting, values }
             }
             Reading::Set(reading) => {
@@ -116,8 +128,8 @@ impl Output {
             name: Arc::from(v.name.as_str()),
             lo: v.range[0],
             hi: v.range[1],
-            default: v.default,
-            aggregation: v.aggregation,
+            default: spec.no_rule_value(v),
+            aggregation,
             terms,
             cut_offset,
             per_term,

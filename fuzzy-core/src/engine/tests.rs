@@ -150,10 +150,12 @@ fn engine_with(outs: &[MembershipFunction], implication: TNorm, pair: bool) -> E
         });
     }
     Engine::new(EngineSpec {
+        semantics: crate::spec::Semantics::Exact,
         name: "t".into(),
         description: String::new(),
         inputs,
         outputs: vec![OutputSpec {
+            inference: crate::spec::Inference::Automatic,
             name: "y".into(),
             range: [-5.0, 5.0],
             aggregation: SNorm::Maximum,

@@ -2,7 +2,6 @@
 //! valid terms; every problem an [`Error::Parameter`] that says where.
 
 use crate::error::{Error, Result};
-use crate::rule;
 use crate::spec::TermSpec;
 use alloc::format;
 use alloc::string::{String, ToString};
@@ -16,22 +15,23 @@ pub(super) fn param(path: String, message: impl Into<String>) -> Error {
     }
 }
 
-/// A variable's or term's name: letters, digits, `_` and `.`, not starting with a digit, not a
-/// reserved word of the rule grammar.
+/// A variable's or term's name, as its file writes it: not empty, no spaces at either end, no
+/// control characters and no `"` (which quotes a name in a rule: see [`crate::RuleName`]).
 pub(super) fn check_name(path: &str, name: &str) -> Result<()> {
-    let ok = !name.is_empty()
-        && name
-            .chars()
-            .all(|c| c.is_alphanumeric() || c == '_' || c == '.')
-        && !name.chars().next().is_some_and(|c| c.is_ascii_digit())
-        && !rule::is_reserved(name);
-    if ok {
-        Ok(())
+    let problem = if name.is_empty() {
+        Some("a name cannot be empty")
+    } else if name.trim() != name {
+        Some("a name cannot begin or end with a space")
+    } else if name.chars().any(char::is_control) {
+        Some("a name cannot hold control characters")
+    } else if name.contains('"') {
+        Some("a name cannot hold `\"`")
     } else {
-        Err(param(
-            path.to_string(),
-            format!("`{name}` is not a usable name (letters, digits, `_`, `.`; not a keyword)"),
-        ))
+        None
+    };
+    match problem {
+        None => Ok(()),
+        Some(why) => Err(param(path.to_string(), format!("`{name}`: {why}"))),
     }
 }
 

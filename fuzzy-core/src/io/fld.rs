@@ -32,6 +32,7 @@ pub struct Dataset {
 /// Parses a dataset. Errors carry the line and column: a word that is not a number, a row of
 /// another length than the names.
 pub fn parse(text: &str) -> Result<Dataset> {
+    let text = super::without_bom(text);
     if text.len() > MAX_BYTES {
         return Err(Error::Parse {
             line: None,

@@ -213,7 +213,28 @@ pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
     if meta.len() > max as u64 {
         return Err(err(alloc::format!("larger than {max} bytes")));
     }
-    std::fs::read_to_string(path).map_err(|e| err(alloc::format!("{e}")))
+    let bytes = std::fs::read(path).map_err(|e| err(alloc::format!("{e}")))?;
+    Ok(decode(&bytes))
+}
+
+/// Text as people save it: UTF-8, or else Latin-1 (ISO 8859-1, where every byte is the
+/// character of that number: MATLAB and older editors save `.fis` files so); a UTF-8 byte-order
+/// mark is dropped.
+///
+/// ```
+/// assert_eq!(fuzzy_core::io::decode(b"\xEF\xBB\xBFa"), "a");
+/// assert_eq!(fuzzy_core::io::decode(b"m\xe9dio"), "médio");
+/// ```
+pub fn decode(bytes: &[u8]) -> String {
+    match core::str::from_utf8(bytes) {
+        Ok(text) => String::from(without_bom(text)),
+        Err(_) => bytes.iter().map(|&b| char::from(b)).collect(),
+    }
+}
+
+/// `text` without a leading UTF-8 byte-order mark.
+pub(crate) fn without_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@ pub const MAX_BYTES: usize = 16 << 20;
 /// Parses a YAML rule base. Errors carry the line and column serde_yaml reports, and the path of
 /// the offending field in the message.
 pub fn parse(text: &str) -> Result<EngineSpec> {
-    from_str(text)
+    from_str(super::without_bom(text))
 }
 
 /// Parses any YAML document into `T`, with the same size bound and error form as [`parse`]: the

@@ -8,6 +8,7 @@
 //! expr        := conj ("or" conj)*
 //! conj        := factor ("and" factor)*
 //! factor      := "not" factor | "(" expr ")" | VARIABLE "is" hedge* TERM
+//! VARIABLE, TERM := a bare word | "\"" any characters but \" "\""   (see RuleName)
 //! hedge       := "not" | "very" | "somewhat" | "extremely" | "seldom" | "any"
 //! consequent  := VARIABLE "is" hedge* TERM
 //! ```
@@ -37,6 +38,44 @@ pub(crate) fn is_keyword(w: &str) -> bool {
 /// negated proposition (`not E is NB`), so that a variable called `not` would be ambiguous.
 pub(crate) fn is_reserved(w: &str) -> bool {
     is_keyword(w) || w.eq_ignore_ascii_case(Hedge::Not.word())
+}
+
+/// A variable's or term's name as a rule writes it: bare where the rule parser reads it back as
+/// that name (a word of letters, digits, `_`, `.`, `-`, `+` or non-ASCII characters that is not
+/// reserved and does not read as a number), else between double quotes.
+///
+/// ```
+/// use fuzzy_core::RuleName;
+/// assert_eq!(RuleName("NB").to_string(), "NB");
+/// assert_eq!(RuleName("Amount of Cloth").to_string(), "\"Amount of Cloth\"");
+/// assert_eq!(RuleName("de/dt").to_string(), "\"de/dt\"");
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct RuleName<'a>(pub &'a str);
+
+impl RuleName<'_> {
+    /// Whether the name stands bare in a rule.
+    pub fn is_bare(&self) -> bool {
+        let n = self.0;
+        let first = n.as_bytes().first().copied().unwrap_or(b' ');
+        !n.is_empty()
+            && n.bytes().all(parse::is_word_byte)
+            && !is_reserved(n)
+            // `X is any` is the always-true proposition: a term called `any` needs its quotes.
+            && !n.eq_ignore_ascii_case(Hedge::Any.word())
+            && !((first.is_ascii_digit() || first == b'.' || first == b'-' || first == b'+')
+                && n.parse::<f64>().is_ok())
+    }
+}
+
+impl core::fmt::Display for RuleName<'_> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        if self.is_bare() {
+            f.write_str(self.0)
+        } else {
+            write!(f, "\"{}\"", self.0)
+        }
+    }
 }
 
 /// The condition of a rule, as parsed (names not yet resolved).
@@ -81,12 +120,12 @@ impl core::fmt::Display for Antecedent {
                 hedges,
                 term,
             } => {
-                write!(f, "{variable} is")?;
+                write!(f, "{} is", RuleName(variable))?;
                 for h in hedges {
                     write!(f, " {}", h.word())?;
                 }
                 if !term.is_empty() {
-                    write!(f, " {term}")?;
+                    write!(f, " {}", RuleName(term))?;
                 }
                 Ok(())
             }
@@ -132,11 +171,11 @@ impl core::fmt::Display for Rule {
             if i > 0 {
                 write!(f, " and ")?;
             }
-            write!(f, "{v} is ")?;
+            write!(f, "{} is ", RuleName(v))?;
             for h in self.consequent_hedges.get(i).into_iter().flatten() {
                 write!(f, "{} ", h.word())?;
             }
-            write!(f, "{t}")?;
+            write!(f, "{}", RuleName(t))?;
         }
         if self.weight != 1.0 {
             write!(f, " with {}", self.weight)?;

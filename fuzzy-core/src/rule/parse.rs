@@ -12,6 +12,8 @@ use alloc::vec::Vec;
 #[derive(Clone, Debug, PartialEq)]
 enum Tok<'a> {
     Word(&'a str, usize),
+    /// A name between double quotes: never a keyword, a hedge or a number.
+    Quoted(&'a str, usize),
     Open(usize),
     Close(usize),
     Num(f64, usize),
@@ -24,7 +26,8 @@ fn err<T>(position: usize, message: impl Into<String>) -> PResult<T> {
     Err(SyntaxError::new(position, message))
 }
 
-fn is_word_byte(c: u8) -> bool {
+/// A byte that can stand in a bare (unquoted) word of a rule.
+pub(super) fn is_word_byte(c: u8) -> bool {
     c.is_ascii_alphanumeric() || c == b'_' || c == b'.' || c == b'-' || c == b'+' || c >= 0x80
 }
 
@@ -42,6 +45,15 @@ fn tokenize(text: &str) -> PResult<Vec<Tok<'_>>> {
         } else if c == b')' {
             out.push(Tok::Close(i));
             i += 1;
+        } else if c == b'"' {
+            let Some(len) = text[i + 1..].find('"') else {
+                return err(i, "a quoted name needs its closing `\"`");
+            };
+            if len == 0 {
+                return err(i, "a quoted name cannot be empty");
+            }
+            out.push(Tok::Quoted(&text[i + 1..i + 1 + len], i));
+            i += len + 2;
         } else if is_word_byte(c) {
             let start = i;
             while i < b.len() && is_word_byte(b[i]) {
@@ -82,7 +94,12 @@ impl<'a> Parser<'a> {
     }
     fn at(&self) -> usize {
         match *self.peek() {
-            Tok::Word(_, p) | Tok::Open(p) | Tok::Close(p) | Tok::Num(_, p) | Tok::End(p) => p,
+            Tok::Word(_, p)
+            | Tok::Quoted(_, p)
+            | Tok::Open(p)
+            | Tok::Close(p)
+            | Tok::Num(_, p)
+            | Tok::End(p) => p,
         }
     }
     fn bump(&mut self) {
@@ -112,6 +129,7 @@ impl<'a> Parser<'a> {
     fn describe(&self) -> String {
         match self.peek() {
             Tok::Word(w, _) => format!("`{w}`"),
+            Tok::Quoted(w, _) => format!("`\"{w}\"`"),
             Tok::Open(_) => "`(`".into(),
             Tok::Close(_) => "`)`".into(),
             Tok::Num(v, _) => format!("number {v}"),
@@ -119,6 +137,10 @@ impl<'a> Parser<'a> {
         }
     }
     fn name(&mut self, what: &str) -> PResult<String> {
+        if let Tok::Quoted(w, _) = *self.peek() {
+            self.bump();
+            return Ok(w.to_string());
+        }
         if let Tok::Word(w, p) = *self.peek() {
             if is_keyword(w) {
                 return err(p, format!("expected {what}, found keyword `{w}`"));
@@ -136,7 +158,8 @@ impl<'a> Parser<'a> {
     fn next_is_name(&self) -> bool {
         match self.toks.get(self.pos + 1) {
             Some(Tok::Word(n, _)) => !is_keyword(n),
-            _ => false,
+            Some(Tok::Quoted(..)) => true,
+            Some(Tok::Open(_) | Tok::Close(_) | Tok::Num(..) | Tok::End(_)) | None => false,
         }
     }
     fn expr(&mut self, depth: usize) -> PResult<Antecedent> {

@@ -7,9 +7,10 @@
 //! run one by one, their code in shared tables.
 
 use crate::error::{Error, Result};
-use crate::hedge::Hedge;
+use crate::hedge::{Hedge, Place};
 use crate::math::fmin;
 use crate::norm::{SNorm, TNorm};
+use crate::spec::Semantics;
 use alloc::string::String;
 use alloc::vec::Vec;
 
@@ -23,6 +24,10 @@ pub(crate) trait Names {
     fn output_term(&self, output: usize, term: &str) -> Option<usize>;
     /// Whether input `i` (or output `i`, with `output`) is enabled.
     fn enabled(&self, output: bool, i: usize) -> bool;
+    /// Whose meaning the hedges have.
+    fn semantics(&self) -> Semantics;
+    /// Whether output `o` is weighted (Takagi-Sugeno or Tsukamoto), not a set.
+    fn weighted(&self, output: usize) -> bool;
 }
 
 /// One step of a compiled antecedent, evaluated on a small stack.
@@ -59,6 +64,8 @@ enum Unresolved {
     Variable(String),
     /// The variable has no term of that name.
     Term { variable: String, term: String },
+    /// A hedge the semantics gives no meaning there.
+    Hedge(&'static str),
 }
 
 impl Unresolved {
@@ -75,6 +82,7 @@ impl Unresolved {
                 variable,
                 term,
             },
+            Unresolved::Hedge(why) => Error::Unsupported(format!("rule {index} `{text}`: {why}")),
         }
     }
 }
@@ -126,7 +134,10 @@ fn compile_expr(
                 out.push(Op::LoadCut((offsets.outputs[v] + t) as u32));
             }
             for h in hedges.iter().rev() {
-                out.push(Op::Hedge(*h));
+                let h = h
+                    .meaning(names.semantics(), Place::Antecedent)
+                    .map_err(Unresolved::Hedge)?;
+                out.push(Op::Hedge(h));
             }
         }
         Antecedent::And(x, y) => {
@@ -186,8 +197,21 @@ impl RuleCode {
             })?;
             // A disabled output receives nothing.
             if names.enabled(true, o) {
+                let place = if names.weighted(o) {
+                    Place::WeightedConsequent
+                } else {
+                    Place::SetConsequent
+                };
+                let meant = rule
+                    .consequent_hedges
+                    .get(k)
+                    .into_iter()
+                    .flatten()
+                    .map(|h| h.meaning(names.semantics(), place))
+                    .collect::<core::result::Result<Vec<Hedge>, _>>()
+                    .map_err(|why| Unresolved::Hedge(why).into_error(index, text))?;
                 consequents.push((o as u32, term as u32));
-                hedges.push(rule.consequent_hedges.get(k).cloned().unwrap_or_default());
+                hedges.push(meant);
             }
         }
         Ok(RuleCode {

@@ -1,6 +1,7 @@
 //! Rule tables (the paper's Table 1 and every controller textbook's matrix), expanded into the
 //! text rules they stand for.
 
+use super::RuleName;
 use crate::error::{Error, Result};
 use crate::spec::{EngineSpec, RuleTableSpec};
 use alloc::format;
@@ -74,7 +75,12 @@ fn expand_table(
             }
             out.push(format!(
                 "if {} is {} and {} is {} then {} is {}",
-                table.columns, cols[c], table.rows, rows[r], table.output, cell
+                RuleName(&table.columns),
+                RuleName(&cols[c]),
+                RuleName(&table.rows),
+                RuleName(&rows[r]),
+                RuleName(&table.output),
+                RuleName(cell)
             ));
         }
     }

@@ -36,7 +36,7 @@ use crate::norm::{SNorm, TNorm};
 use crate::spec::EngineSpec;
 
 /// MATLAB's number of points for the integral defuzzifiers.
-pub const MATLAB_POINTS: usize = 101;
+pub const MATLAB_POINTS: usize = crate::spec::TOOLBOX_POINTS;
 
 /// The largest document accepted.
 pub const MAX_BYTES: usize = super::yaml::MAX_BYTES;

@@ -10,7 +10,10 @@ use crate::io::{located, shape_from};
 use crate::membership::MembershipFunction as M;
 use crate::membership::shapes::Linear;
 use crate::norm::{SNorm, TNorm};
-use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
+use crate::rule::RuleName;
+use crate::spec::{
+    EngineSpec, Inference, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
+};
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -95,23 +98,23 @@ fn hedges_of(x: f64, line: usize, col: usize) -> Result<(usize, bool, Vec<Hedge>
     let a = x.abs();
     let whole = a.trunc();
     let frac = ((a - whole) * 100.0).round() as i64;
+    // The fractions that Octave and fuzzylite both write: Octave reads them as powers (.05 is
+    // mu^0.5, .2 mu^2, .3 mu^3, .4 mu^4, .01 mu^0.1), fuzzylite as its hedges (somewhat, very,
+    // extremely, very very, seldom, and .99 any); the words carry the meaning of the engine's
+    // semantics (`Hedge::meaning`).
     let hedges = match frac {
         0 => Vec::new(),
+        1 => alloc::vec![Hedge::Seldom],
         5 => alloc::vec![Hedge::Somewhat],
         20 => alloc::vec![Hedge::Very],
+        30 => alloc::vec![Hedge::Extremely],
         40 => alloc::vec![Hedge::Very, Hedge::Very],
-        30 => {
-            return Err(located(
-                line,
-                col,
-                "Octave's hedge .3 (mu^3, \"extremely\") has no equivalent here",
-            ));
-        }
+        99 => alloc::vec![Hedge::Any],
         _ => {
             return Err(located(
                 line,
                 col,
-                format!("`{x}`: the fractional part is not a hedge (.05, .2, .4)"),
+                format!("`{x}`: the fractional part is not a hedge (.01, .05, .2, .3, .4, .99)"),
             ));
         }
     };
@@ -123,6 +126,7 @@ fn hedges_of(x: f64, line: usize, col: usize) -> Result<(usize, bool, Vec<Hedge>
 
 /// Parses a `.fis` system. Errors carry the line and column.
 pub fn parse(text: &str) -> Result<EngineSpec> {
+    let text = crate::io::without_bom(text);
     if text.len() > MAX_BYTES {
         return Err(Error::Parse {
             line: None,
@@ -242,12 +246,10 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 } else if key == "NumMFs" {
                     count(value, line, vcol)?;
                 } else if let Some(k) = key.strip_prefix("MF") {
-                    if k.parse::<usize>().ok() != Some(v.mfs.len() + 1) {
-                        return Err(located(
-                            line,
-                            col,
-                            format!("expected MF{}, got {key}", v.mfs.len() + 1),
-                        ));
+                    // Terms are taken in the file's order, whatever their numbers say (as
+                    // fuzzylite reads a file with a repeated `MF5=` and no `MF4=`).
+                    if k.parse::<usize>().is_err() {
+                        return Err(located(line, col, format!("unknown key `{key}`")));
                     }
                     // 'name':'type',[params]
                     let parts: Vec<&str> = value.splitn(2, ':').collect();
@@ -298,12 +300,9 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
     let conjunction = t_op("AndMethod", "min")?;
     let disjunction = s_op("OrMethod", "max")?;
     let implication = t_op("ImpMethod", if sugeno { "prod" } else { "min" })?;
-    let aggregation = if sugeno {
-        // Sugeno systems weigh every rule: the activations of a term add up.
-        SNorm::Sum
-    } else {
-        s_op("AggMethod", "max")?
-    };
+    // Kept for Sugeno systems too: MATLAB and fuzzylite add the activations of a term up
+    // whatever it says, Octave merges equal outputs with it (see `Semantics`).
+    let aggregation = s_op("AggMethod", if sugeno { "sum" } else { "max" })?;
     let (dname, dline, dcol) = op("DefuzzMethod", if sugeno { "wtaver" } else { "centroid" });
     let Some(method) = Method::ALL.into_iter().find(|m| method_name(*m) == dname) else {
         return Err(located(
@@ -352,6 +351,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         Ok((name, range, terms))
     };
     let mut spec = EngineSpec {
+        semantics: crate::spec::Semantics::Matlab,
         name: get("Name").map_or(String::new(), |(_, v, ..)| unquote(v).to_string()),
         description: String::new(),
         inputs: Vec::new(),
@@ -386,7 +386,9 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 method,
                 integration,
             },
-            default: Some(0.5 * (range[0] + range[1])),
+            inference: Inference::Automatic,
+            // None: the semantics' own (MATLAB's middle of the range, fuzzylite's NaN).
+            default: None,
             lock_previous: false,
             lock_range: false,
             enabled: true,
@@ -447,7 +449,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 .terms
                 .get(index - 1)
                 .ok_or_else(|| bad(format!("input {} has no term {index}", k + 1)))?;
-            let mut p = format!("{} is ", v.name);
+            let mut p = format!("{} is ", RuleName(&v.name));
             if not {
                 p.push_str("not ");
             }
@@ -455,7 +457,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 p.push_str(h.word());
                 p.push(' ');
             }
-            p.push_str(&term.name);
+            let _ = write!(p, "{}", RuleName(&term.name));
             props.push(p);
         }
         if props.is_empty() {
@@ -466,17 +468,22 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             if x == 0.0 {
                 continue;
             }
-            if !x.is_finite() || x < 0.0 || x.fract() != 0.0 {
-                return Err(bad(format!(
-                    "output index `{x}`: negated or hedged consequents are not supported"
-                )));
-            }
+            let (index, not, hedges) = hedges_of(x, line, col)?;
             let v = &spec.outputs[k];
-            let term = v
-                .terms
-                .get(x as usize - 1)
+            let term = index
+                .checked_sub(1)
+                .and_then(|i| v.terms.get(i))
                 .ok_or_else(|| bad(format!("output {} has no term {x}", k + 1)))?;
-            cons.push(format!("{} is {}", v.name, term.name));
+            let mut c = format!("{} is ", RuleName(&v.name));
+            if not {
+                c.push_str("not ");
+            }
+            for h in hedges {
+                c.push_str(h.word());
+                c.push(' ');
+            }
+            let _ = write!(c, "{}", RuleName(&term.name));
+            cons.push(c);
         }
         if cons.is_empty() {
             return Err(bad("the rule sets no output".into()));

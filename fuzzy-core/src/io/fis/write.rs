@@ -260,7 +260,7 @@ pub fn notes(spec: &EngineSpec) -> Vec<String> {
             ));
         }
         let mid = 0.5 * (o.range[0] + o.range[1]);
-        if o.default.is_none_or(|v| v != mid) {
+        if spec.no_rule_value(o).is_none_or(|v| v != mid) {
             n.push(format!(
                 "output `{}`: .fis has no default value; the reader's applies (MATLAB: the middle of the range)",
                 o.name

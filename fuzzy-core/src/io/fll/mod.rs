@@ -60,7 +60,7 @@ pub(super) const SHAPES: &[ShapeName] = &[
 pub(super) const WRITTEN_OTHERWISE: &[&str] = &["discrete", "linear", "function", "scaled"];
 
 /// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
-pub const DEFAULT_RESOLUTION: usize = 100;
+pub const DEFAULT_RESOLUTION: usize = crate::spec::FUZZYLITE_RESOLUTION;
 
 /// The largest document accepted.
 pub const MAX_BYTES: usize = super::yaml::MAX_BYTES;
@@ -204,7 +204,7 @@ mod tests {
             assert_eq!(snorm(snorm_name(s)), Some(Some(s)));
         }
         for m in Method::ALL {
-            let d = defuzzifier(method_name(m), 1, 1).unwrap().unwrap();
+            let (d, _) = defuzzifier(method_name(m), 1, 1).unwrap().unwrap();
             assert_eq!(d.method, m);
         }
     }

@@ -9,7 +9,9 @@ use crate::io::{located, shape_arity, shape_from};
 use crate::membership::MembershipFunction as M;
 use crate::membership::shapes::{Discrete, Function, Linear, Scaled};
 use crate::norm::{SNorm, TNorm};
-use crate::spec::{EngineSpec, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec};
+use crate::spec::{
+    EngineSpec, Inference, InputSpec, OutOfRange, OutputSpec, RuleBaseSpec, TermSpec,
+};
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -122,7 +124,13 @@ fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
     })
 }
 
-pub(super) fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option<Defuzzifier>> {
+/// A `defuzzifier:` value: the defuzzifier, and a weighted one's type (`TakagiSugeno`,
+/// `Tsukamoto`, `Automatic`, the default).
+pub(super) fn defuzzifier(
+    value: &str,
+    line: usize,
+    col: usize,
+) -> Result<Option<(Defuzzifier, Inference)>> {
     let mut w = value.split_whitespace();
     let Some(name) = w.next() else {
         return Ok(None);
@@ -139,15 +147,10 @@ pub(super) fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option
         ));
     };
     if method.is_weighted() {
-        match arg {
-            None | Some("TakagiSugeno") | Some("Automatic") => {}
-            Some("Tsukamoto") => {
-                return Err(located(
-                    line,
-                    col,
-                    "Tsukamoto defuzzification is not supported",
-                ));
-            }
+        let inference = match arg {
+            None | Some("Automatic") => Inference::Automatic,
+            Some("TakagiSugeno") => Inference::TakagiSugeno,
+            Some("Tsukamoto") => Inference::Tsukamoto,
             Some(other) => {
                 return Err(located(
                     line,
@@ -155,11 +158,14 @@ pub(super) fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option
                     format!("unknown weighted defuzzifier type `{other}`"),
                 ));
             }
-        }
-        return Ok(Some(Defuzzifier {
-            method,
-            integration: Integration::Exact,
-        }));
+        };
+        return Ok(Some((
+            Defuzzifier {
+                method,
+                integration: Integration::Exact,
+            },
+            inference,
+        )));
     }
     let cells = match arg {
         None => DEFAULT_RESOLUTION,
@@ -174,10 +180,13 @@ pub(super) fn defuzzifier(value: &str, line: usize, col: usize) -> Result<Option
             }
         },
     };
-    Ok(Some(Defuzzifier {
-        method,
-        integration: Integration::Midpoint { cells },
-    }))
+    Ok(Some((
+        Defuzzifier {
+            method,
+            integration: Integration::Midpoint { cells },
+        },
+        Inference::Automatic,
+    )))
 }
 
 fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
@@ -191,6 +200,7 @@ fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
 
 /// Parses a `.fll` engine. Errors carry the line and column.
 pub fn parse(text: &str) -> Result<EngineSpec> {
+    let text = crate::io::without_bom(text);
     if text.len() > MAX_BYTES {
         return Err(Error::Parse {
             line: None,
@@ -199,6 +209,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         });
     }
     let mut spec = EngineSpec {
+        semantics: crate::spec::Semantics::Fuzzylite,
         name: String::new(),
         description: String::new(),
         inputs: Vec::new(),
@@ -278,6 +289,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                                 cells: DEFAULT_RESOLUTION,
                             },
                         },
+                        inference: Inference::Automatic,
                         default: Some(f64::NAN),
                         lock_previous: false,
                         lock_range: false,
@@ -376,7 +388,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                     "lock-range" => v.lock_range = boolean(value, line, vcol)?,
                     "lock-previous" | "lock-valid" => v.lock_previous = boolean(value, line, vcol)?,
                     "default" => v.default = Some(number(value, line, vcol)?),
-                    "aggregation" => match snorm(value) {
+                    "aggregation" | "accumulation" => match snorm(value) {
                         Some(Some(s)) => v.aggregation = s,
                         // No aggregation: Takagi-Sugeno sums the activations of a term.
                         Some(None) => v.aggregation = SNorm::Sum,
@@ -389,7 +401,10 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                         }
                     },
                     "defuzzifier" => match defuzzifier(value, line, vcol)? {
-                        Some(d) => v.defuzzifier = d,
+                        Some((d, inference)) => {
+                            v.defuzzifier = d;
+                            v.inference = inference;
+                        }
                         None => {
                             return Err(located(
                                 line,
@@ -430,9 +445,12 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                     )
                 })?;
             }
-            (Section::Rules, "activation") => {
-                block.activation = Some(activation(value, line, vcol)?);
-            }
+            (Section::Rules, "activation") => match tnorm(value) {
+                // fuzzylite 5 named the implication `activation` (its t-norms and the
+                // activation methods have no name in common).
+                Some(t) => block.implication = t,
+                None => block.activation = Some(activation(value, line, vcol)?),
+            },
             (Section::Rules, "rule") => spec.rules.text.push(value.to_string()),
             _ => {
                 return Err(located(line, col, format!("unknown key `{key}` here")));

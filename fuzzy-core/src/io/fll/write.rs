@@ -8,7 +8,7 @@ use crate::io::shape_to;
 use crate::membership::MembershipFunction as M;
 use crate::membership::shapes::{Discrete, Function, Linear, Scaled};
 use crate::norm::SNorm;
-use crate::spec::{EngineSpec, OutOfRange, TermSpec};
+use crate::spec::{EngineSpec, Inference, OutOfRange, TermSpec};
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -75,7 +75,12 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
     for v in &spec.outputs {
         let d = v.defuzzifier;
         let defuzz = if d.method.is_weighted() {
-            format!("{} TakagiSugeno", method_name(d.method))
+            let inference = match v.inference {
+                Inference::Automatic => "Automatic",
+                Inference::TakagiSugeno => "TakagiSugeno",
+                Inference::Tsukamoto => "Tsukamoto",
+            };
+            format!("{} {inference}", method_name(d.method))
         } else {
             let Integration::Midpoint { cells } = d.integration else {
                 return Err(Error::Unsupported(format!(
@@ -96,7 +101,11 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         let _ = writeln!(s, "  lock-range: {}", v.lock_range);
         let _ = writeln!(s, "  aggregation: {aggregation}");
         let _ = writeln!(s, "  defuzzifier: {defuzz}");
-        let _ = writeln!(s, "  default: {}", num(v.default.unwrap_or(f64::NAN)));
+        let _ = writeln!(
+            s,
+            "  default: {}",
+            num(spec.no_rule_value(v).unwrap_or(f64::NAN))
+        );
         let _ = writeln!(s, "  lock-previous: {}", v.lock_previous);
         for t in &v.terms {
             s.push_str(&term_line(t)?);

@@ -1,0 +1,107 @@
+//! Conformance with fuzzylite on 600 engines drawn at random from its own vocabulary
+//! (`testdata/random-fll`, see its README): each engine read from its `.fll` gives, row by row and
+//! output by output, the values of fuzzylite 7.0.0 (`.fl7`) or of Debian's fuzzylite 6.0 (`.fl6`)
+//! to 1e-6 relative (`|a - b| <= 1e-6 max(1, |a|)`, nan equals nan), rows evaluated in order.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use fuzzy_core::Engine;
+use fuzzy_core::io::fll;
+use std::path::Path;
+
+mod common;
+
+/// How many engines reproduce a reference today; the test fails if fewer do.
+const AGREE_AT_LEAST: usize = 461;
+
+fn close(a: f64, b: f64) -> bool {
+    (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-6 * f64::max(1.0, a.abs())
+}
+
+fn numbers(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            l.split_whitespace()
+                .map(|w| {
+                    if w == "nan" {
+                        f64::NAN
+                    } else {
+                        w.parse().unwrap()
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// `Ok(())` when the engine reproduces `reference`, else what differs first.
+fn agrees(fll_path: &Path, rows: &[Vec<f64>], reference: &[Vec<f64>]) -> Result<(), String> {
+    let spec = fll::read_file(fll_path).map_err(|e| format!("refused: {e}"))?;
+    let engine = Engine::new(spec).map_err(|e| format!("refused: {e}"))?;
+    let mut scratch = engine.scratch();
+    let mut out = vec![0.0; engine.output_count()];
+    for (r, (row, want)) in rows.iter().zip(reference).enumerate() {
+        engine
+            .evaluate(row, &mut out, &mut scratch)
+            .map_err(|e| format!("row {r}: {e}"))?;
+        if let Some(o) = (0..out.len()).find(|&o| !close(want[o], out[o])) {
+            return Err(format!(
+                "row {r} {row:?} output {o}: fuzzylite {} ours {}",
+                want[o], out[o]
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn random_engines_reproduce_fuzzylite() {
+    let Some(dir) = common::workspace_path("testdata/random-fll") else {
+        return;
+    };
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.unwrap().path();
+            (p.extension()? == "fll").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
+        })
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 600);
+    let mut agree = 0;
+    let mut failures = Vec::new();
+    for name in &names {
+        let rows = numbers(&std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap());
+        let mut why = Vec::new();
+        for version in ["fl7", "fl6"] {
+            let Ok(text) = std::fs::read_to_string(dir.join(format!("{name}.{version}"))) else {
+                continue;
+            };
+            match agrees(&dir.join(format!("{name}.fll")), &rows, &numbers(&text)) {
+                Ok(()) => {
+                    why.clear();
+                    break;
+                }
+                Err(e) => why.push(format!("{version}: {e}")),
+            }
+        }
+        if why.is_empty() {
+            agree += 1;
+        } else {
+            failures.push(format!("{name}: {}", why.join("; ")));
+        }
+    }
+    println!(
+        "{agree} of {} random engines reproduce fuzzylite",
+        names.len()
+    );
+    for f in &failures {
+        println!("  {f}");
+    }
+    assert!(
+        agree >= AGREE_AT_LEAST,
+        "{agree} of {} agree, fewer than {AGREE_AT_LEAST}",
+        names.len()
+    );
+}
