@@ -130,7 +130,15 @@ fn convert_round_trips_and_refuses_what_a_format_cannot_say() {
         "--defuzzifier",
         "centroid-midpoint:100",
     ]);
-    let out = fuzzy(&["convert", &example("mamdani_AllTerms.fll"), &tmp("all.fis")]);
+    // fuzzylite's engines go to fuzzylite's dialect of .fis; MATLAB's has no ramp.
+    ok(&["convert", &example("mamdani_AllTerms.fll"), &tmp("all.fis")]);
+    let out = fuzzy(&[
+        "convert",
+        &example("mamdani_AllTerms.fll"),
+        &tmp("all.fis"),
+        "--semantics",
+        "matlab",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("no `ramp` membership function"));
 }

@@ -159,34 +159,113 @@ impl Activation {
                 }
             }
             Activation::Highest { rules: most } | Activation::Lowest { rules: most } => {
+                // fuzzylite keeps the candidates in a `std::priority_queue`: which of equal
+                // activations comes first is that heap's order, reproduced by `Heap`.
                 let highest = matches!(self, Activation::Highest { .. });
                 for i in 0..n {
                     let a = rules.activation(i);
                     rules.memo()[i] = a;
                 }
-                for _ in 0..most {
-                    let mut pick: Option<usize> = None;
-                    let acts = rules.memo();
-                    for (i, &a) in acts.iter().enumerate() {
-                        if !fires(a) {
-                            continue;
-                        }
-                        let better = match pick {
-                            None => true,
-                            Some(p) if highest => a > acts[p],
-                            Some(p) => a < acts[p],
-                        };
-                        if better {
-                            pick = Some(i);
+                let mut len = 0;
+                {
+                    let (keys, slots) = rules.memo_and_heap();
+                    let mut heap = Heap {
+                        slots,
+                        len: &mut len,
+                        keys,
+                        highest,
+                    };
+                    for i in 0..n {
+                        if fires(heap.keys[i]) {
+                            heap.push(i as u32);
                         }
                     }
-                    let Some(p) = pick else { break };
-                    let a = acts[p];
-                    acts[p] = f64::NAN;
-                    rules.fire(p, a);
+                }
+                for _ in 0..most {
+                    let picked = {
+                        let (keys, slots) = rules.memo_and_heap();
+                        let mut heap = Heap {
+                            slots,
+                            len: &mut len,
+                            keys,
+                            highest,
+                        };
+                        heap.pop().map(|i| (i as usize, heap.keys[i as usize]))
+                    };
+                    let Some((i, a)) = picked else { break };
+                    rules.fire(i, a);
                 }
             }
         }
+    }
+}
+
+/// A binary heap of rule indices ordered by their activations, with the sift-up and sift-down
+/// of libstdc++'s `push_heap` and `pop_heap` (which `std::priority_queue` uses), so that equal
+/// activations leave in fuzzylite's order. `highest`: a max-heap (`a < b` orders), else a
+/// min-heap (`a > b`).
+struct Heap<'a> {
+    slots: &'a mut [u32],
+    len: &'a mut usize,
+    keys: &'a [f64],
+    highest: bool,
+}
+
+impl Heap<'_> {
+    /// Whether `a` goes below `b` (the comparator).
+    fn below(&self, a: u32, b: u32) -> bool {
+        let (x, y) = (self.keys[a as usize], self.keys[b as usize]);
+        if self.highest { x < y } else { x > y }
+    }
+
+    /// libstdc++'s `__push_heap`.
+    fn sift_up(&mut self, mut hole: usize, value: u32) {
+        while hole > 0 {
+            let parent = (hole - 1) / 2;
+            if !self.below(self.slots[parent], value) {
+                break;
+            }
+            self.slots[hole] = self.slots[parent];
+            hole = parent;
+        }
+        self.slots[hole] = value;
+    }
+
+    fn push(&mut self, i: u32) {
+        if *self.len < self.slots.len() {
+            *self.len += 1;
+            self.sift_up(*self.len - 1, i);
+        }
+    }
+
+    /// The top, removed: libstdc++'s `pop_heap` (`__adjust_heap` then `__push_heap`).
+    fn pop(&mut self) -> Option<u32> {
+        if *self.len == 0 {
+            return None;
+        }
+        let top = self.slots[0];
+        *self.len -= 1;
+        let len = *self.len;
+        if len == 0 {
+            return Some(top);
+        }
+        let value = self.slots[len];
+        let (mut hole, mut child) = (0, 0);
+        while child < (len - 1) / 2 {
+            child = 2 * (child + 1);
+            if self.below(self.slots[child], self.slots[child - 1]) {
+                child -= 1;
+            }
+            self.slots[hole] = self.slots[child];
+            hole = child;
+        }
+        if len % 2 == 0 && child == (len - 2) / 2 {
+            child = 2 * (child + 1);
+            self.slots[hole] = self.slots[child - 1];
+            hole = child - 1;
+        }
+        self.sift_up(hole, value);
+        Some(top)
     }
 }
 
@@ -200,6 +279,8 @@ pub(crate) trait Rules {
     fn fire(&mut self, i: usize, a: f64);
     /// Room for one activation per rule, for the methods that look at all rules first.
     fn memo(&mut self) -> &mut [f64];
+    /// The same room, and room for one rule index per rule.
+    fn memo_and_heap(&mut self) -> (&mut [f64], &mut [u32]);
 }
 
 impl core::str::FromStr for Activation {

@@ -42,26 +42,35 @@ impl TNorm {
     /// `T(a, b)`.
     #[inline]
     pub fn apply(self, a: f64, b: f64) -> f64 {
+        self.apply_within(a, b, 0.0)
+    }
+
+    /// `T(a, b)` with fuzzylite's comparisons: two numbers closer than `eps` are equal
+    /// (`Op::isEq`, `isGt`; fuzzylite's `macheps` is 1e-6). With `eps = 0`, [`TNorm::apply`].
+    #[inline]
+    pub fn apply_within(self, a: f64, b: f64, eps: f64) -> f64 {
+        let eq = |x: f64, y: f64| x == y || (x - y).abs() < eps;
         match self {
             TNorm::Minimum => fmin(a, b),
             TNorm::Product => a * b,
             TNorm::BoundedDifference => fmax(0.0, a + b - 1.0),
             TNorm::DrasticProduct => {
-                if a == 1.0 {
-                    b
-                } else if b == 1.0 {
-                    a
+                if eq(fmax(a, b), 1.0) {
+                    fmin(a, b)
                 } else {
                     0.0
                 }
             }
             TNorm::EinsteinProduct => a * b / (2.0 - (a + b - a * b)),
             TNorm::HamacherProduct => {
-                let s = a + b - a * b;
-                if s == 0.0 { 0.0 } else { a * b / s }
+                if eq(a + b, 0.0) {
+                    0.0
+                } else {
+                    a * b / (a + b - a * b)
+                }
             }
             TNorm::NilpotentMinimum => {
-                if a + b > 1.0 {
+                if a + b > 1.0 && !eq(a + b, 1.0) {
                     fmin(a, b)
                 } else {
                     0.0
@@ -118,15 +127,20 @@ impl SNorm {
     /// `S(a, b)`.
     #[inline]
     pub fn apply(self, a: f64, b: f64) -> f64 {
+        self.apply_within(a, b, 0.0)
+    }
+
+    /// `S(a, b)` with fuzzylite's comparisons (see [`TNorm::apply_within`]).
+    #[inline]
+    pub fn apply_within(self, a: f64, b: f64, eps: f64) -> f64 {
+        let eq = |x: f64, y: f64| x == y || (x - y).abs() < eps;
         match self {
             SNorm::Maximum => fmax(a, b),
             SNorm::ProbabilisticSum => a + b - a * b,
             SNorm::BoundedSum => fmin(1.0, a + b),
             SNorm::DrasticSum => {
-                if a == 0.0 {
-                    b
-                } else if b == 0.0 {
-                    a
+                if eq(fmin(a, b), 0.0) {
+                    fmax(a, b)
                 } else {
                     1.0
                 }
@@ -134,14 +148,14 @@ impl SNorm {
             SNorm::EinsteinSum => (a + b) / (1.0 + a * b),
             SNorm::HamacherSum => {
                 let p = a * b;
-                if p == 1.0 {
+                if eq(p, 1.0) {
                     1.0
                 } else {
                     (a + b - 2.0 * p) / (1.0 - p)
                 }
             }
             SNorm::NilpotentMaximum => {
-                if a + b < 1.0 {
+                if a + b < 1.0 && !eq(a + b, 1.0) {
                     fmax(a, b)
                 } else {
                     1.0

@@ -124,6 +124,15 @@ impl Semantics {
         }
     }
 
+    /// Closer than this, fuzzylite's comparisons take two numbers for equal (its `macheps`);
+    /// the others compare exactly.
+    pub(crate) fn tolerance(self) -> f64 {
+        match self {
+            Semantics::Fuzzylite => FUZZYLITE_THRESHOLD,
+            Semantics::Exact | Semantics::Matlab | Semantics::Octave => 0.0,
+        }
+    }
+
     /// The activation from which a rule fires.
     fn firing_threshold(self) -> f64 {
         match self {

@@ -12,10 +12,11 @@ use std::path::Path;
 mod common;
 
 /// How many of the 54 files reproduce fuzzylite today; the test fails if fewer do.
-const REPRODUCED_AT_LEAST: usize = 21;
+const REPRODUCED_AT_LEAST: usize = 27;
 
 fn close(reference: f64, ours: f64) -> bool {
-    (reference.is_nan() && ours.is_nan())
+    reference == ours
+        || (reference.is_nan() && ours.is_nan())
         || (reference - ours).abs() <= 1e-6 * f64::max(1.0, reference.abs())
 }
 

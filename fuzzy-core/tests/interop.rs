@@ -192,8 +192,9 @@ fn fis_to_yaml_to_fis_round_trips() {
     same_numbers(&spec, &again);
 }
 
-/// The fuzzylite examples that `.fis` can express convert there and back to the same rule
-/// base; the others are refused with a reason, not written wrong.
+/// The fuzzylite examples that `.fis` can express (in fuzzylite's dialect: they have its
+/// semantics) convert there and back to the same rule base; the others are refused with a
+/// reason, not written wrong. With MATLAB's semantics fuzzylite's extra shapes are refused.
 #[test]
 fn fll_to_fis_converts_what_fis_can_say_and_refuses_the_rest() {
     let mut written = Vec::new();
@@ -224,6 +225,8 @@ fn fll_to_fis_converts_what_fis_can_say_and_refuses_the_rest() {
     assert_eq!(
         written,
         [
+            // In fuzzylite's dialect of .fis (rampmf, concavemf, ...), the engine's semantics.
+            "mamdani_AllTerms",
             "mamdani_SimpleDimmer",
             "mamdani_matlab_shower",
             "mamdani_matlab_tipper",
@@ -232,6 +235,15 @@ fn fll_to_fis_converts_what_fis_can_say_and_refuses_the_rest() {
             "takagi-sugeno_octave_linear_tip_calculator",
         ]
     );
+    let mut all_terms = fuzzylite_examples()
+        .into_iter()
+        .flatten()
+        .find(|(n, _)| n == "mamdani_AllTerms")
+        .unwrap()
+        .1;
+    all_terms.use_semantics(fuzzy_core::Semantics::Matlab);
+    let m = fis::write(&all_terms).unwrap_err().to_string();
+    assert!(m.contains(".fis has no"), "{m}");
 }
 
 #[test]

@@ -50,7 +50,9 @@ fn reproduces(dir: &Path, name: &str) -> Result<(), String> {
             .evaluate(x, &mut out, &mut scratch)
             .map_err(|e| format!("row {r}: {e}"))?;
         for (o, (&w, &g)) in want.iter().zip(&out).enumerate() {
-            let ok = (w.is_nan() && g.is_nan()) || (w - g).abs() <= 1e-9 * f64::max(1.0, w.abs());
+            let ok = w == g
+                || (w.is_nan() && g.is_nan())
+                || (w - g).abs() <= 1e-9 * f64::max(1.0, w.abs());
             if !ok {
                 return Err(format!("row {r} {x:?} output {o}: Octave {w} ours {g}"));
             }

@@ -12,10 +12,10 @@ use std::path::Path;
 mod common;
 
 /// How many engines reproduce a reference today; the test fails if fewer do.
-const AGREE_AT_LEAST: usize = 461;
+const AGREE_AT_LEAST: usize = 592;
 
 fn close(a: f64, b: f64) -> bool {
-    (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-6 * f64::max(1.0, a.abs())
+    a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-6 * f64::max(1.0, a.abs())
 }
 
 fn numbers(text: &str) -> Vec<Vec<f64>> {

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 mod common;
 
 /// How many references are reproduced today; the test fails if fewer are.
-const REPRODUCED_AT_LEAST: usize = 45;
+const REPRODUCED_AT_LEAST: usize = 46;
 
 /// The file that neither Octave nor fuzzylite reads (`[system]`, a mismatched quote).
 const UNREADABLE: &str = "ICE12121__FLC";
@@ -30,7 +30,8 @@ fn wild() -> Option<PathBuf> {
 }
 
 fn close(reference: f64, ours: f64, tolerance: f64) -> bool {
-    (reference.is_nan() && ours.is_nan())
+    reference == ours
+        || (reference.is_nan() && ours.is_nan())
         || (reference - ours).abs() <= tolerance * f64::max(1.0, reference.abs())
 }
 

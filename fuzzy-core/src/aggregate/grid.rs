@@ -162,13 +162,14 @@ impl PieceSink for GridSum<'_> {
 
 impl Grid {
     /// The terms sampled on the grid of `integration` over `[lo, hi]` (`n` points), with their
-    /// running sums.
+    /// running sums; with fuzzylite's comparisons to within `tolerance` when it is not 0.
     pub fn new(
         integration: Integration,
         lo: f64,
         hi: f64,
         n: usize,
         terms: &[MembershipFunction],
+        tolerance: f64,
     ) -> Grid {
         let xs: Vec<f64> = (0..n).map(|i| integration.abscissa(lo, hi, i)).collect();
         let mut tab = Vec::with_capacity(n * terms.len());
@@ -177,7 +178,11 @@ impl Grid {
             let (mut s0, mut s1) = (0.0, 0.0);
             prefix.push([0.0, 0.0]);
             for &x in &xs {
-                let m = t.degree(x);
+                let m = if tolerance > 0.0 {
+                    t.fuzzylite_degree(x, tolerance)
+                } else {
+                    t.degree(x)
+                };
                 tab.push(m);
                 s0 += m;
                 s1 += x * m;

@@ -45,6 +45,8 @@ pub(crate) struct AggregatedSet<'a> {
     pub implication: TNorm,
     /// What fired.
     pub activated: Activated<'a>,
+    /// The norms' comparisons' tolerance (fuzzylite's 1e-6, else 0).
+    pub tolerance: f64,
 }
 
 impl AggregatedSet<'_> {
@@ -100,7 +102,7 @@ impl AggregatedSet<'_> {
             Activated::PerTerm(cuts) => {
                 for (k, &c) in cuts.iter().enumerate() {
                     if c > 0.0 {
-                        v = fmax(v, implication.apply(c, degree(k)));
+                        v = fmax(v, implication.apply_within(c, degree(k), self.tolerance));
                     }
                 }
             }
@@ -111,7 +113,8 @@ impl AggregatedSet<'_> {
             } => {
                 for &(o, t, a) in acts {
                     if o == output {
-                        v = aggregation.apply(v, implication.apply(a, degree(t as usize)));
+                        let m = implication.apply_within(a, degree(t as usize), self.tolerance);
+                        v = aggregation.apply_within(v, m, self.tolerance);
                     }
                 }
             }
@@ -140,7 +143,7 @@ impl AggregatedSet<'_> {
             Activated::PerTerm(cuts) => {
                 for (k, &c) in cuts.iter().enumerate() {
                     if c > 0.0 {
-                        max_of_shaped(e, row(k), c, self.implication);
+                        max_of_shaped(e, row(k), c, self.implication, self.tolerance);
                     }
                 }
             }
@@ -153,7 +156,8 @@ impl AggregatedSet<'_> {
                     if o == output {
                         let row = row(t as usize);
                         for (v, &m) in e.iter_mut().zip(row) {
-                            *v = aggregation.apply(*v, self.implication.apply(a, m));
+                            let m = self.implication.apply_within(a, m, self.tolerance);
+                            *v = aggregation.apply_within(*v, m, self.tolerance);
                         }
                     }
                 }
@@ -171,7 +175,7 @@ impl AggregatedSet<'_> {
                 for (k, &c) in cuts.iter().enumerate() {
                     if c > 0.0 {
                         let mu = self.terms[k].degree(x);
-                        let v = self.implication.apply(c, mu);
+                        let v = self.implication.apply_within(c, mu, self.tolerance);
                         if v > best {
                             (best, arg, clipped) = (v, k as u64, mu > c);
                         }
@@ -194,7 +198,7 @@ impl AggregatedSet<'_> {
 
 /// `e = max(e, T(c, row))`, point by point, with the usual t-norms' loops written out.
 #[inline]
-fn max_of_shaped(e: &mut [f64], row: &[f64], c: f64, implication: TNorm) {
+fn max_of_shaped(e: &mut [f64], row: &[f64], c: f64, implication: TNorm, tolerance: f64) {
     match implication {
         TNorm::Minimum => {
             for (v, &m) in e.iter_mut().zip(row) {
@@ -208,7 +212,7 @@ fn max_of_shaped(e: &mut [f64], row: &[f64], c: f64, implication: TNorm) {
         }
         t => {
             for (v, &m) in e.iter_mut().zip(row) {
-                *v = fmax(*v, t.apply(c, m));
+                *v = fmax(*v, t.apply_within(c, m, tolerance));
             }
         }
     }

@@ -262,6 +262,7 @@ pub(crate) fn value(
     cuts: &[f64],
     inputs: &[f64],
     outputs: &[f64],
+    tolerance: f64,
 ) -> Option<f64> {
     let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
     for (k, &w) in cuts.iter().enumerate() {
@@ -270,6 +271,7 @@ pub(crate) fn value(
         }
         any = true;
         let z = match &values[k] {
+            TermValue::Degree if tolerance > 0.0 => terms[k].fuzzylite_degree(w, tolerance),
             TermValue::Degree => terms[k].degree(w),
             TermValue::Linear {
                 coefficients,

@@ -86,8 +86,7 @@ impl Engine {
             &s.mu,
             &s.cuts,
             &mut s.stack,
-            self.conjunction,
-            self.disjunction,
+            (self.conjunction, self.disjunction, self.tolerance),
         )
     }
 
@@ -95,7 +94,7 @@ impl Engine {
     /// than max, into the list of activated terms).
     #[inline]
     fn trigger(&self, r: &ProgramRule, a: f64, s: &mut Scratch) {
-        if !(a > 0.0) {
+        if !(a > 0.0) || (self.fuzzylite && a < self.firing_threshold) {
             return;
         }
         // Consequent hedges change the activation the term receives (as fuzzylite); fuzzylite
@@ -106,14 +105,16 @@ impl Engine {
             let start = if self.fuzzylite { carried } else { a };
             let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
             carried = a;
-            if !(a > 0.0) || a < out.threshold {
+            // fuzzylite checks the rule's activation only: a hedged one below its threshold
+            // still enters the set.
+            if !(a > 0.0) || (a < out.threshold && !self.fuzzylite) {
                 continue;
             }
             let c = &mut s.cuts[out.cut_offset + t as usize];
             if out.per_term {
                 *c = fmax(*c, a);
             } else {
-                *c = out.aggregation.apply(*c, a);
+                *c = out.aggregation.apply_within(*c, a, self.tolerance);
                 // The scratch holds one place per consequent (`Engine::scratch`), so the guard
                 // only keeps the push from allocating.
                 let is_set = matches!(out.reader, Reader::Set(_));
@@ -150,5 +151,9 @@ impl Rules for EngineRules<'_> {
     #[inline(always)]
     fn memo(&mut self) -> &mut [f64] {
         &mut self.s.rule_acts
+    }
+    #[inline(always)]
+    fn memo_and_heap(&mut self) -> (&mut [f64], &mut [u32]) {
+        (&mut self.s.rule_acts, &mut self.s.rule_heap)
     }
 }

@@ -139,6 +139,7 @@ impl Engine {
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
             fuzzylite: spec.semantics == crate::spec::Semantics::Fuzzylite,
+            tolerance: spec.semantics.tolerance(),
             conjunction: spec.rules.conjunction,
             disjunction: spec.rules.disjunction,
             implication: spec.rules.implication,

@@ -120,8 +120,9 @@ impl Engine {
                     &s.cuts[cut_range],
                     &s.xs,
                     &s.values,
+                    self.tolerance,
                 )
-                .filter(|v| !v.is_infinite());
+                .filter(|v| self.fuzzylite || !v.is_infinite());
             }
             Reader::Set(r) => r,
         };
@@ -143,6 +144,7 @@ impl Engine {
             None
         };
         let set = AggregatedSet {
+            tolerance: self.tolerance,
             terms: &out.terms,
             implication: self.implication,
             activated: if out.per_term {
@@ -243,7 +245,7 @@ impl Engine {
                 maxima::grid_maxima(which, e, &g.xs)
             }
         };
-        value.filter(|v| v.is_finite())
+        value.filter(|v| v.is_finite() || (self.fuzzylite && !v.is_nan()))
     }
 }
 

@@ -187,8 +187,14 @@ impl Engine {
             }
             let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
             if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
-                for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                    *m = mf.degree(x);
+                if self.tolerance > 0.0 {
+                    for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                        *m = mf.fuzzylite_degree(x, self.tolerance);
+                    }
+                } else {
+                    for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                        *m = mf.degree(x);
+                    }
                 }
             }
         }

@@ -120,7 +120,7 @@ impl Output {
                     reading,
                     &terms,
                     per_term,
-                    spec.rules.implication,
+                    (spec.rules.implication, spec.semantics.tolerance()),
                 )?)
             }
         };
@@ -158,7 +158,7 @@ impl SetReader {
         reading: SetReading,
         terms: &[MembershipFunction],
         per_term: bool,
-        implication: TNorm,
+        (implication, tolerance): (TNorm, f64),
     ) -> Result<SetReader> {
         let walk = Implication::of(implication).filter(|_| per_term);
         let mut segments = None;
@@ -209,7 +209,14 @@ impl SetReader {
                         ),
                     ));
                 }
-                Some(Grid::new(d.integration, v.range[0], v.range[1], n, terms))
+                Some(Grid::new(
+                    d.integration,
+                    v.range[0],
+                    v.range[1],
+                    n,
+                    terms,
+                    tolerance,
+                ))
             }
         };
         let equal_width = if segments.is_some() && walk == Some(Implication::Clip) {

@@ -49,6 +49,8 @@ pub struct Scratch {
     pub(super) previous: Vec<f64>,
     /// Rule activations, for the activation methods that look at all rules first.
     pub(super) rule_acts: Vec<f64>,
+    /// The heap of rule indices the highest and lowest activation methods pick from.
+    pub(super) rule_heap: Vec<u32>,
 }
 
 impl Engine {
@@ -82,6 +84,7 @@ impl Engine {
             values: vec![f64::NAN; n_outputs],
             previous: vec![f64::NAN; n_outputs],
             rule_acts: vec![0.0; n_rules],
+            rule_heap: vec![0; n_rules],
         }
     }
 

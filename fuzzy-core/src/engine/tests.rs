@@ -43,6 +43,7 @@ impl Engine {
             terms: &o.terms,
             implication: self.implication,
             activated: Activated::PerTerm(&cuts),
+            tolerance: 0.0,
         };
         let (m0, m1) = set.quadrature((o.lo, o.hi), &mut kinks, &mut s.quad, 4096);
         ratio(m1, m0)

@@ -13,6 +13,7 @@
 
 mod curve;
 mod discrete;
+mod fuzzylite;
 mod gaussian;
 mod linear;
 mod scaled;
@@ -197,6 +198,13 @@ shapes! {
 use shapes::*;
 
 impl MembershipFunction {
+    /// The degree of `x` as fuzzylite 7 computes it: its comparisons with the breakpoints to
+    /// within `eps` (its `macheps`, 1e-6); with `eps = 0` the same as [`Self::degree`] up to the
+    /// rounding of the formulas.
+    pub(crate) fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        fuzzylite::degree(self, x, eps)
+    }
+
     /// The points where the shape changes its formula (kinks, plateau edges), in order.
     ///
     /// ```

@@ -325,8 +325,7 @@ impl Program {
         mu: &[f64],
         cuts: &[f64],
         stack: &mut Vec<f64>,
-        and: TNorm,
-        or: SNorm,
+        (and, or, eps): (TNorm, SNorm, f64),
     ) -> f64 {
         (match r.body {
             Body::Conjunction { start, len } => {
@@ -340,7 +339,7 @@ impl Program {
                     }
                     t => {
                         for &i in &idx[1..] {
-                            acc = t.apply(acc, mu[i as usize]);
+                            acc = t.apply_within(acc, mu[i as usize], eps);
                         }
                     }
                 }
@@ -351,8 +350,7 @@ impl Program {
                 mu,
                 cuts,
                 stack,
-                and,
-                or,
+                (and, or, eps),
             ),
         }) * r.weight
     }
@@ -395,7 +393,13 @@ fn stack_depth(prog: &[Op]) -> usize {
 
 /// The interpreter: runs `ops` on `stack` and returns the top.
 #[inline]
-fn run(ops: &[Op], mu: &[f64], cuts: &[f64], stack: &mut Vec<f64>, and: TNorm, or: SNorm) -> f64 {
+fn run(
+    ops: &[Op],
+    mu: &[f64],
+    cuts: &[f64],
+    stack: &mut Vec<f64>,
+    (and, or, eps): (TNorm, SNorm, f64),
+) -> f64 {
     stack.clear();
     for op in ops {
         match *op {
@@ -416,9 +420,9 @@ fn run(ops: &[Op], mu: &[f64], cuts: &[f64], stack: &mut Vec<f64>, and: TNorm, o
                 let b = stack.pop().unwrap_or(0.0);
                 if let Some(a) = stack.last_mut() {
                     *a = if matches!(op, Op::And) {
-                        and.apply(*a, b)
+                        and.apply_within(*a, b, eps)
                     } else {
-                        or.apply(*a, b)
+                        or.apply_within(*a, b, eps)
                     };
                 }
             }

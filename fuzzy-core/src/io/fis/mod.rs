@@ -121,14 +121,23 @@ pub(super) const SHAPES: &[ShapeName] = &[
     ("constant", "constant", &[0]),
 ];
 
-/// The shapes without a row in [`SHAPES`]: written by their own code (`mf_text`), or with no
-/// `.fis` form at all (writing one is an error that names it).
-#[cfg(test)]
-const WRITTEN_OTHERWISE: &[&str] = &["rectangle", "linear"];
-#[cfg(test)]
-const NO_FORM: &[&str] = &[
-    "ramp", "concave", "cosine", "spike", "discrete", "function", "scaled",
+/// The shapes fuzzylite's `.fis` dialect adds (its FisExporter's names, its parameter order):
+/// read always, written for an engine with fuzzylite's semantics (MATLAB has none of them).
+pub(super) const FUZZYLITE_SHAPES: &[ShapeName] = &[
+    ("rampmf", "ramp", &[0, 1]),
+    ("concavemf", "concave", &[0, 1]),
+    ("cosinemf", "cosine", &[0, 1]),
+    ("spikemf", "spike", &[0, 1]),
+    ("rectmf", "rectangle", &[0, 1]),
 ];
+
+/// The shapes without a row in [`SHAPES`]: written by their own code (`mf_text`: rectangle as
+/// a trapmf, linear, and in fuzzylite's dialect discretemf and function), or with no `.fis`
+/// form at all (writing one is an error that names it).
+#[cfg(test)]
+const WRITTEN_OTHERWISE: &[&str] = &["rectangle", "linear", "discrete", "function"];
+#[cfg(test)]
+const NO_FORM: &[&str] = &["scaled"];
 
 /// Reads a `.fis` system from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {
@@ -146,7 +155,7 @@ mod tests {
     fn every_shape_has_a_fis_decision() {
         for kind in M::KINDS {
             let places = [
-                SHAPES.iter().any(|s| s.1 == *kind),
+                SHAPES.iter().chain(FUZZYLITE_SHAPES).any(|s| s.1 == *kind) && *kind != "rectangle",
                 WRITTEN_OTHERWISE.contains(kind),
                 NO_FORM.contains(kind),
             ];

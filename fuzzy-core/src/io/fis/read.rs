@@ -1,14 +1,16 @@
 //! Reading a `.fis` system: its sections and keys, its membership functions, its rules in index
 //! form (Octave's hedges as a rule index's fractional part).
 
-use super::{MATLAB_POINTS, MAX_BYTES, MAX_COUNT, SHAPES, method_name, snorm, tnorm};
+use super::{
+    FUZZYLITE_SHAPES, MATLAB_POINTS, MAX_BYTES, MAX_COUNT, SHAPES, method_name, snorm, tnorm,
+};
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
 use crate::error::{Error, Result};
 use crate::hedge::Hedge;
-use crate::io::{located, shape_from};
+use crate::io::{located, shape_arity, shape_from};
 use crate::membership::MembershipFunction as M;
-use crate::membership::shapes::Linear;
+use crate::membership::shapes::{Discrete, Function, Linear};
 use crate::norm::{SNorm, TNorm};
 use crate::rule::RuleName;
 use crate::spec::{
@@ -23,7 +25,36 @@ struct Var {
     line: usize,
     name: Option<String>,
     range: Option<[f64; 2]>,
-    mfs: Vec<(usize, usize, String, String, Vec<f64>)>,
+    mfs: Vec<(usize, usize, String, String, Params)>,
+    /// fuzzylite's dialect: `Enabled=`, `Default=`, `LockPrevious=`, `LockRange=`.
+    enabled: Option<bool>,
+    default: Option<f64>,
+    lock_previous: Option<bool>,
+    lock_range: Option<bool>,
+}
+
+/// A membership function's parameters: numbers, or (fuzzylite's `function`) a formula.
+enum Params {
+    Numbers(Vec<f64>),
+    Formula(String),
+}
+
+/// A number of fuzzylite's dialect (`nan`, `inf` too).
+fn scalar(s: &str, line: usize, col: usize) -> Result<f64> {
+    let t = unquote(s);
+    match t.to_ascii_lowercase().as_str() {
+        "nan" => Ok(f64::NAN),
+        "inf" => Ok(f64::INFINITY),
+        "-inf" => Ok(f64::NEG_INFINITY),
+        _ => t
+            .parse::<f64>()
+            .map_err(|_| located(line, col, format!("`{t}` is not a number"))),
+    }
+}
+
+/// A flag of fuzzylite's dialect: 1 is true (fuzzylite compares with 1 to within 1e-6).
+fn flag(s: &str, line: usize, col: usize) -> Result<bool> {
+    Ok((scalar(s, line, col)? - 1.0).abs() < 1e-6)
 }
 
 /// `'text'` or `text`.
@@ -62,7 +93,27 @@ fn count(s: &str, line: usize, col: usize) -> Result<usize> {
     }
 }
 
-fn mf(kind: &str, p: &[f64], line: usize, col: usize, n_inputs: usize) -> Result<M> {
+fn mf(kind: &str, params: &Params, line: usize, col: usize, n_inputs: usize) -> Result<M> {
+    let p = match params {
+        Params::Formula(expression) if kind == "function" => {
+            return Ok(M::Function(Function {
+                expression: expression.clone(),
+            }));
+        }
+        Params::Formula(_) => {
+            return Err(located(line, col, format!("{kind} takes numbers")));
+        }
+        Params::Numbers(p) => p.as_slice(),
+    };
+    if kind == "discretemf" {
+        // fuzzylite's `[x1 y1 x2 y2 ...]`.
+        if p.len() < 2 || p.len() % 2 != 0 {
+            return Err(located(line, col, "discretemf takes pairs `x y`"));
+        }
+        return Ok(M::Discrete(Discrete {
+            points: p.chunks(2).map(|c| [c[0], c[1]]).collect(),
+        }));
+    }
     let count = |n: usize| {
         located(
             line,
@@ -78,7 +129,7 @@ fn mf(kind: &str, p: &[f64], line: usize, col: usize, n_inputs: usize) -> Result
             coefficients: p.to_vec(),
         }));
     }
-    match shape_from(SHAPES, kind, p) {
+    match shape_from(SHAPES, kind, p).or_else(|| shape_from(FUZZYLITE_SHAPES, kind, p)) {
         Some(Ok(f)) => Ok(f),
         Some(Err(n)) => Err(count(n)),
         None => Err(located(
@@ -147,6 +198,8 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
     let mut inputs: Vec<Var> = Vec::new();
     let mut outputs: Vec<Var> = Vec::new();
     let mut rule_lines: Vec<(usize, usize, String)> = Vec::new();
+    // Whether the file uses fuzzylite's `Enabled`, `Default`, `LockPrevious` or `LockRange`.
+    let mut dialect = false;
     for (i, raw) in text.lines().enumerate() {
         let line = i + 1;
         // Comments: `#` or `%` outside quotes.
@@ -179,6 +232,10 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                 name: None,
                 range: None,
                 mfs: Vec::new(),
+                enabled: None,
+                default: None,
+                lock_previous: None,
+                lock_range: None,
             };
             sec = if lower == "system" {
                 Sec::System
@@ -245,6 +302,18 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                     v.range = Some([r[0], r[1]]);
                 } else if key == "NumMFs" {
                     count(value, line, vcol)?;
+                } else if key == "Enabled" {
+                    dialect = true;
+                    v.enabled = Some(flag(value, line, vcol)?);
+                } else if key == "Default" && sec == Sec::Output {
+                    dialect = true;
+                    v.default = Some(scalar(value, line, vcol)?);
+                } else if key == "LockPrevious" && sec == Sec::Output {
+                    dialect = true;
+                    v.lock_previous = Some(flag(value, line, vcol)?);
+                } else if key == "LockRange" {
+                    dialect = true;
+                    v.lock_range = Some(flag(value, line, vcol)?);
                 } else if let Some(k) = key.strip_prefix("MF") {
                     // Terms are taken in the file's order, whatever their numbers say (as
                     // fuzzylite reads a file with a repeated `MF5=` and no `MF4=`).
@@ -263,7 +332,17 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
                         return Err(located(line, vcol, "expected 'name':'type',[parameters]"));
                     };
                     let kind = unquote(&rest[..comma]).to_string();
-                    let params = vector(&rest[comma + 1..], line, vcol)?;
+                    let params = if kind == "function" {
+                        // fuzzylite's formula consequent: `'f':'function',[sin(x)/x]`.
+                        let text = rest[comma + 1..].trim();
+                        let text = text
+                            .strip_prefix('[')
+                            .and_then(|t| t.strip_suffix(']'))
+                            .unwrap_or(text);
+                        Params::Formula(text.trim().to_string())
+                    } else {
+                        Params::Numbers(vector(&rest[comma + 1..], line, vcol)?)
+                    };
                     v.mfs.push((line, vcol, name.to_string(), kind, params));
                 } else {
                     return Err(located(line, col, format!("unknown key `{key}`")));
@@ -277,9 +356,12 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             unquote(v).to_ascii_lowercase()
         })
     };
-    let sugeno = match text_of("Type", "mamdani").as_str() {
-        "mamdani" => false,
-        "sugeno" => true,
+    // fuzzylite writes `hybrid` (Mamdani and Takagi-Sugeno outputs) and `tsukamoto` systems;
+    // like fuzzylite's reader, this one then gives every output `DefuzzMethod`.
+    let (sugeno, mixed) = match text_of("Type", "mamdani").as_str() {
+        "mamdani" => (false, false),
+        "sugeno" => (true, false),
+        "hybrid" | "tsukamoto" => (false, true),
         other => {
             let (line, col) = get("Type").map_or((1, 1), |(_, _, l, c)| (*l, *c));
             return Err(located(line, col, format!("unknown system type `{other}`")));
@@ -319,7 +401,7 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             points: MATLAB_POINTS,
         }
     };
-    if sugeno != method.is_weighted() {
+    if !mixed && sugeno != method.is_weighted() {
         return Err(located(
             dline,
             dcol,
@@ -330,6 +412,13 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         ));
     }
     let n_inputs = inputs.len();
+    let uses_fuzzylite_shapes = inputs.iter().chain(&outputs).any(|v| {
+        v.mfs.iter().any(|(_, _, _, kind, _)| {
+            kind == "discretemf"
+                || kind == "function"
+                || shape_arity(FUZZYLITE_SHAPES, kind).is_some()
+        })
+    });
     let finish = |v: &Var, what: &str, k: usize| -> Result<(String, [f64; 2], Vec<TermSpec>)> {
         let name = v
             .name
@@ -351,7 +440,12 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         Ok((name, range, terms))
     };
     let mut spec = EngineSpec {
-        semantics: crate::spec::Semantics::Matlab,
+        // A file in fuzzylite's dialect (its keys, shapes or system types) is fuzzylite's.
+        semantics: if dialect || mixed || uses_fuzzylite_shapes {
+            crate::spec::Semantics::Fuzzylite
+        } else {
+            crate::spec::Semantics::Matlab
+        },
         name: get("Name").map_or(String::new(), |(_, v, ..)| unquote(v).to_string()),
         description: String::new(),
         inputs: Vec::new(),
@@ -371,8 +465,12 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         spec.inputs.push(InputSpec {
             name,
             range,
-            out_of_range: OutOfRange::AsGiven,
-            enabled: true,
+            out_of_range: if v.lock_range == Some(true) {
+                OutOfRange::Clamp
+            } else {
+                OutOfRange::AsGiven
+            },
+            enabled: v.enabled.unwrap_or(true),
             terms,
         });
     }
@@ -388,10 +486,10 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             },
             inference: Inference::Automatic,
             // None: the semantics' own (MATLAB's middle of the range, fuzzylite's NaN).
-            default: None,
-            lock_previous: false,
-            lock_range: false,
-            enabled: true,
+            default: v.default,
+            lock_previous: v.lock_previous.unwrap_or(false),
+            lock_range: v.lock_range.unwrap_or(false),
+            enabled: v.enabled.unwrap_or(true),
             terms,
         });
     }
@@ -441,10 +539,15 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
         let mut props = Vec::new();
         for (k, &x) in ins.iter().enumerate() {
             let (index, not, hedges) = hedges_of(x, line, col)?;
+            let v = &spec.inputs[k];
+            if index == 0 && hedges == [Hedge::Any] {
+                // fuzzylite's `.99`: `X is any`, always true.
+                props.push(format!("{} is any", RuleName(&v.name)));
+                continue;
+            }
             if index == 0 {
                 continue;
             }
-            let v = &spec.inputs[k];
             let term = v
                 .terms
                 .get(index - 1)

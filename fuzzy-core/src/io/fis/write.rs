@@ -1,7 +1,7 @@
 //! Writing a `.fis` system (version 2.0, hedges in Octave's dialect), and the notes on what it
 //! says differently from the engine.
 
-use super::{MATLAB_POINTS, SHAPES, method_name, snorm_name, tnorm_name};
+use super::{FUZZYLITE_SHAPES, MATLAB_POINTS, SHAPES, method_name, snorm_name, tnorm_name};
 use crate::activation::Activation;
 use crate::defuzz::{Integration, Method};
 use crate::error::{Error, Result};
@@ -21,15 +21,35 @@ fn num(x: f64) -> String {
     crate::io::fll::num(x)
 }
 
-fn mf_text(f: &M) -> Option<(&'static str, Vec<f64>)> {
-    match f {
+/// A term's `.fis` type and parameters, in fuzzylite's dialect too when `fuzzylite`.
+fn mf_text(f: &M, fuzzylite: bool) -> Option<(&'static str, String)> {
+    let numbers = |p: &[f64]| {
+        let ps: Vec<String> = p.iter().map(|x| num(*x)).collect();
+        format!("[{}]", ps.join(" "))
+    };
+    let (kind, p) = match f {
+        M::Rectangle(Rectangle { start, end }) if fuzzylite => {
+            ("rectmf", alloc::vec![*start, *end])
+        }
         // trapmf with vertical sides is the same function.
         M::Rectangle(Rectangle { start, end }) => {
-            Some(("trapmf", alloc::vec![*start, *start, *end, *end]))
+            ("trapmf", alloc::vec![*start, *start, *end, *end])
         }
-        M::Linear(Linear { coefficients }) => Some(("linear", coefficients.clone())),
-        _ => shape_to(SHAPES, f),
-    }
+        M::Linear(Linear { coefficients }) => ("linear", coefficients.clone()),
+        M::Discrete(d) if fuzzylite => (
+            "discretemf",
+            d.points.iter().flat_map(|p| [p[0], p[1]]).collect(),
+        ),
+        M::Function(g) if fuzzylite => return Some(("function", format!("[{}]", g.expression))),
+        _ => shape_to(SHAPES, f).or_else(|| {
+            if fuzzylite {
+                shape_to(FUZZYLITE_SHAPES, f)
+            } else {
+                None
+            }
+        })?,
+    };
+    Some((kind, numbers(&p)))
 }
 
 /// Rule `index` as index lists: `(inputs, outputs, weight, connection)`.
@@ -180,6 +200,9 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         ));
     }
     let defuzz = method_name(method);
+    // An engine with fuzzylite's semantics is written in fuzzylite's dialect: its extra
+    // membership functions and its `Enabled`, `Default`, `LockPrevious`, `LockRange` keys.
+    let fuzzylite = spec.semantics == crate::spec::Semantics::Fuzzylite;
     let mut s = String::new();
     let _ = writeln!(s, "[System]");
     let _ = writeln!(s, "Name='{}'", spec.name);
@@ -203,9 +226,26 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
         let _ = writeln!(s, "\n[{what}{}]", v.index + 1);
         let _ = writeln!(s, "Name='{name}'");
         let _ = writeln!(s, "Range=[{} {}]", num(range[0]), num(range[1]));
+        if fuzzylite {
+            let (enabled, lock_range) = if v.is_output {
+                let o = &spec.outputs[v.index];
+                (o.enabled, o.lock_range)
+            } else {
+                let i = &spec.inputs[v.index];
+                (i.enabled, i.out_of_range == OutOfRange::Clamp)
+            };
+            let _ = writeln!(s, "Enabled={}", u8::from(enabled));
+            if v.is_output {
+                let o = &spec.outputs[v.index];
+                let d = spec.no_rule_value(o).unwrap_or(f64::NAN);
+                let _ = writeln!(s, "Default={}", num(d));
+                let _ = writeln!(s, "LockPrevious={}", u8::from(o.lock_previous));
+            }
+            let _ = writeln!(s, "LockRange={}", u8::from(lock_range));
+        }
         let _ = writeln!(s, "NumMFs={}", terms.len());
         for (i, t) in terms.iter().enumerate() {
-            let Some((kind, p)) = mf_text(&t.function) else {
+            let Some((kind, p)) = mf_text(&t.function, fuzzylite) else {
                 return Err(Error::Unsupported(format!(
                     "{what} `{name}`, term `{}`: .fis has no `{}` membership function",
                     t.name,
@@ -218,14 +258,15 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
                     t.name
                 )));
             }
-            if kind == "linear" && p.len() != spec.inputs.len() + 1 {
+            if let M::Linear(Linear { coefficients }) = &t.function
+                && coefficients.len() != spec.inputs.len() + 1
+            {
                 return Err(Error::Unsupported(format!(
                     "output `{name}`, term `{}`: a .fis linear term has one coefficient per input and a constant",
                     t.name
                 )));
             }
-            let ps: Vec<String> = p.iter().map(|x| num(*x)).collect();
-            let _ = writeln!(s, "MF{}='{}':'{kind}',[{}]", i + 1, t.name, ps.join(" "));
+            let _ = writeln!(s, "MF{}='{}':'{kind}',{p}", i + 1, t.name);
         }
     }
     let _ = writeln!(s, "\n[Rules]");
