@@ -114,7 +114,7 @@ impl Hedge {
     ) -> core::result::Result<Hedge, &'static str> {
         use crate::spec::Semantics;
         match semantics {
-            Semantics::Exact | Semantics::Fuzzylite => Ok(self),
+            Semantics::Exact | Semantics::Fuzzylite | Semantics::Fuzzylite6 => Ok(self),
             Semantics::Matlab | Semantics::Octave => {
                 let tenths: u16 = match self {
                     Hedge::Not | Hedge::Any | Hedge::Power { .. } => {

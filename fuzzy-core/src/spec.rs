@@ -49,6 +49,11 @@ pub enum Semantics {
     Exact,
     /// fuzzylite 7's.
     Fuzzylite,
+    /// fuzzylite 6.0's (Debian's `fuzzylite` package), where it differs from 7: the maxima and
+    /// the bisector compare to within 1e-6 (the first plateau of the maximum), an output no rule
+    /// fired into is its previous or default value, weighted outputs weigh every rule's
+    /// activation apart, and Tsukamoto uses 6.0's inverses.
+    Fuzzylite6,
     /// MATLAB's Fuzzy Logic Toolbox's.
     Matlab,
     /// GNU Octave's fuzzy-logic-toolkit 0.4.6's.
@@ -57,9 +62,10 @@ pub enum Semantics {
 
 impl Semantics {
     /// Every semantics, in the order of the declaration.
-    pub const ALL: [Semantics; 4] = [
+    pub const ALL: [Semantics; 5] = [
         Semantics::Exact,
         Semantics::Fuzzylite,
+        Semantics::Fuzzylite6,
         Semantics::Matlab,
         Semantics::Octave,
     ];
@@ -69,9 +75,15 @@ impl Semantics {
         match self {
             Semantics::Exact => "exact",
             Semantics::Fuzzylite => "fuzzylite",
+            Semantics::Fuzzylite6 => "fuzzylite6",
             Semantics::Matlab => "matlab",
             Semantics::Octave => "octave",
         }
+    }
+
+    /// fuzzylite's, 7 or 6.
+    pub fn is_fuzzylite(self) -> bool {
+        matches!(self, Semantics::Fuzzylite | Semantics::Fuzzylite6)
     }
 
     fn is_exact(&self) -> bool {
@@ -82,10 +94,10 @@ impl Semantics {
     fn integration(self, current: Integration) -> Integration {
         match (self, current) {
             (Semantics::Exact, _) => Integration::Exact,
-            (Semantics::Fuzzylite, Integration::Midpoint { cells }) => {
+            (Semantics::Fuzzylite | Semantics::Fuzzylite6, Integration::Midpoint { cells }) => {
                 Integration::Midpoint { cells }
             }
-            (Semantics::Fuzzylite, _) => Integration::Midpoint {
+            (Semantics::Fuzzylite | Semantics::Fuzzylite6, _) => Integration::Midpoint {
                 cells: FUZZYLITE_RESOLUTION,
             },
             (Semantics::Matlab, Integration::Samples { points }) => Integration::Samples { points },
@@ -108,19 +120,24 @@ impl Semantics {
         match self {
             Semantics::Exact => None,
             Semantics::Matlab => Some(0.5 * (range[0] + range[1])),
-            Semantics::Fuzzylite | Semantics::Octave => Some(f64::NAN),
+            Semantics::Fuzzylite | Semantics::Fuzzylite6 | Semantics::Octave => Some(f64::NAN),
         }
     }
 
     /// How output `o`'s activations of one term combine: its `aggregation`, except for a
-    /// Takagi-Sugeno output under MATLAB's semantics, where every rule counts (a sum) whatever
-    /// the file's `AggMethod` says; Octave merges equal outputs with the `AggMethod`.
+    /// Takagi-Sugeno output under MATLAB's and fuzzylite 6.0's semantics, where every rule
+    /// counts apart whatever the aggregation says (fuzzylite 7 groups a term's activations with
+    /// it, Octave merges equal outputs with the `AggMethod`).
     pub(crate) fn aggregation_of(self, o: &OutputSpec) -> SNorm {
         match self {
-            Semantics::Matlab if o.defuzzifier.method.is_weighted() => SNorm::Sum,
-            Semantics::Matlab | Semantics::Exact | Semantics::Fuzzylite | Semantics::Octave => {
-                o.aggregation
+            Semantics::Matlab | Semantics::Fuzzylite6 if o.defuzzifier.method.is_weighted() => {
+                SNorm::Sum
             }
+            Semantics::Matlab
+            | Semantics::Exact
+            | Semantics::Fuzzylite
+            | Semantics::Fuzzylite6
+            | Semantics::Octave => o.aggregation,
         }
     }
 
@@ -128,7 +145,7 @@ impl Semantics {
     /// the others compare exactly.
     pub(crate) fn tolerance(self) -> f64 {
         match self {
-            Semantics::Fuzzylite => FUZZYLITE_THRESHOLD,
+            Semantics::Fuzzylite | Semantics::Fuzzylite6 => FUZZYLITE_THRESHOLD,
             Semantics::Exact | Semantics::Matlab | Semantics::Octave => 0.0,
         }
     }
@@ -136,7 +153,7 @@ impl Semantics {
     /// The activation from which a rule fires.
     fn firing_threshold(self) -> f64 {
         match self {
-            Semantics::Fuzzylite => FUZZYLITE_THRESHOLD,
+            Semantics::Fuzzylite | Semantics::Fuzzylite6 => FUZZYLITE_THRESHOLD,
             Semantics::Exact | Semantics::Matlab | Semantics::Octave => 0.0,
         }
     }

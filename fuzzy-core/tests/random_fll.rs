@@ -1,18 +1,19 @@
 //! Conformance with fuzzylite on 600 engines drawn at random from its own vocabulary
 //! (`testdata/random-fll`, see its README): each engine read from its `.fll` gives, row by row and
-//! output by output, the values of fuzzylite 7.0.0 (`.fl7`) or of Debian's fuzzylite 6.0 (`.fl6`)
-//! to 1e-6 relative (`|a - b| <= 1e-6 max(1, |a|)`, nan equals nan), rows evaluated in order.
+//! output by output, the values of fuzzylite 7.0.0 (`.fl7`) with fuzzylite 7's semantics (the
+//! reader's default) or of Debian's fuzzylite 6.0 (`.fl6`) with `Semantics::Fuzzylite6`, to 1e-6
+//! relative (`|a - b| <= 1e-6 max(1, |a|)`, nan equals nan), rows evaluated in order.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use fuzzy_core::Engine;
 use fuzzy_core::io::fll;
+use fuzzy_core::{Engine, Semantics};
 use std::path::Path;
 
 mod common;
 
 /// How many engines reproduce a reference today; the test fails if fewer do.
-const AGREE_AT_LEAST: usize = 592;
+const AGREE_AT_LEAST: usize = 598;
 
 fn close(a: f64, b: f64) -> bool {
     a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-6 * f64::max(1.0, a.abs())
@@ -36,8 +37,14 @@ fn numbers(text: &str) -> Vec<Vec<f64>> {
 }
 
 /// `Ok(())` when the engine reproduces `reference`, else what differs first.
-fn agrees(fll_path: &Path, rows: &[Vec<f64>], reference: &[Vec<f64>]) -> Result<(), String> {
-    let spec = fll::read_file(fll_path).map_err(|e| format!("refused: {e}"))?;
+fn agrees(
+    fll_path: &Path,
+    semantics: Semantics,
+    rows: &[Vec<f64>],
+    reference: &[Vec<f64>],
+) -> Result<(), String> {
+    let mut spec = fll::read_file(fll_path).map_err(|e| format!("refused: {e}"))?;
+    spec.use_semantics(semantics);
     let engine = Engine::new(spec).map_err(|e| format!("refused: {e}"))?;
     let mut scratch = engine.scratch();
     let mut out = vec![0.0; engine.output_count()];
@@ -74,11 +81,15 @@ fn random_engines_reproduce_fuzzylite() {
     for name in &names {
         let rows = numbers(&std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap());
         let mut why = Vec::new();
-        for version in ["fl7", "fl6"] {
+        for (version, semantics) in [
+            ("fl7", Semantics::Fuzzylite),
+            ("fl6", Semantics::Fuzzylite6),
+        ] {
             let Ok(text) = std::fs::read_to_string(dir.join(format!("{name}.{version}"))) else {
                 continue;
             };
-            match agrees(&dir.join(format!("{name}.fll")), &rows, &numbers(&text)) {
+            let path = dir.join(format!("{name}.fll"));
+            match agrees(&path, semantics, &rows, &numbers(&text)) {
                 Ok(()) => {
                     why.clear();
                     break;

@@ -2,7 +2,7 @@
 //! README; they are not ours to copy, so this test reads them from there and says it is skipped
 //! where that folder is absent). Each engine must reproduce every reference it has: Octave's
 //! `evalfis` (`NAME.csv`) through `Semantics::Octave` to 1e-9, fuzzylite 6.0 (`NAME.fl.fld`,
-//! `NAME.fld`) through `Semantics::Fuzzylite` to 1e-6 (relative to `max(1, |reference|)`);
+//! `NAME.fld`) through `Semantics::Fuzzylite6` to 1e-6 (relative to `max(1, |reference|)`);
 //! the one file no tool reads must be refused.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 mod common;
 
 /// How many references are reproduced today; the test fails if fewer are.
-const REPRODUCED_AT_LEAST: usize = 46;
+const REPRODUCED_AT_LEAST: usize = 50;
 
 /// The file that neither Octave nor fuzzylite reads (`[system]`, a mismatched quote).
 const UNREADABLE: &str = "ICE12121__FLC";
@@ -164,7 +164,7 @@ fn wild_rule_bases_reproduce_their_references() {
                 base.with_extension("fld")
             };
             if fl.exists() {
-                let result = engine(&path, Semantics::Fuzzylite).and_then(|e| {
+                let result = engine(&path, Semantics::Fuzzylite6).and_then(|e| {
                     let ni = e.input_count();
                     let table: Vec<(Vec<f64>, Vec<f64>)> = inputs
                         .iter()

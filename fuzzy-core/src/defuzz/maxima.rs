@@ -125,6 +125,87 @@ pub(crate) fn grid_bisector(e: &[f64], xs: &[f64], lo: f64, hi: f64) -> Option<f
     }
 }
 
+/// fuzzylite 6.0's comparisons to within `eps`.
+fn eq6(a: f64, b: f64, eps: f64) -> bool {
+    a == b || (a - b).abs() < eps || (a.is_nan() && b.is_nan())
+}
+
+/// fuzzylite 6.0's bisector of the set sampled as `e` at `xs` (its midpoints over
+/// `[lo, hi]`): the two-sided sweep that grows the smaller side, areas compared to within
+/// `eps`, then the inverse weighted average of the last points.
+pub(crate) fn fuzzylite6_bisector(
+    e: &[f64],
+    xs: &[f64],
+    lo: f64,
+    hi: f64,
+    eps: f64,
+) -> Option<f64> {
+    let n = e.len();
+    let (mut left, mut right) = (0usize, 0usize);
+    let (mut la, mut ra) = (0.0, 0.0);
+    let (mut xl, mut xr) = (lo, hi);
+    for _ in 0..n {
+        if eq6(la, ra, eps) || la < ra {
+            xl = xs[left];
+            la += e[left];
+            left += 1;
+        } else {
+            xr = xs[n - 1 - right];
+            ra += e[n - 1 - right];
+            right += 1;
+        }
+    }
+    Some((la * xr + ra * xl) / (la + ra))
+}
+
+/// fuzzylite 6.0's maxima of the set sampled as `e` at `xs` (midpoints over `range`), ties to
+/// within `eps`: the smallest and the largest point of the maximum, and the middle of its first
+/// plateau.
+pub(crate) fn fuzzylite6_maxima(
+    which: Maxima,
+    e: &[f64],
+    xs: &[f64],
+    (lo, hi): (f64, f64),
+    eps: f64,
+) -> f64 {
+    let gt = |a: f64, b: f64| !eq6(a, b, eps) && a > b;
+    let lt = |a: f64, b: f64| !eq6(a, b, eps) && a < b;
+    let mut ymax = -1.0;
+    match which {
+        Maxima::Smallest => {
+            let mut at = lo;
+            for (&y, &x) in e.iter().zip(xs) {
+                if gt(y, ymax) {
+                    (at, ymax) = (x, y);
+                }
+            }
+            at
+        }
+        Maxima::Largest => {
+            let mut at = hi;
+            for (&y, &x) in e.iter().zip(xs) {
+                if eq6(y, ymax, eps) || y > ymax {
+                    (at, ymax) = (x, y);
+                }
+            }
+            at
+        }
+        Maxima::Mean => {
+            let (mut first, mut last, mut plateau) = (lo, hi, false);
+            for (&y, &x) in e.iter().zip(xs) {
+                if gt(y, ymax) {
+                    (ymax, first, last, plateau) = (y, x, x, true);
+                } else if plateau && eq6(y, ymax, eps) {
+                    last = x;
+                } else if lt(y, ymax) {
+                    plateau = false;
+                }
+            }
+            0.5 * (last + first)
+        }
+    }
+}
+
 /// fuzzylite 7's bisector of the set sampled as `e` at `xs` (its midpoints): the mean of every
 /// point whose cumulative area (non-finite values skipped) is, as a fraction of the whole,
 /// closest to one half, ties exact. `None` for an empty set.

@@ -89,6 +89,57 @@ impl Inverse {
         })
     }
 
+    /// fuzzylite 6.0's `tsukamoto(w, minimum, maximum)` of the shape `term` (whose inverse this
+    /// is) over the output's range: a ramp scaled without its height, a sigmoid's ends at the
+    /// range's ends for `w` within 1e-6 of 0 or 1, the s- and z-shapes' two candidates (with
+    /// 6.0's sign), the concave shape's membership at `w`.
+    pub(crate) fn at_fuzzylite6(
+        self,
+        w: f64,
+        (lo, hi): (f64, f64),
+        term: &MembershipFunction,
+        tolerance: f64,
+    ) -> f64 {
+        use crate::math::{ln, sqrt};
+        let eq = |a: f64, b: f64| a == b || (a - b).abs() < tolerance;
+        let mu = |x: f64| term.fuzzylite_degree(x, tolerance);
+        let closer = |a: f64, b: f64| {
+            if (w - mu(a)).abs() < (w - mu(b)).abs() {
+                a
+            } else {
+                b
+            }
+        };
+        match self {
+            Inverse::Ramp { start, end, .. } => (end - start) * w + start,
+            Inverse::Sigmoid { center, slope, .. } => {
+                let rising = eq(slope, 0.0) || slope > 0.0;
+                if eq(w, 1.0) {
+                    if rising { hi } else { lo }
+                } else if eq(w, 0.0) {
+                    if rising { lo } else { hi }
+                } else {
+                    center + ln(1.0 / w - 1.0) / -slope
+                }
+            }
+            Inverse::SShape { start, end, .. } => {
+                let d = end - start;
+                let a = start + sqrt(0.5 * w * d * d);
+                let b = end + sqrt(-0.5 * (w - 1.0) * d * d);
+                closer(a, b)
+            }
+            Inverse::ZShape { start, end, .. } => {
+                let d = end - start;
+                let a = start + sqrt(-0.5 * (w - 1.0) * d * d);
+                let b = end + sqrt(0.5 * w * d * d);
+                closer(a, b)
+            }
+            Inverse::Concave {
+                inflection, end, ..
+            } => (inflection - end) / mu(w) + 2.0 * end - inflection,
+        }
+    }
+
     /// The point where the shape reaches `y`.
     pub(crate) fn at(self, y: f64) -> f64 {
         use crate::math::{ln, sqrt};
@@ -170,6 +221,14 @@ pub(crate) fn term_value(
 ) -> Result<TermValue> {
     let n = spec.inputs.len();
     let inverse = Inverse::of(f, 1.0);
+    // fuzzylite 6.0's `Automatic` is always Tsukamoto, whose inverse of any other shape is its
+    // membership at the activation.
+    let inference = match (inference, spec.semantics) {
+        (Inference::Automatic, crate::spec::Semantics::Fuzzylite6) if inverse.is_none() => {
+            Inference::TakagiSugeno
+        }
+        (i, _) => i,
+    };
     match (inference, inverse) {
         (Inference::Automatic | Inference::Tsukamoto, Some(inv)) => {
             return Ok(TermValue::Inverse(inv));
@@ -252,6 +311,71 @@ pub(crate) fn term_value(
     })
 }
 
+/// fuzzylite 6.0's weighted value: `sum(w z) / sum(w)` (or `sum(w z)`) over every rule's
+/// activation `(term, w)` apart (no grouping by term), the monotonic terms by 6.0's inverses
+/// (which read the output's `range`); `None` when no rule fired.
+pub(crate) fn value_per_rule(
+    weighting: Weighting,
+    terms: &[MembershipFunction],
+    values: &[TermValue],
+    activations: impl Iterator<Item = (u32, f64)>,
+    (inputs, outputs): (&[f64], &[f64]),
+    range: (f64, f64),
+    tolerance: f64,
+) -> Option<f64> {
+    let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
+    for (t, w) in activations {
+        let k = t as usize;
+        any = true;
+        let z = match &values[k] {
+            TermValue::Inverse(inverse) => inverse.at_fuzzylite6(w, range, &terms[k], tolerance),
+            other => one_value(other, &terms[k], w, inputs, outputs, tolerance),
+        };
+        sw += w;
+        swz += w * z;
+    }
+    if !any {
+        return None;
+    }
+    Some(match weighting {
+        Weighting::Sum => swz,
+        Weighting::Average => swz / sw,
+    })
+}
+
+/// A term's value at activation `w`, all but the Tsukamoto inverse.
+fn one_value(
+    value: &TermValue,
+    term: &MembershipFunction,
+    w: f64,
+    inputs: &[f64],
+    outputs: &[f64],
+    tolerance: f64,
+) -> f64 {
+    match value {
+        TermValue::Degree if tolerance > 0.0 => term.fuzzylite_degree(w, tolerance),
+        TermValue::Degree => term.degree(w),
+        TermValue::Linear {
+            coefficients,
+            constant,
+        } => {
+            coefficients
+                .iter()
+                .zip(inputs)
+                .map(|(c, x)| c * x)
+                .sum::<f64>()
+                + constant
+        }
+        TermValue::Function { expression, slots } => expression.eval(&|i| match slots[i] {
+            Slot::Input(j) => inputs[j as usize],
+            Slot::Output(j) => outputs[j as usize],
+            Slot::Activation => w,
+            Slot::Constant(c) => c,
+        }),
+        TermValue::Inverse(inverse) => inverse.at(w),
+    }
+}
+
 /// `sum(w z) / sum(w)` (or `sum(w z)`) over the fired terms (`cuts[k] > 0`), `None` when none
 /// fired; `inputs` and `outputs` are the values a formula reads.
 #[inline]
@@ -270,28 +394,7 @@ pub(crate) fn value(
             continue;
         }
         any = true;
-        let z = match &values[k] {
-            TermValue::Degree if tolerance > 0.0 => terms[k].fuzzylite_degree(w, tolerance),
-            TermValue::Degree => terms[k].degree(w),
-            TermValue::Linear {
-                coefficients,
-                constant,
-            } => {
-                coefficients
-                    .iter()
-                    .zip(inputs)
-                    .map(|(c, x)| c * x)
-                    .sum::<f64>()
-                    + constant
-            }
-            TermValue::Function { expression, slots } => expression.eval(&|i| match slots[i] {
-                Slot::Input(j) => inputs[j as usize],
-                Slot::Output(j) => outputs[j as usize],
-                Slot::Activation => w,
-                Slot::Constant(c) => c,
-            }),
-            TermValue::Inverse(inverse) => inverse.at(w),
-        };
+        let z = one_value(&values[k], &terms[k], w, inputs, outputs, tolerance);
         sw += w;
         swz += w * z;
     }

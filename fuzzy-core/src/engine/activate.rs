@@ -117,7 +117,8 @@ impl Engine {
                 *c = out.aggregation.apply_within(*c, a, self.tolerance);
                 // The scratch holds one place per consequent (`Engine::scratch`), so the guard
                 // only keeps the push from allocating.
-                let is_set = matches!(out.reader, Reader::Set(_));
+                // fuzzylite 6.0 weighs every rule's activation of a term apart: it needs the list.
+                let is_set = matches!(out.reader, Reader::Set(_)) || self.fuzzylite6;
                 debug_assert!(!is_set || s.acts.len() < s.acts.capacity());
                 if is_set && s.acts.len() < s.acts.capacity() {
                     s.acts.push((o, t, a));

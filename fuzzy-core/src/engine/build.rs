@@ -138,7 +138,8 @@ impl Engine {
         Ok(Engine {
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
-            fuzzylite: spec.semantics == crate::spec::Semantics::Fuzzylite,
+            fuzzylite: spec.semantics.is_fuzzylite(),
+            fuzzylite6: spec.semantics == crate::spec::Semantics::Fuzzylite6,
             tolerance: spec.semantics.tolerance(),
             conjunction: spec.rules.conjunction,
             disjunction: spec.rules.disjunction,

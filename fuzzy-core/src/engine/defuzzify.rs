@@ -31,6 +31,10 @@ impl Engine {
                 *y = f64::NAN;
                 continue;
             }
+            if self.fuzzylite6 {
+                *y = self.fuzzylite6_value(o, s);
+                continue;
+            }
             if self.fuzzylite {
                 *y = self.fuzzylite_value(o, s);
                 continue;
@@ -89,6 +93,43 @@ impl Engine {
         v
     }
 
+    /// Output `o`'s value as fuzzylite 6.0's `OutputVariable::defuzzify` makes it: if no rule
+    /// fired into it, the previous finite value with lock-previous, else the default; else the
+    /// defuzzifier's number, NaN kept; bounded with lock-range.
+    fn fuzzylite6_value(&self, o: usize, s: &mut Scratch) -> f64 {
+        let out = &self.outputs[o];
+        if s.values[o].is_finite() {
+            s.previous[o] = s.values[o];
+        }
+        let mut v = if self.fired(o, s) {
+            self.read(o, s).unwrap_or(f64::NAN)
+        } else if out.lock_previous && !s.previous[o].is_nan() {
+            s.previous[o]
+        } else {
+            out.default.unwrap_or(f64::NAN)
+        };
+        if out.lock_range && !v.is_nan() {
+            v = fmin(fmax(v, out.lo), out.hi);
+        }
+        s.values[o] = v;
+        v
+    }
+
+    /// Whether any rule fired into output `o` (fuzzylite's non-empty fuzzy output).
+    fn fired(&self, o: usize, s: &Scratch) -> bool {
+        let out = &self.outputs[o];
+        let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
+        if let Reader::Set(r) = &out.reader {
+            if r.lazy_cuts && self.plan.log_cuts {
+                return s.lcuts[cut_range].iter().any(|&lc| lc >= LOG_TINY);
+            }
+        }
+        if !out.per_term && s.acts.iter().any(|&(p, ..)| p as usize == o) {
+            return true;
+        }
+        s.cuts[cut_range].iter().any(|&c| c > 0.0)
+    }
+
     /// What fuzzylite 7's maxima read off an empty set on their grid: every point is a
     /// maximum (of 0), so the smallest is the first midpoint, the largest the last and the
     /// mean their mean. `None` for the other readings.
@@ -112,6 +153,20 @@ impl Engine {
         let out = &self.outputs[o];
         let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
         let r = match &out.reader {
+            Reader::Weighted { weighting, values } if self.fuzzylite6 => {
+                return weighted::value_per_rule(
+                    *weighting,
+                    &out.terms,
+                    values,
+                    s.acts
+                        .iter()
+                        .filter(|a| a.0 as usize == o)
+                        .map(|a| (a.1, a.2)),
+                    (&s.xs, &s.values),
+                    (out.lo, out.hi),
+                    self.tolerance,
+                );
+            }
             Reader::Weighted { weighting, values } => {
                 return weighted::value(
                     *weighting,
@@ -225,6 +280,9 @@ impl Engine {
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);
                 match r.integration {
+                    Integration::Midpoint { .. } if self.fuzzylite6 => {
+                        maxima::fuzzylite6_bisector(e, &g.xs, out.lo, out.hi, self.tolerance)
+                    }
                     Integration::Midpoint { .. } => maxima::fuzzylite_bisector(e, &g.xs),
                     Integration::Exact
                     | Integration::Trapezoid { .. }
@@ -242,7 +300,17 @@ impl Engine {
                 let g = r.grid.as_ref()?;
                 let e = &mut buf[..g.n];
                 set.fill_grid(g, e);
-                maxima::grid_maxima(which, e, &g.xs)
+                if self.fuzzylite6 && matches!(r.integration, Integration::Midpoint { .. }) {
+                    Some(maxima::fuzzylite6_maxima(
+                        which,
+                        e,
+                        &g.xs,
+                        (out.lo, out.hi),
+                        self.tolerance,
+                    ))
+                } else {
+                    maxima::grid_maxima(which, e, &g.xs)
+                }
             }
         };
         value.filter(|v| v.is_finite() || (self.fuzzylite && !v.is_nan()))

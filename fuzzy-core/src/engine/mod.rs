@@ -84,6 +84,8 @@ pub struct Engine {
     /// Whether the engine follows fuzzylite 7 (`Semantics::Fuzzylite`): its output flow and its
     /// consequent hedges, which carry over from one conclusion to the next.
     fuzzylite: bool,
+    /// Whether it follows fuzzylite 6.0 where 6 and 7 differ (`Semantics::Fuzzylite6`).
+    fuzzylite6: bool,
     /// Closer than this, two numbers are equal in the norms' comparisons (fuzzylite's 1e-6;
     /// 0, exact, otherwise).
     tolerance: f64,

@@ -564,6 +564,20 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             props.push(p);
         }
         if props.is_empty() {
+            // fuzzylite writes a rule it cannot express in .fis (a condition on an output) with
+            // every input "don't care", and reading it back keeps a rule that never fires: in
+            // its dialect the rule is left out, and the description says so.
+            if spec.semantics.is_fuzzylite() {
+                if !spec.description.is_empty() {
+                    spec.description.push(' ');
+                }
+                let _ = write!(
+                    spec.description,
+                    "Line {line}: rule `{}` has no condition and is left out, as fuzzylite leaves it out.",
+                    r.trim()
+                );
+                continue;
+            }
             return Err(bad("every input is \"don't care\"".into()));
         }
         let mut cons = Vec::new();

@@ -202,7 +202,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
     let defuzz = method_name(method);
     // An engine with fuzzylite's semantics is written in fuzzylite's dialect: its extra
     // membership functions and its `Enabled`, `Default`, `LockPrevious`, `LockRange` keys.
-    let fuzzylite = spec.semantics == crate::spec::Semantics::Fuzzylite;
+    let fuzzylite = spec.semantics.is_fuzzylite();
     let mut s = String::new();
     let _ = writeln!(s, "[System]");
     let _ = writeln!(s, "Name='{}'", spec.name);
