@@ -7,7 +7,7 @@ use std::time::Instant;
 /// Arguments of `fuzzy bench`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rule base (.yaml, .fll or .fis).
+    /// The rule base (.yaml, .fll, .fis or .fcl).
     engine: PathBuf,
     /// The points: CSV or FLD, `-` for stdin.
     #[arg(long)]

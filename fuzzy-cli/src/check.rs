@@ -11,7 +11,7 @@ use std::path::PathBuf;
 /// Arguments of `fuzzy check`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rule base (.yaml, .fll or .fis).
+    /// The rule base (.yaml, .fll, .fis or .fcl).
     engine: PathBuf,
     #[command(flatten)]
     load: Load,

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 /// Arguments of `fuzzy eval`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rule base (.yaml, .fll or .fis).
+    /// The rule base (.yaml, .fll, .fis or .fcl).
     engine: PathBuf,
     /// The points: a header naming the inputs (any order; columns naming outputs are skipped),
     /// one point per line; `-` reads stdin.

@@ -14,7 +14,7 @@ pub fn format_names() -> clap::builder::PossibleValuesParser {
 /// How an engine file is read: its format, and an optional defuzzifier override.
 #[derive(clap::Args)]
 pub struct Load {
-    /// The engine's format (default: by extension: .yaml/.yml, .fll, .fis).
+    /// The engine's format (default: by extension: .yaml/.yml, .fll, .fis, .fcl).
     #[arg(long, value_parser = format_names())]
     format: Option<String>,
     /// Override every output's defuzzifier: `centroid` (exact), `centroid-midpoint:N`

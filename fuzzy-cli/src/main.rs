@@ -38,7 +38,7 @@ use std::process::ExitCode;
 #[command(
     name = "fuzzy",
     version,
-    about = "Evaluate, convert, check and plot fuzzy rule bases (.yaml, .fll, .fis)"
+    about = "Evaluate, convert, check and plot fuzzy rule bases (.yaml, .fll, .fis, .fcl)"
 )]
 struct Cli {
     #[command(subcommand)]

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 /// Arguments of `fuzzy surface`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rule base (.yaml, .fll or .fis).
+    /// The rule base (.yaml, .fll, .fis or .fcl).
     engine: PathBuf,
     /// Where to write: `FILE.svg` (a figure) or `FILE.csv` (the numbers).
     #[arg(long)]

@@ -14,8 +14,24 @@ use std::path::Path;
 
 mod common;
 
-/// How many of the 54 files reproduce fuzzylite today; the test fails if fewer do.
-const REPRODUCED_AT_LEAST: usize = 36;
+/// The files whose numbers fuzzylite 7 computes otherwise than 6.0, and why.
+const SEVEN_DIFFERS: [(&str, &str); 9] = [
+    ("mamdani_Laundry.fll", LAUNDRY),
+    ("mamdani_Laundry.fis", LAUNDRY),
+    ("mamdani_Laundry.fcl", LAUNDRY),
+    ("takagi-sugeno_octave_heart_disease_risk.fis", GROUPED),
+    ("takagi-sugeno_octave_linear_tip_calculator.fis", GROUPED),
+    ("takagi-sugeno_octave_sugeno_tip_calculator.fis", GROUPED),
+    ("tsukamoto_tsukamoto.fll", TSUKAMOTO),
+    ("tsukamoto_tsukamoto.fis", TSUKAMOTO),
+    ("tsukamoto_tsukamoto.fcl", TSUKAMOTO),
+];
+const LAUNDRY: &str = "MeanOfMaximum: 6.0 takes the first plateau of the maximum (ties to 1e-6) and an \
+    empty set's default; 7 averages every maximal point, and an empty set's every point";
+const GROUPED: &str = "the .fis AggMethod (max) reaches the Takagi-Sugeno output: 7 groups a term's \
+    activations with it, 6.0 weighs every rule apart";
+const TSUKAMOTO: &str = "6.0's Tsukamoto inverses (a sigmoid at the range's end for w within 1e-6 of \
+    1, a ramp without its height, the s- and z-shapes' two candidates) against 7's exact ones";
 
 fn close(reference: f64, ours: f64) -> bool {
     reference == ours
@@ -83,14 +99,20 @@ fn every_example_in_every_format_reproduces_fuzzylite() {
     }
     println!("{reproduced} of 54 example files reproduce fuzzylite 6.0");
     println!(
-        "{} of 54 give the same numbers with fuzzylite 7's semantics; not: {seven:?}",
+        "{} of 54 give the same numbers with fuzzylite 7's semantics",
         54 - seven.len()
     );
     for f in &failures {
         println!("  {}", f.chars().take(300).collect::<String>());
     }
     assert!(
-        reproduced >= REPRODUCED_AT_LEAST,
-        "{reproduced} of 54 reproduce fuzzylite, fewer than {REPRODUCED_AT_LEAST}"
+        failures.is_empty(),
+        "{} of 54 differ from fuzzylite 6.0",
+        failures.len()
+    );
+    let expected: Vec<&str> = SEVEN_DIFFERS.iter().map(|(n, _)| *n).collect();
+    assert_eq!(
+        seven, expected,
+        "fuzzylite 7 differs from 6.0 only where a reason is named"
     );
 }

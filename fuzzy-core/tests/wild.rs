@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 mod common;
 
 /// How many references are reproduced today; the test fails if fewer are.
-const REPRODUCED_AT_LEAST: usize = 50;
+const REPRODUCED_AT_LEAST: usize = 67;
 
 /// The file that neither Octave nor fuzzylite reads (`[system]`, a mismatched quote).
 const UNREADABLE: &str = "ICE12121__FLC";
@@ -118,6 +118,7 @@ impl Tally {
 #[test]
 fn wild_rule_bases_reproduce_their_references() {
     let Some(dir) = wild() else { return };
+    let (mut files, mut files_ok) = (0, 0);
     let mut t = Tally {
         reproduced: 0,
         total: 0,
@@ -133,6 +134,8 @@ fn wild_rule_bases_reproduce_their_references() {
             .collect();
         stems.sort();
         for stem in stems {
+            files += 1;
+            let failed_before = t.failures.len();
             let base = dir.join(folder).join(&stem);
             let path = base.with_extension(ext);
             if stem == UNREADABLE {
@@ -143,6 +146,9 @@ fn wild_rule_bases_reproduce_their_references() {
                         Err(_) => Ok(()),
                     },
                 );
+                if t.failures.len() == failed_before {
+                    files_ok += 1;
+                }
                 continue;
             }
             let inputs = rows(&dir.join(folder).join(format!("{stem}.inputs.txt")), 0);
@@ -175,8 +181,12 @@ fn wild_rule_bases_reproduce_their_references() {
                 });
                 t.check(format!("{folder}/{stem} fuzzylite"), result);
             }
+            if t.failures.len() == failed_before {
+                files_ok += 1;
+            }
         }
     }
+    println!("{files_ok} of {files} wild rule bases reproduce every reference they have");
     println!("{} of {} wild references reproduced", t.reproduced, t.total);
     for f in &t.failures {
         println!("  {}", f.chars().take(300).collect::<String>());

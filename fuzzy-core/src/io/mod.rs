@@ -3,6 +3,7 @@
 //! the fuzzylite language, [`fis`] MATLAB's and Octave's `.fis`; [`Format`] is the one table of
 //! them (names, extensions, reader, writer). [`fld`] reads fuzzylite's datasets.
 
+pub mod fcl;
 pub mod fis;
 pub mod fld;
 pub mod fll;
@@ -68,10 +69,12 @@ formats! {
     Fll: fll ["fll"],
     /// MATLAB's and Octave's `.fis`.
     Fis: fis ["fis"],
+    /// IEC 61131-7's FCL (fuzzylite's and jFuzzyLogic's dialects).
+    Fcl: fcl ["fcl"],
 }
 
 impl Format {
-    /// The format's name: `yaml`, `fll`, `fis`.
+    /// The format's name: `yaml`, `fll`, `fis`, `fcl`.
     pub fn name(self) -> &'static str {
         self.names()[0]
     }
@@ -89,7 +92,7 @@ impl Format {
             .find(|f| f.names().contains(&lower.as_str()))
     }
 
-    /// The extensions of every format, for messages: `.yaml, .yml, .fll or .fis`.
+    /// The extensions of every format, for messages: `.yaml, .yml, .fll, .fis or .fcl`.
     pub fn extensions_text() -> String {
         let all: Vec<String> = Format::ALL
             .iter()
@@ -251,6 +254,6 @@ mod tests {
                 assert_eq!(Format::from_path(std::path::Path::new(&file)), Some(f));
             }
         }
-        assert_eq!(Format::extensions_text(), ".yaml, .yml, .fll or .fis");
+        assert_eq!(Format::extensions_text(), ".yaml, .yml, .fll, .fis or .fcl");
     }
 }

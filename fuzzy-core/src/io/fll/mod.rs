@@ -21,6 +21,8 @@ mod read;
 mod write;
 
 pub use read::parse;
+pub(super) use read::term;
+pub(super) use write::term_body;
 pub use write::write;
 
 use super::ShapeName;
@@ -114,6 +116,15 @@ pub(super) fn tnorm(name: &str) -> Option<Option<TNorm>> {
 
 pub(super) fn snorm(name: &str) -> Option<Option<SNorm>> {
     norm(&SNorm::ALL, snorm_names, name)
+}
+
+/// Whether fuzzylite keeps `name` as it is: letters, digits, `_` and `.` (its `Op::validName`
+/// drops every other character from the names it reads).
+pub(crate) fn fuzzylite_name(name: &str) -> bool {
+    !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
 }
 
 /// fuzzylite's name of a t-norm.

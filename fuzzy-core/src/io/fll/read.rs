@@ -52,7 +52,7 @@ fn boolean(s: &str, line: usize, col: usize) -> Result<bool> {
 }
 
 /// A term line's value: `NAME TYPE PARAMETERS...`.
-fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
+pub(crate) fn term(value: &str, line: usize, col: usize) -> Result<TermSpec> {
     let mut words = value.split_whitespace();
     let (Some(name), Some(kind)) = (words.next(), words.next()) else {
         return Err(located(line, col, "a term needs a name and a type"));

@@ -26,7 +26,7 @@ fn term_line(t: &TermSpec) -> Result<String> {
 }
 
 /// `TYPE PARAMETERS` of a term, its height last.
-fn term_body(f: &M) -> Option<String> {
+pub(crate) fn term_body(f: &M) -> Option<String> {
     let p = |v: &[f64]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" ");
     Some(match f {
         M::Discrete(Discrete { points }) => {
@@ -58,6 +58,17 @@ fn activation_text(a: Activation) -> String {
 /// Errors for what fuzzylite cannot express (see the module documentation).
 pub fn write(spec: &EngineSpec) -> Result<String> {
     let rules = crate::rule::expanded_rules(spec)?;
+    for v in spec.variables() {
+        let names = core::iter::once(v.name).chain(v.terms.iter().map(|t| t.name.as_str()));
+        for name in names {
+            if !super::fuzzylite_name(name) {
+                return Err(Error::Unsupported(format!(
+                    "`{name}` of `{}`: .fll names are letters, digits, `_` and `.` (fuzzylite drops the other characters)",
+                    v.name
+                )));
+            }
+        }
+    }
     let mut s = String::new();
     let _ = writeln!(s, "Engine: {}", spec.name);
     if !spec.description.is_empty() {
