@@ -15,7 +15,7 @@ pub fn exercise(format: Format, data: &[u8]) {
     let Ok(spec) = format.parse(text) else {
         return;
     };
-    for f in [Format::Yaml, Format::Fll, Format::Fis] {
+    for f in Format::ALL {
         let _ = f.write(&spec);
         let _ = f.notes(&spec);
     }

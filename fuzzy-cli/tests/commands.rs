@@ -266,3 +266,39 @@ fn help_and_usage_exit_codes() {
     );
     assert!(String::from_utf8_lossy(&map.stderr).contains("at most"));
 }
+
+#[test]
+fn fcl_reads_converts_and_takes_a_semantics() {
+    let fcl = tmp("tipper.fcl");
+    std::fs::write(
+        &fcl,
+        "FUNCTION_BLOCK tipper\nVAR_INPUT\n  service : REAL;\nEND_VAR\nVAR_OUTPUT\n  tip : REAL;\nEND_VAR\n\
+         FUZZIFY service\n  TERM poor := TRIAN 0 0 5;\n  TERM good := TRIAN 5 10 10;\nEND_FUZZIFY\n\
+         DEFUZZIFY tip\n  TERM cheap := TRIAN 0 5 10;\n  TERM generous := TRIAN 20 25 30;\n  METHOD : COG;\n  DEFAULT := 0;\nEND_DEFUZZIFY\n\
+         RULEBLOCK No1\n  AND : MIN;\n  ACCU : MAX;\n  RULE 1 : IF service IS poor THEN tip IS cheap;\n  RULE 2 : IF service IS good THEN tip IS generous;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n",
+    )
+    .unwrap();
+    let report = ok(&["check", &fcl]);
+    assert!(report.contains("valid"), "{report}");
+    let yaml = tmp("tipper_from_fcl.yaml");
+    ok(&["convert", &fcl, &yaml]);
+    let text = std::fs::read_to_string(&yaml).unwrap();
+    assert!(text.contains("semantics: fuzzylite"), "{text}");
+    let points = tmp("tipper_points.csv");
+    std::fs::write(&points, "service\n2\n8\n").unwrap();
+    let a = ok(&["eval", &fcl, "--input", &points]);
+    let b = ok(&["eval", &yaml, "--input", &points]);
+    assert_eq!(a, b, "fcl -> yaml evaluates identically");
+    ok(&[
+        "eval",
+        &fcl,
+        "--input",
+        &points,
+        "--semantics",
+        "fuzzylite6",
+    ]);
+    let out = fuzzy(&["eval", &fcl, "--input", &points, "--semantics", "wobble"]);
+    assert_eq!(out.status.code(), Some(2));
+    // Back to FCL, and the names as written survive a .fis.
+    ok(&["convert", &yaml, &tmp("tipper_again.fcl")]);
+}

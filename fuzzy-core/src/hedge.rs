@@ -20,7 +20,7 @@ pub enum Hedge {
     /// Always 1.
     Any,
     /// `mu^(numerator/denominator)`: what Octave's and MATLAB's hedges mean (a rule index's
-    /// fraction `.05`, `.2`, `.3` is the power 0.5, 2, 3); made by [`Hedge::meaning`], never
+    /// fraction `.05`, `.2`, `.3` is the power 0.5, 2, 3); made by the engine from a hedge word under Octave's or MATLAB's semantics, never
     /// written in a rule.
     Power {
         /// The exponent's numerator.

@@ -334,6 +334,16 @@ fn sample_files() -> Vec<(Format, String)> {
             std::fs::read_to_string(testdata().join("paper-engine/paper.fis")).unwrap(),
         ),
     ];
+    if let Some(debian) = workspace_path("testdata/fuzzylite-debian") {
+        for name in ["mamdani_AllTerms", "takagi-sugeno_approximation"] {
+            let p = debian.join(format!("{name}.fcl"));
+            v.push((Format::Fcl, std::fs::read_to_string(p).unwrap()));
+        }
+    }
+    v.push((
+        Format::Fcl,
+        "/* jFuzzyLogic */\nFUNCTION_BLOCK t\nVAR_INPUT\n x : REAL;\nEND_VAR\nVAR_OUTPUT\n y : REAL;\nEND_VAR\nFUZZIFY x\n TERM a := TRIAN 0 1 2;\n TERM b := (1, 0) (2, 1);\nEND_FUZZIFY\nDEFUZZIFY y\n TERM c := GAUSS 0 1;\n METHOD : COG;\nEND_DEFUZZIFY\nRULEBLOCK r\n AND : MIN;\n ACCU : MAX;\n RULE 1 : IF x IS a OR NOT (x IS b) THEN y IS c;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n".to_string(),
+    ));
     let Some(dir) = fuzzylite_examples_dir() else {
         return v;
     };
@@ -360,7 +370,7 @@ fn survive(format: Format, text: &str) {
     for x in [0.0, 1.0, -3.5, 1e300, f64::NAN] {
         let _ = engine.evaluate(&vec![x; engine.input_count()], &mut out, &mut s);
     }
-    for f in [Format::Yaml, Format::Fll, Format::Fis] {
+    for f in Format::ALL {
         let _ = f.write(engine.spec());
     }
 }
@@ -370,7 +380,7 @@ proptest! {
 
     #[test]
     fn mutated_files_never_panic(
-        file in 0usize..6,
+        file in 0usize..9,
         edits in proptest::collection::vec((any::<prop::sample::Index>(), 0u8..4, any::<u8>()), 1..6),
     ) {
         let files = sample_files();
@@ -413,4 +423,31 @@ fn shipped_sugeno_yaml_matches_its_fll_original() {
     y.rules.firing_threshold = 1e-6;
     let f = fll::read_file(dir.join("takagi-sugeno_octave_linear_tip_calculator.fll")).unwrap();
     same_numbers(&f, &y);
+}
+
+/// fuzzylite's examples go to FCL and back to the same numbers where FCL can say them (a
+/// resolution of 100, automatic inference); the others are refused with what FCL lacks.
+#[test]
+fn fll_to_fcl_round_trips_or_refuses() {
+    let Some(examples) = fuzzylite_examples() else {
+        return;
+    };
+    let mut written = 0;
+    for (name, mut spec) in examples {
+        // FCL cannot say a resolution: fuzzylite reads 100.
+        spec.use_fuzzylite_integration(100);
+        match fuzzy_core::io::fcl::write(&spec) {
+            Ok(text) => {
+                let back = fuzzy_core::io::fcl::parse(&text)
+                    .unwrap_or_else(|e| panic!("{name}: {e}\n{text}"));
+                same_numbers(&spec, &back);
+                written += 1;
+            }
+            Err(e) => {
+                let m = e.to_string();
+                assert!(m.contains("FCL"), "{name}: {m}");
+            }
+        }
+    }
+    assert_eq!(written, 9, "every example but the refused ones");
 }

@@ -43,50 +43,7 @@ pub(crate) enum Inverse {
 impl Inverse {
     /// The shape's inverse, scaled by `h`, if it is monotonic.
     fn of(f: &MembershipFunction, h: f64) -> Option<Inverse> {
-        use MembershipFunction as M;
-        Some(match f {
-            M::Ramp(r) => Inverse::Ramp {
-                start: r.start,
-                end: r.end,
-                h,
-            },
-            M::Sigmoid(g) => Inverse::Sigmoid {
-                center: g.center,
-                slope: g.slope,
-                h,
-            },
-            M::SShape(g) => Inverse::SShape {
-                start: g.start,
-                end: g.end,
-                h,
-            },
-            M::ZShape(g) => Inverse::ZShape {
-                start: g.start,
-                end: g.end,
-                h,
-            },
-            M::Concave(g) => Inverse::Concave {
-                inflection: g.inflection,
-                end: g.end,
-                h,
-            },
-            M::Scaled(g) => return Inverse::of(&g.function, h * g.height),
-            M::Gaussian(_)
-            | M::Gaussian2(_)
-            | M::Triangle(_)
-            | M::Trapezoid(_)
-            | M::Bell(_)
-            | M::DiffSigmoid(_)
-            | M::ProdSigmoid(_)
-            | M::PiShape(_)
-            | M::Rectangle(_)
-            | M::Constant(_)
-            | M::Cosine(_)
-            | M::Spike(_)
-            | M::Discrete(_)
-            | M::Linear(_)
-            | M::Function(_) => return None,
-        })
+        f.inverse(h)
     }
 
     /// fuzzylite 6.0's `tsukamoto(w, minimum, maximum)` of the shape `term` (whose inverse this
@@ -184,32 +141,24 @@ fn param(path: &str, message: impl Into<alloc::string::String>) -> Error {
     }
 }
 
+/// Whether a weighted output with `inference` over `terms` reads as it would with
+/// `Inference::Automatic` (every term Takagi-Sugeno for `TakagiSugeno`, every term monotonic
+/// for `Tsukamoto`): what a format without the setting can still say.
+#[cfg_attr(not(feature = "std"), allow(dead_code))]
+pub(crate) fn reads_as_automatic(inference: Inference, terms: &[crate::spec::TermSpec]) -> bool {
+    match inference {
+        Inference::Automatic => true,
+        Inference::TakagiSugeno => terms.iter().all(|t| is_takagi_sugeno(&t.function)),
+        Inference::Tsukamoto => terms
+            .iter()
+            .all(|t| Inverse::of(&t.function, 1.0).is_some()),
+    }
+}
+
 /// Whether fuzzylite 7 infers a Takagi-Sugeno term: a constant, linear or function term (with
 /// a height or not).
 fn is_takagi_sugeno(f: &MembershipFunction) -> bool {
-    match f {
-        MembershipFunction::Constant(_)
-        | MembershipFunction::Linear(_)
-        | MembershipFunction::Function(_) => true,
-        MembershipFunction::Scaled(s) => is_takagi_sugeno(&s.function),
-        MembershipFunction::Gaussian(_)
-        | MembershipFunction::Gaussian2(_)
-        | MembershipFunction::Triangle(_)
-        | MembershipFunction::Trapezoid(_)
-        | MembershipFunction::Bell(_)
-        | MembershipFunction::Sigmoid(_)
-        | MembershipFunction::DiffSigmoid(_)
-        | MembershipFunction::ProdSigmoid(_)
-        | MembershipFunction::SShape(_)
-        | MembershipFunction::ZShape(_)
-        | MembershipFunction::PiShape(_)
-        | MembershipFunction::Rectangle(_)
-        | MembershipFunction::Ramp(_)
-        | MembershipFunction::Concave(_)
-        | MembershipFunction::Cosine(_)
-        | MembershipFunction::Spike(_)
-        | MembershipFunction::Discrete(_) => false,
-    }
+    f.is_takagi_sugeno()
 }
 
 /// The value a Takagi-Sugeno output's term contributes, its names resolved.

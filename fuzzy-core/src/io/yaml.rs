@@ -131,6 +131,8 @@ mod tests {
         i.enabled = false;
         let o = &mut spec.outputs[0];
         (o.default, o.lock_previous, o.lock_range, o.enabled) = (Some(0.0), true, true, false);
+        o.inference = crate::Inference::Tsukamoto;
+        spec.semantics = crate::Semantics::Octave;
         let r = &mut spec.rules;
         r.firing_threshold = 1e-6;
         r.activation = crate::Activation::Highest { rules: 2 };

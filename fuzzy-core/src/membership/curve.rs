@@ -1,6 +1,8 @@
 //! Smooth bumps and curves without a closed-form envelope: MATLAB's generalised bell and
 //! fuzzylite's concave, cosine and spike.
 
+use super::fuzzylite::Within;
+use super::shape::Inverse;
 use super::shape::{Shape, finite, params, positive};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
@@ -27,6 +29,18 @@ pub struct Bell {
 impl Shape for Bell {
     params!(Bell: width, slope, center);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -83,6 +97,30 @@ pub struct Concave {
 impl Shape for Concave {
     params!(Concave: inflection, end);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, i, e) = (Within(eps), self.inflection, self.end);
+        if w.le(i, e) {
+            if w.lt(x, e) {
+                return (e - i) / (2.0 * e - i - x);
+            }
+        } else if w.gt(x, e) {
+            return (i - e) / (i - 2.0 * e + x);
+        }
+        1.0
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        Some(Inverse::Concave {
+            inflection: self.inflection,
+            end: self.end,
+            h,
+        })
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -157,6 +195,23 @@ impl Shape for Cosine {
     params!(Cosine: center, width);
     const CONSEQUENT: bool = false;
 
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, c, width) = (Within(eps), self.center, self.width);
+        if w.lt(x, c - 0.5 * width) || w.gt(x, c + 0.5 * width) {
+            0.0
+        } else {
+            0.5 * (1.0 + cos(2.0 / width * core::f64::consts::PI * (x - c)))
+        }
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
+
     #[inline]
     fn degree(&self, x: f64) -> f64 {
         let Cosine { center, width } = *self;
@@ -208,6 +263,18 @@ pub struct Spike {
 impl Shape for Spike {
     params!(Spike: center, width);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

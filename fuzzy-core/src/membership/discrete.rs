@@ -1,5 +1,7 @@
 //! fuzzylite's `Discrete`: a membership function given by its points.
 
+use super::fuzzylite::Within;
+use super::shape::Inverse;
 use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
@@ -19,6 +21,34 @@ pub struct Discrete {
 impl Shape for Discrete {
     params!(not numbers: "points");
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, p) = (Within(eps), &self.points[..]);
+        let (Some(first), Some(last)) = (p.first(), p.last()) else {
+            return f64::NAN;
+        };
+        if w.le(x, first[0]) {
+            return first[1];
+        }
+        if w.ge(x, last[0]) {
+            return last[1];
+        }
+        let k = p.partition_point(|q| q[0] < x);
+        let ([x0, y0], [x1, y1]) = (p[k - 1], p[k]);
+        if w.eq(x, x1) {
+            return y1;
+        }
+        // fuzzylite's `Op::scale(x, x0, x1, y0, y1)`.
+        (y1 - y0) / (x1 - x0) * (x - x0) + y0
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     /// Linear interpolation through the sorted points, flat beyond the ends. (Out of line: its
     /// search would cost every other shape's degree two saved registers.)

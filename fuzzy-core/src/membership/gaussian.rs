@@ -1,5 +1,7 @@
 //! Gaussians: the seed paper's terms, and MATLAB's two-sided Gaussian.
 
+use super::fuzzylite::Within;
+use super::shape::Inverse;
 use super::shape::{Shape, finite, params, positive};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
@@ -24,6 +26,18 @@ pub struct Gaussian {
 impl Shape for Gaussian {
     params!(Gaussian: mean, sigma);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -89,6 +103,30 @@ pub struct Gaussian2 {
 impl Shape for Gaussian2 {
     params!(Gaussian2: mean1, sigma1, mean2, sigma2);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let w = Within(eps);
+        let gauss = |m: f64, s: f64| libm::exp((-(x - m) * (x - m)) / (2.0 * s * s));
+        let a = if w.lt(x, self.mean1) {
+            gauss(self.mean1, self.sigma1)
+        } else {
+            1.0
+        };
+        let b = if w.gt(x, self.mean2) {
+            gauss(self.mean2, self.sigma2)
+        } else {
+            1.0
+        };
+        a * b
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

@@ -1,8 +1,11 @@
 //! Piecewise-linear shapes: triangle, trapezoid, rectangle and fuzzylite's ramp.
 
+use super::fuzzylite::Within;
+use super::shape::Inverse;
 use super::shape::{Shape, finite, ordered, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
+use crate::math::fmin;
 use alloc::format;
 #[cfg(test)]
 use alloc::vec;
@@ -46,6 +49,33 @@ pub struct Triangle {
 impl Shape for Triangle {
     params!(Triangle: a, b, c);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, Triangle { a, b, c }) = (Within(eps), *self);
+        if w.lt(x, a) || w.gt(x, c) {
+            0.0
+        } else if w.eq(x, b) {
+            1.0
+        } else if w.lt(x, b) {
+            if a == f64::NEG_INFINITY {
+                1.0
+            } else {
+                (x - a) / (b - a)
+            }
+        } else if c == f64::INFINITY {
+            1.0
+        } else {
+            (c - x) / (c - b)
+        }
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -132,6 +162,39 @@ impl Shape for Trapezoid {
     params!(Trapezoid: a, b, c, d);
     const CONSEQUENT: bool = false;
 
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, Trapezoid { a, b, c, d }) = (Within(eps), *self);
+        if w.lt(x, a) || w.gt(x, d) {
+            0.0
+        } else if w.lt(x, b) {
+            if a == f64::NEG_INFINITY {
+                1.0
+            } else {
+                fmin(1.0, (x - a) / (b - a))
+            }
+        } else if w.le(x, c) {
+            1.0
+        } else if w.lt(x, d) {
+            if d == f64::INFINITY {
+                1.0
+            } else {
+                (d - x) / (d - c)
+            }
+        } else if d == f64::INFINITY {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
+
     #[inline]
     fn degree(&self, x: f64) -> f64 {
         let Trapezoid { a, b, c, d } = *self;
@@ -210,6 +273,23 @@ impl Shape for Rectangle {
     params!(Rectangle: start, end);
     const CONSEQUENT: bool = false;
 
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let w = Within(eps);
+        if w.ge(x, self.start) && w.le(x, self.end) {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
+
     #[inline]
     fn degree(&self, x: f64) -> f64 {
         if x >= self.start && x <= self.end {
@@ -265,6 +345,39 @@ pub struct Ramp {
 impl Shape for Ramp {
     params!(Ramp: start, end);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let (w, s, e) = (Within(eps), self.start, self.end);
+        if w.eq(s, e) {
+            f64::NAN
+        } else if w.lt(s, e) {
+            if w.le(x, s) {
+                0.0
+            } else if w.ge(x, e) {
+                1.0
+            } else {
+                (x - s) / (e - s)
+            }
+        } else if w.ge(x, s) {
+            0.0
+        } else if w.le(x, e) {
+            1.0
+        } else {
+            (s - x) / (s - e)
+        }
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        Some(Inverse::Ramp {
+            start: self.start,
+            end: self.end,
+            h,
+        })
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

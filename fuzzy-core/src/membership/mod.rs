@@ -13,7 +13,7 @@
 
 mod curve;
 mod discrete;
-mod fuzzylite;
+pub(crate) mod fuzzylite;
 mod gaussian;
 mod linear;
 mod scaled;
@@ -30,6 +30,7 @@ use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
+use shape::Inverse;
 
 /// Declares the registry of shapes: the enum [`MembershipFunction`] with one variant per shape,
 /// its dispatch to [`Shape`], the list of names, and the public module `shapes`.
@@ -87,6 +88,32 @@ macro_rules! shapes {
             pub fn degree(&self, x: f64) -> f64 {
                 match self {
                     $(Self::$variant(s) => s.degree(x),)*
+                }
+            }
+
+            /// The degree of `x` as fuzzylite 7 computes it: its comparisons with the
+            /// breakpoints to within `eps` (its `macheps`, 1e-6); NaN gives NaN (a constant its
+            /// value).
+            pub(crate) fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+                if x.is_nan() && !matches!(self, Self::Constant(_)) {
+                    return f64::NAN;
+                }
+                match self {
+                    $(Self::$variant(s) => s.fuzzylite_degree(x, eps),)*
+                }
+            }
+
+            /// The shape as a monotonic curve Tsukamoto inverts, at height `h`.
+            pub(crate) fn inverse(&self, h: f64) -> Option<Inverse> {
+                match self {
+                    $(Self::$variant(s) => s.inverse(h),)*
+                }
+            }
+
+            /// Whether fuzzylite takes it for a Takagi-Sugeno term.
+            pub(crate) fn is_takagi_sugeno(&self) -> bool {
+                match self {
+                    $(Self::$variant(s) => s.is_takagi_sugeno(),)*
                 }
             }
 
@@ -198,13 +225,6 @@ shapes! {
 use shapes::*;
 
 impl MembershipFunction {
-    /// The degree of `x` as fuzzylite 7 computes it: its comparisons with the breakpoints to
-    /// within `eps` (its `macheps`, 1e-6); with `eps = 0` the same as [`Self::degree`] up to the
-    /// rounding of the formulas.
-    pub(crate) fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
-        fuzzylite::degree(self, x, eps)
-    }
-
     /// The points where the shape changes its formula (kinks, plateau edges), in order.
     ///
     /// ```

@@ -1,6 +1,7 @@
 //! A term's height (fuzzylite's optional last parameter): another shape times a factor.
 
 use super::MembershipFunction;
+use super::shape::Inverse;
 use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
@@ -24,6 +25,18 @@ pub struct Scaled {
 impl Shape for Scaled {
     params!(not numbers: "height", "function");
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        self.height * self.function.fuzzylite_degree(x, eps)
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        self.function.inverse(h * self.height)
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        self.function.is_takagi_sugeno()
+    }
 
     // Out of line: the recursion would cost every other shape's degree a saved register.
     #[inline(never)]

@@ -3,6 +3,7 @@
 //! `validate` is made of.
 
 use crate::aggregate::segment::Segments;
+pub(crate) use crate::defuzz::weighted::Inverse;
 use crate::error::ParameterError;
 use alloc::format;
 use alloc::vec::Vec;
@@ -22,6 +23,19 @@ pub(crate) trait Shape: Sized {
     /// The degree of membership of `x`. Defined for every finite `x`; NaN gives NaN (but for
     /// a constant, which gives its value).
     fn degree(&self, x: f64) -> f64;
+
+    /// The degree of `x` as fuzzylite 7 computes it: the same formula, every comparison with a
+    /// breakpoint made to within `eps` (fuzzylite's `macheps`; see `membership/fuzzylite.rs`).
+    /// A shape without comparisons gives its degree.
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64;
+
+    /// The shape as a monotonic curve (at height `h`) whose inverse Tsukamoto inference reads,
+    /// or `None` for a shape that is not one (fuzzylite's monotonic terms: ramp, sigmoid,
+    /// s-shape, z-shape, concave).
+    fn inverse(&self, h: f64) -> Option<Inverse>;
+
+    /// Whether fuzzylite takes it for a Takagi-Sugeno term (constant, linear, function).
+    fn is_takagi_sugeno(&self) -> bool;
 
     /// An upper bound of the degree over all `x` (1, or more for a constant or a discrete
     /// point above 1).

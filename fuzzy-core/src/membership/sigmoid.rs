@@ -1,6 +1,7 @@
 //! Sigmoids (MATLAB `sigmf`, `dsigmf`, `psigmf`): smooth, without a closed-form envelope, so
 //! their centroids are integrated by quadrature or on a grid.
 
+use super::shape::Inverse;
 use super::shape::{Shape, finite, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
@@ -36,6 +37,22 @@ pub struct Sigmoid {
 impl Shape for Sigmoid {
     params!(Sigmoid: slope, center);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        Some(Inverse::Sigmoid {
+            center: self.center,
+            slope: self.slope,
+            h,
+        })
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -90,6 +107,18 @@ impl Shape for DiffSigmoid {
     params!(DiffSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
 
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
+
     #[inline]
     fn degree(&self, x: f64) -> f64 {
         (sigmoid(self.slope1, self.center1, x) - sigmoid(self.slope2, self.center2, x)).abs()
@@ -139,6 +168,18 @@ pub struct ProdSigmoid {
 impl Shape for ProdSigmoid {
     params!(ProdSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+        self.degree(x)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

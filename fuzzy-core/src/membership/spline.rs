@@ -1,5 +1,7 @@
 //! MATLAB's spline-based shapes: S, Z and Pi (`smf`, `zmf`, `pimf`).
 
+use super::fuzzylite::{Within, fuzzylite_s_shape, fuzzylite_z_shape};
+use super::shape::Inverse;
 use super::shape::{Shape, ordered, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
@@ -52,6 +54,22 @@ impl Shape for SShape {
     params!(SShape: start, end);
     const CONSEQUENT: bool = false;
 
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        fuzzylite_s_shape(Within(eps), x, self.start, self.end)
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        Some(Inverse::SShape {
+            start: self.start,
+            end: self.end,
+            h,
+        })
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
+
     #[inline]
     fn degree(&self, x: f64) -> f64 {
         s_shape(self.start, self.end, x)
@@ -97,6 +115,22 @@ pub struct ZShape {
 impl Shape for ZShape {
     params!(ZShape: start, end);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        fuzzylite_z_shape(Within(eps), x, self.start, self.end)
+    }
+
+    fn inverse(&self, h: f64) -> Option<Inverse> {
+        Some(Inverse::ZShape {
+            start: self.start,
+            end: self.end,
+            h,
+        })
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -148,6 +182,19 @@ pub struct PiShape {
 impl Shape for PiShape {
     params!(PiShape: a, b, c, d);
     const CONSEQUENT: bool = false;
+
+    fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
+        let w = Within(eps);
+        fuzzylite_s_shape(w, x, self.a, self.b) * fuzzylite_z_shape(w, x, self.c, self.d)
+    }
+
+    fn inverse(&self, _: f64) -> Option<Inverse> {
+        None
+    }
+
+    fn is_takagi_sugeno(&self) -> bool {
+        false
+    }
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

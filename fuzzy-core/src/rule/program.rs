@@ -82,7 +82,9 @@ impl Unresolved {
                 variable,
                 term,
             },
-            Unresolved::Hedge(why) => Error::Unsupported(format!("rule {index} `{text}`: {why}")),
+            Unresolved::Hedge(why) => {
+                Error::Unsupported(alloc::format!("rule {index} `{text}`: {why}"))
+            }
         }
     }
 }

@@ -1,7 +1,7 @@
 //! FCL, the Fuzzy Control Language of IEC 61131-7: [`parse`] a function block into an
 //! [`EngineSpec`], [`write()`] one back.
 //!
-//! Read in two dialects, told apart by the file itself ([`Dialect::of`]):
+//! Read in two dialects, told apart by the file itself (`read::Dialect::of`):
 //! - **fuzzylite's** (what its `FclExporter` writes, read as its `FclImporter` reads it):
 //!   `//`, `#` and leading-`%` comments; `TERM name := Class parameters;` with fuzzylite's class
 //!   names and parameter orders (those of `.fll`; one more number is the height), a bare number

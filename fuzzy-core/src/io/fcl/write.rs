@@ -8,9 +8,7 @@ use crate::error::{Error, Result};
 use crate::io::fll;
 use crate::membership::MembershipFunction as M;
 use crate::membership::shapes::{Constant, Discrete};
-use crate::spec::{
-    EngineSpec, FUZZYLITE_RESOLUTION, FUZZYLITE_THRESHOLD, Inference, OutOfRange, TermSpec,
-};
+use crate::spec::{EngineSpec, FUZZYLITE_RESOLUTION, FUZZYLITE_THRESHOLD, OutOfRange, TermSpec};
 use alloc::format;
 use alloc::string::String;
 use alloc::vec::Vec;
@@ -112,7 +110,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
                 )));
             }
         }
-        if weighted && v.inference != Inference::Automatic {
+        if weighted && !crate::defuzz::weighted::reads_as_automatic(v.inference, &v.terms) {
             return Err(Error::Unsupported(format!(
                 "output `{}`: FCL cannot say a weighted output's inference (`{:?}`); it reads as automatic",
                 v.name, v.inference
