@@ -140,7 +140,7 @@ fn convert_round_trips_and_refuses_what_a_format_cannot_say() {
         "matlab",
     ]);
     assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("no `ramp` membership function"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("`ramp`"));
 }
 
 #[test]

@@ -7,11 +7,12 @@ use super::fuzzify::Input;
 use super::output::Output;
 use super::plan::Plan;
 use super::scratch::ScratchShape;
-use super::validate::{check_variable, param, refuse_consequents};
+use super::validate::{check_toolbox, check_variable, param, refuse_consequents};
 use crate::error::{Error, Result};
 use crate::rule::program::{Names, Offsets, RuleCode};
 use crate::rule::{self, expanded_rules};
 use crate::spec::EngineSpec;
+use crate::spec::Semantics;
 use alloc::format;
 use alloc::vec::Vec;
 
@@ -72,6 +73,11 @@ impl Engine {
         for (i, v) in spec.inputs.iter().enumerate() {
             let path = format!("inputs[{i}] ({})", v.name);
             check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
+            match spec.semantics {
+                Semantics::Octave => check_toolbox(&path, &v.terms, true)?,
+                Semantics::Matlab => check_toolbox(&path, &v.terms, false)?,
+                Semantics::Exact | Semantics::Fuzzylite | Semantics::Fuzzylite6 => {}
+            }
             refuse_consequents(&path, &v.terms, "inputs need membership functions")?;
             inputs.push(Input::new(v, n_mu));
             n_mu += v.terms.len();
@@ -88,6 +94,11 @@ impl Engine {
         for (i, v) in spec.outputs.iter().enumerate() {
             let path = format!("outputs[{i}] ({})", v.name);
             check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
+            match spec.semantics {
+                Semantics::Octave => check_toolbox(&path, &v.terms, true)?,
+                Semantics::Matlab => check_toolbox(&path, &v.terms, false)?,
+                Semantics::Exact | Semantics::Fuzzylite | Semantics::Fuzzylite6 => {}
+            }
             if let Some(d) = v.default {
                 if d.is_infinite() {
                     return Err(param(format!("{path}.default"), "must be finite or NaN"));

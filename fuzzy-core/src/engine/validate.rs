@@ -85,6 +85,65 @@ fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
     Ok(())
 }
 
+/// The toolboxes' terms: MATLAB's and Octave's membership functions only (a shape they lack is
+/// refused under their semantics), and under Octave's the checks of its `evalfis`, stricter
+/// than MATLAB's: no shoulders (`trimf` needs `a < b < c`, `trapmf` and `pimf`
+/// `a < b <= c < d`), `gbellmf` a whole-number slope.
+pub(super) fn check_toolbox(path: &str, terms: &[TermSpec], octave: bool) -> Result<()> {
+    use crate::membership::MembershipFunction as M;
+    let tool = if octave { "Octave" } else { "MATLAB" };
+    for (i, t) in terms.iter().enumerate() {
+        let problem = match &t.function {
+            M::Triangle(x) if octave && !(x.a < x.b && x.b < x.c) => Some("trimf needs a < b < c"),
+            M::Trapezoid(x) if octave && !(x.a < x.b && x.b <= x.c && x.c < x.d) => {
+                Some("trapmf needs a < b <= c < d")
+            }
+            M::PiShape(x) if octave && !(x.a < x.b && x.b <= x.c && x.c < x.d) => {
+                Some("pimf needs a < b <= c < d")
+            }
+            M::Bell(x) if octave && x.slope.fract() != 0.0 => {
+                Some("gbellmf needs a whole-number b")
+            }
+            M::Triangle(_)
+            | M::Trapezoid(_)
+            | M::PiShape(_)
+            | M::Bell(_)
+            | M::Gaussian(_)
+            | M::Gaussian2(_)
+            | M::Sigmoid(_)
+            | M::DiffSigmoid(_)
+            | M::ProdSigmoid(_)
+            | M::SShape(_)
+            | M::ZShape(_)
+            | M::Constant(_)
+            | M::Linear(_) => None,
+            M::Rectangle(_)
+            | M::Ramp(_)
+            | M::Concave(_)
+            | M::Cosine(_)
+            | M::Spike(_)
+            | M::Discrete(_)
+            | M::Function(_)
+            | M::Scaled(_) => Some("the toolbox has no such membership function"),
+        };
+        if let Some(why) = problem {
+            let hint = if octave {
+                "; MATLAB reads it: use the matlab semantics"
+            } else {
+                ""
+            };
+            return Err(param(
+                format!("{path}.terms[{i}] ({})", t.name),
+                format!(
+                    "{tool}'s evalfis cannot evaluate a `{}` term here ({why}){hint}",
+                    t.function.kind()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// An error for the first Takagi-Sugeno consequent (linear, formula) among `terms`, which may
 /// only stand in the outputs of a weighted defuzzifier.
 pub(super) fn refuse_consequents(path: &str, terms: &[TermSpec], hint: &str) -> Result<()> {
