@@ -3,9 +3,11 @@
 //! (`then U is very PB`, as fuzzylite does).
 
 use crate::math::sqrt;
+use serde::{Deserialize, Serialize};
 
 /// A linguistic hedge, applied to a membership degree.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Hedge {
     /// `1 - mu`.
     Not,
@@ -106,7 +108,8 @@ impl Hedge {
     /// mu^0.1 (the indices' `.2`, `.05`, `.3`, `.01`), and on a Takagi-Sugeno consequent the
     /// activation to the inverse power (Octave's `w^(1/h)`). `Err` names what has no meaning
     /// there: a hedge on a Mamdani consequent under Octave or MATLAB, which changes the output
-    /// term (`mu(x)^h`, `1 - mu(x)`), not the activation.
+    /// term (`mu(x)^h`, `1 - mu(x)`), not the activation; the engine makes such a consequent a
+    /// `hedged` term of its own instead (`engine/build.rs`).
     pub(crate) fn meaning(
         self,
         semantics: crate::spec::Semantics,

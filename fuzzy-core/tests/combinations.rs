@@ -453,3 +453,32 @@ fn every_combination_is_built_or_refused_by_name() {
         "{built} built, {refused} refused"
     );
 }
+
+/// MATLAB's and Octave's `NOT` on a Mamdani consequent complements the output term: the rule
+/// `then out is not b` gives what a `hedged` term `[not] b` gives, and fuzzylite's reading (the
+/// activation's complement) gives another number.
+#[test]
+fn a_negated_mamdani_consequent_complements_the_term_under_matlab() {
+    let with_terms = |extra: &str, rule: &str| {
+        format!(
+            "name: t\nsemantics: matlab\ninputs:\n  - name: in\n    range: [0, 10]\n    terms:\n      - {{ name: lo, type: triangle, a: 0, b: 2, c: 8 }}\noutputs:\n  - name: out\n    range: [0, 10]\n    defuzzifier: centroid-samples:101\n    terms:\n      - {{ name: b, type: triangle, a: 0, b: 2, c: 6 }}\n{extra}rules:\n  text:\n    - {rule}\n"
+        )
+    };
+    let negated = Engine::from_yaml_str(&with_terms("", "if in is lo then out is not b")).unwrap();
+    let explicit = Engine::from_yaml_str(&with_terms(
+        "      - { name: c, type: hedged, hedges: [not], function: { type: triangle, a: 0, b: 2, c: 6 } }\n",
+        "if in is lo then out is c",
+    ))
+    .unwrap();
+    for x in [1.0, 3.0, 5.0] {
+        assert_eq!(
+            negated.eval(&[x]).unwrap(),
+            explicit.eval(&[x]).unwrap(),
+            "at {x}"
+        );
+    }
+    let mut spec = negated.spec().clone();
+    spec.use_semantics(Semantics::Fuzzylite);
+    let fl = Engine::new(spec).unwrap();
+    assert_ne!(fl.eval(&[3.0]).unwrap(), negated.eval(&[3.0]).unwrap());
+}

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 mod common;
 
 /// How many references are reproduced today; the test fails if fewer are.
-const REPRODUCED_AT_LEAST: usize = 67;
+const REPRODUCED_AT_LEAST: usize = 68;
 
 /// The file that neither Octave nor fuzzylite reads (`[system]`, a mismatched quote).
 const UNREADABLE: &str = "ICE12121__FLC";

@@ -9,6 +9,9 @@ use super::plan::Plan;
 use super::scratch::ScratchShape;
 use super::validate::{check_toolbox, check_variable, param, refuse_consequents};
 use crate::error::{Error, Result};
+use crate::hedge::{Hedge, Place};
+use crate::membership::MembershipFunction;
+use crate::membership::shapes::Hedged;
 use crate::rule::program::{Names, Offsets, RuleCode};
 use crate::rule::{self, expanded_rules};
 use crate::spec::EngineSpec;
@@ -19,6 +22,49 @@ use alloc::vec::Vec;
 /// The engine's variable and term names, as rules resolve them.
 struct NameTable<'a> {
     spec: &'a EngineSpec,
+    /// Per output, the hedged consequents that are terms of their own (see [`hedged_terms`]).
+    hedged: &'a [Vec<(usize, Vec<Hedge>)>],
+}
+
+/// Under MATLAB's and Octave's semantics a hedge on a Mamdani consequent (`then y is not t`,
+/// Octave's `.2`) changes the output term: per output, each `(term, hedges)` a rule concludes
+/// on, the hedges as those semantics mean them. Each becomes a term after the output's own.
+fn hedged_terms(spec: &EngineSpec) -> Vec<Vec<(usize, Vec<Hedge>)>> {
+    let mut out = alloc::vec![Vec::new(); spec.outputs.len()];
+    if !matches!(spec.semantics, Semantics::Matlab | Semantics::Octave) {
+        return out;
+    }
+    let Ok(texts) = expanded_rules(spec) else {
+        return out;
+    };
+    for text in texts {
+        let Ok(rule) = rule::parse_rule(&text) else {
+            continue;
+        };
+        for ((v, t), hedges) in rule.consequents.iter().zip(&rule.consequent_hedges) {
+            let Some(o) = spec.outputs.iter().position(|x| &x.name == v) else {
+                continue;
+            };
+            let output = &spec.outputs[o];
+            let Some(k) = output.terms.iter().position(|x| &x.name == t) else {
+                continue;
+            };
+            if hedges.is_empty() || output.defuzzifier.method.is_weighted() {
+                continue;
+            }
+            let Ok(meant) = hedges
+                .iter()
+                .map(|h| h.meaning(spec.semantics, Place::Antecedent))
+                .collect::<core::result::Result<Vec<Hedge>, _>>()
+            else {
+                continue;
+            };
+            if !out[o].contains(&(k, meant.clone())) {
+                out[o].push((k, meant));
+            }
+        }
+    }
+    out
 }
 
 impl Names for NameTable<'_> {
@@ -42,6 +88,14 @@ impl Names for NameTable<'_> {
     }
     fn semantics(&self) -> crate::spec::Semantics {
         self.spec.semantics
+    }
+    fn hedged_term(&self, output: usize, term: usize, hedges: &[Hedge]) -> Option<usize> {
+        let own = self.spec.outputs.get(output)?.terms.len();
+        self.hedged
+            .get(output)?
+            .iter()
+            .position(|(k, h)| *k == term && h == hedges)
+            .map(|p| own + p)
     }
     fn weighted(&self, output: usize) -> bool {
         self.spec
@@ -91,6 +145,7 @@ impl Engine {
         }
         let mut outputs = Vec::new();
         let mut n_cuts = 0;
+        let hedged = hedged_terms(&spec);
         for (i, v) in spec.outputs.iter().enumerate() {
             let path = format!("outputs[{i}] ({})", v.name);
             check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
@@ -104,13 +159,26 @@ impl Engine {
                     return Err(param(format!("{path}.default"), "must be finite or NaN"));
                 }
             }
-            outputs.push(Output::new(&path, v, &spec, n_cuts)?);
-            n_cuts += v.terms.len();
+            let extra: Vec<MembershipFunction> = hedged[i]
+                .iter()
+                .map(|(k, h)| {
+                    MembershipFunction::Hedged(Hedged {
+                        hedges: h.clone(),
+                        function: alloc::boxed::Box::new(v.terms[*k].function.clone()),
+                    })
+                })
+                .collect();
+            let output = Output::new(&path, v, &spec, n_cuts, &extra)?;
+            n_cuts += output.terms.len();
+            outputs.push(output);
         }
         spec.rules.activation.validate()?;
         // Rules.
         let texts = expanded_rules(&spec)?;
-        let names = NameTable { spec: &spec };
+        let names = NameTable {
+            spec: &spec,
+            hedged: &hedged,
+        };
         let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();
         let output_offsets: Vec<usize> = outputs.iter().map(|o| o.cut_offset).collect();
         let offsets = Offsets {

@@ -77,8 +77,21 @@ pub(super) struct SetReader {
 
 impl Output {
     /// Output `v` (at `path` in the specification), its cuts from `cut_offset` on.
-    pub fn new(path: &str, v: &OutputSpec, spec: &EngineSpec, cut_offset: usize) -> Result<Output> {
-        let terms: Vec<MembershipFunction> = v.terms.iter().map(|t| t.function.clone()).collect();
+    /// `extra` are terms the engine adds after the output's own (hedged consequents under
+    /// MATLAB's and Octave's semantics).
+    pub fn new(
+        path: &str,
+        v: &OutputSpec,
+        spec: &EngineSpec,
+        cut_offset: usize,
+        extra: &[MembershipFunction],
+    ) -> Result<Output> {
+        let terms: Vec<MembershipFunction> = v
+            .terms
+            .iter()
+            .map(|t| t.function.clone())
+            .chain(extra.iter().cloned())
+            .collect();
         let aggregation = spec.semantics.aggregation_of(v);
         let per_term = aggregation == SNorm::Maximum;
         let reader = match v.defuzzifier.method.reading() {

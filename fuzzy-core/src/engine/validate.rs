@@ -116,7 +116,9 @@ pub(super) fn check_toolbox(path: &str, terms: &[TermSpec], octave: bool) -> Res
             | M::SShape(_)
             | M::ZShape(_)
             | M::Constant(_)
-            | M::Linear(_) => None,
+            | M::Linear(_)
+            // What the engine makes of a hedged consequent (its term is checked as itself).
+            | M::Hedged(_) => None,
             M::Rectangle(_)
             | M::Ramp(_)
             | M::Concave(_)

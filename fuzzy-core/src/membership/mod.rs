@@ -15,6 +15,7 @@ mod curve;
 mod discrete;
 pub(crate) mod fuzzylite;
 mod gaussian;
+mod hedged;
 mod linear;
 mod scaled;
 mod shape;
@@ -220,6 +221,7 @@ shapes! {
     "linear" => Linear(sugeno::Linear),
     "function" => Function(sugeno::Function),
     "scaled" => Scaled(scaled::Scaled),
+    "hedged" => Hedged(hedged::Hedged),
 }
 
 use shapes::*;

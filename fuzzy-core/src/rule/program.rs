@@ -26,6 +26,10 @@ pub(crate) trait Names {
     fn enabled(&self, output: bool, i: usize) -> bool;
     /// Whose meaning the hedges have.
     fn semantics(&self) -> Semantics;
+    /// The term that stands for output `output`'s term `term` under `hedges` (as the
+    /// semantics mean them), if the engine made one (MATLAB's and Octave's hedged Mamdani
+    /// consequents).
+    fn hedged_term(&self, output: usize, term: usize, hedges: &[Hedge]) -> Option<usize>;
     /// Whether output `o` is weighted (Takagi-Sugeno or Tsukamoto), not a set.
     fn weighted(&self, output: usize) -> bool;
 }
@@ -204,11 +208,26 @@ impl RuleCode {
                 } else {
                     Place::SetConsequent
                 };
-                let meant = rule
-                    .consequent_hedges
-                    .get(k)
-                    .into_iter()
-                    .flatten()
+                let written = rule.consequent_hedges.get(k).map_or(&[][..], Vec::as_slice);
+                // A hedged Mamdani consequent under MATLAB's or Octave's semantics is a term of
+                // its own, which the engine made.
+                let as_term = if place == Place::SetConsequent && !written.is_empty() {
+                    written
+                        .iter()
+                        .map(|h| h.meaning(names.semantics(), Place::Antecedent))
+                        .collect::<core::result::Result<Vec<Hedge>, _>>()
+                        .ok()
+                        .and_then(|meant| names.hedged_term(o, term, &meant))
+                } else {
+                    None
+                };
+                if let Some(t) = as_term {
+                    consequents.push((o as u32, t as u32));
+                    hedges.push(Vec::new());
+                    continue;
+                }
+                let meant = written
+                    .iter()
                     .map(|h| h.meaning(names.semantics(), place))
                     .collect::<core::result::Result<Vec<Hedge>, _>>()
                     .map_err(|why| Unresolved::Hedge(why).into_error(index, text))?;

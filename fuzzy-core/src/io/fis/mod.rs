@@ -137,7 +137,7 @@ pub(super) const FUZZYLITE_SHAPES: &[ShapeName] = &[
 #[cfg(test)]
 const WRITTEN_OTHERWISE: &[&str] = &["rectangle", "linear", "discrete", "function"];
 #[cfg(test)]
-const NO_FORM: &[&str] = &["scaled"];
+const NO_FORM: &[&str] = &["scaled", "hedged"];
 
 /// Reads a `.fis` system from a file.
 pub fn read_file(path: impl AsRef<std::path::Path>) -> Result<EngineSpec> {

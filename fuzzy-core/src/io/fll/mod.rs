@@ -59,7 +59,8 @@ pub(super) const SHAPES: &[ShapeName] = &[
 /// The shapes without a row in [`SHAPES`], which `term` and `term_body` read and write by
 /// their own code (a list of points or coefficients, a formula, a height).
 #[cfg(test)]
-pub(super) const WRITTEN_OTHERWISE: &[&str] = &["discrete", "linear", "function", "scaled"];
+pub(super) const WRITTEN_OTHERWISE: &[&str] =
+    &["discrete", "linear", "function", "scaled", "hedged"];
 
 /// fuzzylite's resolution when a `.fll` names an integral defuzzifier without one.
 pub const DEFAULT_RESOLUTION: usize = crate::spec::FUZZYLITE_RESOLUTION;

@@ -35,6 +35,8 @@ pub(crate) fn term_body(f: &M) -> Option<String> {
         }
         M::Linear(Linear { coefficients }) => format!("Linear {}", p(coefficients)),
         M::Function(Function { expression }) => format!("Function {expression}"),
+        // fuzzylite hedges activations, not terms: no form (a refusal that names it).
+        M::Hedged(_) => return None,
         M::Scaled(Scaled { height, function }) => {
             format!("{} {}", term_body(function)?, num(*height))
         }
