@@ -101,7 +101,7 @@ pub(super) fn check_toolbox(path: &str, terms: &[TermSpec], octave: bool) -> Res
             M::PiShape(x) if octave && !(x.a < x.b && x.b <= x.c && x.c < x.d) => {
                 Some("pimf needs a < b <= c < d")
             }
-            M::Bell(x) if octave && x.slope.fract() != 0.0 => {
+            M::Bell(x) if octave && x.slope != libm::trunc(x.slope) => {
                 Some("gbellmf needs a whole-number b")
             }
             M::Triangle(_)
