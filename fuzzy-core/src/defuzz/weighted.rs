@@ -272,14 +272,27 @@ pub(crate) fn value_per_rule(
     range: (f64, f64),
     tolerance: f64,
 ) -> Option<f64> {
+    weigh(
+        weighting,
+        activations.map(|(t, w)| {
+            let k = t as usize;
+            let z = match &values[k] {
+                TermValue::Inverse(inverse) => {
+                    inverse.at_fuzzylite6(w, range, &terms[k], tolerance)
+                }
+                other => one_value(other, &terms[k], w, inputs, outputs, tolerance),
+            };
+            (w, z)
+        }),
+    )
+}
+
+/// `sum(w z) / sum(w)` (or `sum(w z)`) over `(w, z)` pairs, `None` when there are none.
+#[inline]
+fn weigh(weighting: Weighting, pairs: impl Iterator<Item = (f64, f64)>) -> Option<f64> {
     let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
-    for (t, w) in activations {
-        let k = t as usize;
+    for (w, z) in pairs {
         any = true;
-        let z = match &values[k] {
-            TermValue::Inverse(inverse) => inverse.at_fuzzylite6(w, range, &terms[k], tolerance),
-            other => one_value(other, &terms[k], w, inputs, outputs, tolerance),
-        };
         sw += w;
         swz += w * z;
     }
@@ -337,21 +350,16 @@ pub(crate) fn value(
     outputs: &[f64],
     tolerance: f64,
 ) -> Option<f64> {
-    let (mut sw, mut swz, mut any) = (0.0, 0.0, false);
-    for (k, &w) in cuts.iter().enumerate() {
-        if !(w > 0.0) {
-            continue;
-        }
-        any = true;
-        let z = one_value(&values[k], &terms[k], w, inputs, outputs, tolerance);
-        sw += w;
-        swz += w * z;
-    }
-    if !any {
-        return None;
-    }
-    Some(match weighting {
-        Weighting::Sum => swz,
-        Weighting::Average => swz / sw,
-    })
+    weigh(
+        weighting,
+        cuts.iter()
+            .enumerate()
+            .filter(|(_, w)| **w > 0.0)
+            .map(|(k, &w)| {
+                (
+                    w,
+                    one_value(&values[k], &terms[k], w, inputs, outputs, tolerance),
+                )
+            }),
+    )
 }

@@ -45,6 +45,29 @@ fn check_name(what: &str, name: &str) -> Result<()> {
     }
 }
 
+/// What a FUZZIFY and a DEFUZZIFY block share: ENABLED (when false), RANGE, the terms.
+fn variable_lines(
+    s: &mut String,
+    enabled: bool,
+    range: [f64; 2],
+    terms: &[TermSpec],
+) -> Result<()> {
+    if !enabled {
+        let _ = writeln!(s, "  ENABLED : FALSE;");
+    }
+    let _ = writeln!(
+        s,
+        "  RANGE := ({} .. {});",
+        fll::num(range[0]),
+        fll::num(range[1])
+    );
+    for t in terms {
+        check_name("term", &t.name)?;
+        let _ = writeln!(s, "  TERM {} := {};", t.name, body(t)?);
+    }
+    Ok(())
+}
+
 /// Writes an engine as FCL (fuzzylite's dialect). Errors for what FCL cannot say: an
 /// integration other than fuzzylite's midpoint rule on 100 cells, a weighted output's
 /// inference other than automatic, activation methods other than general, clamped inputs,
@@ -79,19 +102,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
             )));
         }
         let _ = writeln!(s, "FUZZIFY {}", v.name);
-        if !v.enabled {
-            let _ = writeln!(s, "  ENABLED : FALSE;");
-        }
-        let _ = writeln!(
-            s,
-            "  RANGE := ({} .. {});",
-            fll::num(v.range[0]),
-            fll::num(v.range[1])
-        );
-        for t in &v.terms {
-            check_name("term", &t.name)?;
-            let _ = writeln!(s, "  TERM {} := {};", t.name, body(t)?);
-        }
+        variable_lines(&mut s, v.enabled, v.range, &v.terms)?;
         let _ = writeln!(s, "END_FUZZIFY\n");
     }
     for v in &spec.outputs {
@@ -117,19 +128,7 @@ pub fn write(spec: &EngineSpec) -> Result<String> {
             )));
         }
         let _ = writeln!(s, "DEFUZZIFY {}", v.name);
-        if !v.enabled {
-            let _ = writeln!(s, "  ENABLED : FALSE;");
-        }
-        let _ = writeln!(
-            s,
-            "  RANGE := ({} .. {});",
-            fll::num(v.range[0]),
-            fll::num(v.range[1])
-        );
-        for t in &v.terms {
-            check_name("term", &t.name)?;
-            let _ = writeln!(s, "  TERM {} := {};", t.name, body(t)?);
-        }
+        variable_lines(&mut s, v.enabled, v.range, &v.terms)?;
         let _ = writeln!(s, "  METHOD : {};", method_name(d.method));
         let _ = writeln!(s, "  ACCU : {};", snorm_names(v.aggregation)[0]);
         let default = spec.no_rule_value(v).unwrap_or(f64::NAN);
