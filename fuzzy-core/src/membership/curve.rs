@@ -3,7 +3,7 @@
 
 use super::fuzzylite::Within;
 use super::shape::Inverse;
-use super::shape::{Shape, finite, params, positive};
+use super::shape::{Shape, finite, fuzzylite_items, params, positive};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use crate::math::{cos, exp, powf};
@@ -29,18 +29,7 @@ pub struct Bell {
 impl Shape for Bell {
     params!(Bell: width, slope, center);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        false
-    }
+    fuzzylite_items!(plain);
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -263,18 +252,7 @@ pub struct Spike {
 impl Shape for Spike {
     params!(Spike: center, width);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        false
-    }
+    fuzzylite_items!(plain);
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

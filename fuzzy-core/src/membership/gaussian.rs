@@ -2,7 +2,7 @@
 
 use super::fuzzylite::Within;
 use super::shape::Inverse;
-use super::shape::{Shape, finite, params, positive};
+use super::shape::{Shape, finite, fuzzylite_items, params, positive};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use crate::math::{exp, sqrt};
@@ -26,18 +26,7 @@ pub struct Gaussian {
 impl Shape for Gaussian {
     params!(Gaussian: mean, sigma);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        false
-    }
+    fuzzylite_items!(plain);
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

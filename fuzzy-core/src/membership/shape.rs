@@ -67,6 +67,34 @@ pub(crate) trait Shape: Sized {
     fn examples() -> Vec<Self>;
 }
 
+/// The fuzzylite items of a [`Shape`] impl (`fuzzylite_degree`, `inverse`,
+/// `is_takagi_sugeno`) for a shape with nothing of its own there: no comparison with a
+/// breakpoint (its fuzzylite degree is its degree) and no inverse; `plain` is no Takagi-Sugeno
+/// term, `takagi_sugeno` is one (constant, linear, function).
+macro_rules! fuzzylite_items {
+    (plain) => {
+        fuzzylite_items!(@ false);
+    };
+    (takagi_sugeno) => {
+        fuzzylite_items!(@ true);
+    };
+    (@ $ts:literal) => {
+        fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
+            self.degree(x)
+        }
+
+        fn inverse(&self, _: f64) -> Option<super::shape::Inverse> {
+            None
+        }
+
+        fn is_takagi_sugeno(&self) -> bool {
+            $ts
+        }
+    };
+}
+
+pub(crate) use fuzzylite_items;
+
 /// The parameter items of a [`Shape`] impl ([`Shape::PARAMS`], [`Shape::params`],
 /// [`Shape::from_params`]), written once:
 /// - `params!(Bell: width, slope, center)` for a shape whose fields are its numbers: the

@@ -2,7 +2,7 @@
 //! their centroids are integrated by quadrature or on a grid.
 
 use super::shape::Inverse;
-use super::shape::{Shape, finite, params};
+use super::shape::{Shape, finite, fuzzylite_items, params};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use crate::math::exp;
@@ -106,18 +106,7 @@ pub struct DiffSigmoid {
 impl Shape for DiffSigmoid {
     params!(DiffSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        false
-    }
+    fuzzylite_items!(plain);
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {
@@ -168,18 +157,7 @@ pub struct ProdSigmoid {
 impl Shape for ProdSigmoid {
     params!(ProdSigmoid: slope1, center1, slope2, center2);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        false
-    }
+    fuzzylite_items!(plain);
 
     #[inline]
     fn degree(&self, x: f64) -> f64 {

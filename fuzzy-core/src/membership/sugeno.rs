@@ -1,8 +1,7 @@
 //! Takagi-Sugeno consequents: a constant (also a Mamdani term), a linear function of the
 //! inputs, and a formula (fuzzylite's `Function`).
 
-use super::shape::Inverse;
-use super::shape::{Shape, finite, params};
+use super::shape::{Shape, finite, fuzzylite_items, params};
 use crate::aggregate::segment::{Elementary, Segment, Segments};
 use crate::error::ParameterError;
 use crate::expression::Expression;
@@ -24,18 +23,7 @@ pub struct Constant {
 impl Shape for Constant {
     params!(Constant: value);
     const CONSEQUENT: bool = false;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        true
-    }
+    fuzzylite_items!(takagi_sugeno);
 
     #[inline]
     fn degree(&self, _: f64) -> f64 {
@@ -80,18 +68,7 @@ pub struct Linear {
 impl Shape for Linear {
     params!(not numbers: "coefficients");
     const CONSEQUENT: bool = true;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        true
-    }
+    fuzzylite_items!(takagi_sugeno);
 
     /// No degree: a consequent's value depends on the inputs (NaN).
     #[inline]
@@ -138,18 +115,7 @@ pub struct Function {
 impl Shape for Function {
     params!(not numbers: "expression");
     const CONSEQUENT: bool = true;
-
-    fn fuzzylite_degree(&self, x: f64, _: f64) -> f64 {
-        self.degree(x)
-    }
-
-    fn inverse(&self, _: f64) -> Option<Inverse> {
-        None
-    }
-
-    fn is_takagi_sugeno(&self) -> bool {
-        true
-    }
+    fuzzylite_items!(takagi_sugeno);
 
     /// No degree: a consequent's value depends on the variables (NaN).
     #[inline]
