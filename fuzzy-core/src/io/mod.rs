@@ -235,6 +235,20 @@ pub fn decode(bytes: &[u8]) -> String {
     }
 }
 
+/// A document's text as its parser reads it: without a byte-order mark, at most `max` bytes
+/// (else an error that says so).
+pub(crate) fn document(text: &str, max: usize) -> Result<&str> {
+    let text = without_bom(text);
+    if text.len() > max {
+        return Err(Error::Parse {
+            line: None,
+            column: None,
+            message: alloc::format!("document is larger than {max} bytes"),
+        });
+    }
+    Ok(text)
+}
+
 /// `text` without a leading UTF-8 byte-order mark.
 pub(crate) fn without_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)

@@ -5,7 +5,7 @@
 use super::{MAX_BYTES, partner, snorm_names, tnorm_names};
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::io::{fll, located};
 use crate::norm::{SNorm, TNorm};
 use crate::rule::{Antecedent, parse_rule};
@@ -539,14 +539,7 @@ fn jfl_rule(text: &str) -> String {
 
 /// Parses an FCL function block (either dialect). Errors carry the line and column.
 pub fn parse(text: &str) -> Result<EngineSpec> {
-    let text = crate::io::without_bom(text);
-    if text.len() > MAX_BYTES {
-        return Err(Error::Parse {
-            line: None,
-            column: None,
-            message: format!("document is larger than {MAX_BYTES} bytes"),
-        });
-    }
+    let text = crate::io::document(text, MAX_BYTES)?;
     let dialect = Dialect::of(text);
     let jfl = dialect == Dialect::JFuzzyLogic;
     let stmts = statements(&without_comments(text, dialect), dialect);

@@ -6,7 +6,7 @@ use super::{
 };
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Integration, Method};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::hedge::Hedge;
 use crate::io::{located, shape_arity, shape_from};
 use crate::membership::MembershipFunction as M;
@@ -177,14 +177,7 @@ fn hedges_of(x: f64, line: usize, col: usize) -> Result<(usize, bool, Vec<Hedge>
 
 /// Parses a `.fis` system. Errors carry the line and column.
 pub fn parse(text: &str) -> Result<EngineSpec> {
-    let text = crate::io::without_bom(text);
-    if text.len() > MAX_BYTES {
-        return Err(Error::Parse {
-            line: None,
-            column: None,
-            message: format!("document is larger than {MAX_BYTES} bytes"),
-        });
-    }
+    let text = crate::io::document(text, MAX_BYTES)?;
     #[derive(PartialEq)]
     enum Sec {
         None,

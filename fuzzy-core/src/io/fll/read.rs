@@ -200,14 +200,7 @@ fn activation(value: &str, line: usize, col: usize) -> Result<Activation> {
 
 /// Parses a `.fll` engine. Errors carry the line and column.
 pub fn parse(text: &str) -> Result<EngineSpec> {
-    let text = crate::io::without_bom(text);
-    if text.len() > MAX_BYTES {
-        return Err(Error::Parse {
-            line: None,
-            column: None,
-            message: format!("document is larger than {MAX_BYTES} bytes"),
-        });
-    }
+    let text = crate::io::document(text, MAX_BYTES)?;
     let mut spec = EngineSpec {
         semantics: crate::spec::Semantics::Fuzzylite,
         name: String::new(),
