@@ -29,9 +29,9 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "out")]
         out: PathBuf,
-        /// Seeds the interference scenarios are averaged over.
-        #[arg(long, default_value_t = 5)]
-        seeds: usize,
+        /// Seeds the interference scenarios are averaged over (1 to 1000).
+        #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u16).range(1..=1000))]
+        seeds: u16,
         /// A configuration file (a copy of the shipped robot-6pus-upu/config/robot.yaml).
         #[arg(long)]
         config: Option<PathBuf>,
@@ -139,7 +139,9 @@ fn compare(out: &Path, seeds: usize, config: Option<&Path>) -> Result<(), String
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Compare { out, seeds, config } => compare(&out, seeds, config.as_deref()),
+        Command::Compare { out, seeds, config } => {
+            compare(&out, usize::from(seeds), config.as_deref())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,7 +4,7 @@
 
 use super::Engine;
 use super::fuzzify::Input;
-use super::output::Output;
+use super::output::{MAX_TABLE, Output};
 use super::plan::Plan;
 use super::scratch::ScratchShape;
 use super::validate::{check_toolbox, check_variable, param, refuse_consequents};
@@ -22,6 +22,10 @@ use alloc::vec::Vec;
 /// The engine's variable and term names, as rules resolve them.
 struct NameTable<'a> {
     spec: &'a EngineSpec,
+    /// Where each input and output stands (a look-up in logarithmic time: an engine may have
+    /// very many variables).
+    inputs: alloc::collections::BTreeMap<&'a str, usize>,
+    outputs: alloc::collections::BTreeMap<&'a str, usize>,
     /// Per output, the hedged consequents that are terms of their own (see [`hedged_terms`]).
     hedged: &'a [Vec<(usize, Vec<Hedge>)>],
 }
@@ -69,7 +73,7 @@ fn hedged_terms(spec: &EngineSpec) -> Vec<Vec<(usize, Vec<Hedge>)>> {
 
 impl Names for NameTable<'_> {
     fn input(&self, name: &str) -> Option<usize> {
-        self.spec.inputs.iter().position(|v| v.name == name)
+        self.inputs.get(name).copied()
     }
     fn input_term(&self, input: usize, term: &str) -> Option<usize> {
         self.spec.inputs[input]
@@ -78,7 +82,7 @@ impl Names for NameTable<'_> {
             .position(|t| t.name == term)
     }
     fn output(&self, name: &str) -> Option<usize> {
-        self.spec.outputs.iter().position(|v| v.name == name)
+        self.outputs.get(name).copied()
     }
     fn output_term(&self, output: usize, term: &str) -> Option<usize> {
         self.spec.outputs[output]
@@ -121,7 +125,7 @@ impl Engine {
             return Err(param("engine".into(), "needs at least one input"));
         }
         // Variables.
-        let mut all_names: Vec<&str> = Vec::new();
+        let mut all_names = alloc::collections::BTreeSet::new();
         let mut inputs = Vec::new();
         let mut n_mu = 0;
         for (i, v) in spec.inputs.iter().enumerate() {
@@ -146,6 +150,7 @@ impl Engine {
         let mut outputs = Vec::new();
         let mut n_cuts = 0;
         let hedged = hedged_terms(&spec);
+        let mut tabulated = 0usize;
         for (i, v) in spec.outputs.iter().enumerate() {
             let path = format!("outputs[{i}] ({})", v.name);
             check_variable(&path, &v.name, v.range, &v.terms, &mut all_names)?;
@@ -170,6 +175,19 @@ impl Engine {
                 .collect();
             let output = Output::new(&path, v, &spec, n_cuts, &extra)?;
             n_cuts += output.terms.len();
+            // The grids' budget is the engine's, not each output's.
+            tabulated += output
+                .set_reader()
+                .and_then(|r| r.grid.as_ref())
+                .map_or(0, |g| g.n * output.terms.len());
+            if tabulated > MAX_TABLE {
+                return Err(param(
+                    format!("{path}.defuzzifier"),
+                    format!(
+                        "the outputs' grids hold {tabulated} points x terms, more than an engine tabulates ({MAX_TABLE})"
+                    ),
+                ));
+            }
             outputs.push(output);
         }
         spec.rules.activation.validate()?;
@@ -177,6 +195,18 @@ impl Engine {
         let texts = expanded_rules(&spec)?;
         let names = NameTable {
             spec: &spec,
+            inputs: spec
+                .inputs
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v.name.as_str(), i))
+                .collect(),
+            outputs: spec
+                .outputs
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v.name.as_str(), i))
+                .collect(),
             hedged: &hedged,
         };
         let input_offsets: Vec<usize> = inputs.iter().map(|i| i.offset).collect();

@@ -17,8 +17,9 @@ use alloc::format;
 use alloc::sync::Arc;
 use alloc::vec::Vec;
 
-/// The largest grid (points times output terms) an output may tabulate.
-const MAX_TABLE: usize = 20_000_000;
+/// The largest grid (points times output terms, over all the engine's outputs) an engine may
+/// tabulate: about 200 MB of tables at the most.
+pub(super) const MAX_TABLE: usize = 1 << 22;
 
 /// An output variable, compiled.
 #[derive(Clone, Debug)]
@@ -218,7 +219,8 @@ impl SetReader {
                     return Err(param(
                         format!("{path}.defuzzifier"),
                         format!(
-                            "{n} points is more than this engine tabulates ({MAX_TABLE} points x terms)"
+                            "{n} points x {} terms is more than an engine tabulates ({MAX_TABLE} points x terms over all outputs)",
+                            terms.len()
                         ),
                     ));
                 }

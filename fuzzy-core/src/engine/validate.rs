@@ -3,9 +3,9 @@
 
 use crate::error::{Error, Result};
 use crate::spec::TermSpec;
+use alloc::collections::BTreeSet;
 use alloc::format;
 use alloc::string::{String, ToString};
-use alloc::vec::Vec;
 
 /// A parameter error at `path`.
 pub(super) fn param(path: String, message: impl Into<String>) -> Error {
@@ -42,13 +42,12 @@ pub(super) fn check_variable<'a>(
     name: &'a str,
     range: [f64; 2],
     terms: &[TermSpec],
-    taken: &mut Vec<&'a str>,
+    taken: &mut BTreeSet<&'a str>,
 ) -> Result<()> {
     check_name(path, name)?;
-    if taken.contains(&name) {
+    if !taken.insert(name) {
         return Err(param(path.to_string(), "duplicate variable name"));
     }
-    taken.push(name);
     check_range(path, range)?;
     check_terms(path, terms)
 }
@@ -72,10 +71,11 @@ fn check_terms(path: &str, terms: &[TermSpec]) -> Result<()> {
             "a variable needs at least one term",
         ));
     }
+    let mut seen = BTreeSet::new();
     for (i, t) in terms.iter().enumerate() {
         let tp = format!("{path}.terms[{i}] ({})", t.name);
         check_name(&tp, &t.name)?;
-        if terms[..i].iter().any(|u| u.name == t.name) {
+        if !seen.insert(t.name.as_str()) {
             return Err(param(tp, "duplicate term name"));
         }
         t.function

@@ -216,7 +216,17 @@ pub(crate) fn read_text(path: &std::path::Path, max: usize) -> Result<String> {
     if meta.len() > max as u64 {
         return Err(err(alloc::format!("larger than {max} bytes")));
     }
-    let bytes = std::fs::read(path).map_err(|e| err(alloc::format!("{e}")))?;
+    // Read at most one byte more than the bound, so that a device or a pipe (whose size the
+    // metadata does not tell) is refused at the bound, not read until memory runs out.
+    use std::io::Read as _;
+    let file = std::fs::File::open(path).map_err(|e| err(alloc::format!("{e}")))?;
+    let mut bytes = Vec::new();
+    file.take(max as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| err(alloc::format!("{e}")))?;
+    if bytes.len() > max {
+        return Err(err(alloc::format!("larger than {max} bytes")));
+    }
     Ok(decode(&bytes))
 }
 

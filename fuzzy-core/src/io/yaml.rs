@@ -28,13 +28,8 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
 /// Parses any YAML document into `T`, with the same size bound and error form as [`parse`]: the
 /// one place YAML is read, for this crate and the crates built on it (controllers, robot models).
 pub fn from_str<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
-    if text.len() > MAX_BYTES {
-        return Err(Error::Parse {
-            line: None,
-            column: None,
-            message: alloc::format!("document is larger than {MAX_BYTES} bytes"),
-        });
-    }
+    let text = super::document(text, MAX_BYTES)?;
+    check_nesting(text)?;
     serde_yaml::from_str(text).map_err(|e| {
         let loc = e.location();
         Error::Parse {
@@ -43,6 +38,47 @@ pub fn from_str<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
             message: e.to_string(),
         }
     })
+}
+
+/// The deepest nesting of flow collections (`[`, `{`) a document may have: serde_yaml takes
+/// time quadratic in it, and no rule base needs more than a few levels.
+pub const MAX_NESTING: usize = 64;
+
+/// Refuses a document whose flow collections nest deeper than [`MAX_NESTING`] (quoted
+/// strings and comments skipped), before the YAML parser sees it.
+fn check_nesting(text: &str) -> Result<()> {
+    let (mut depth, mut line, mut column) = (0usize, 1usize, 0usize);
+    let (mut quote, mut comment, mut previous) = (None::<char>, false, '\n');
+    for c in text.chars() {
+        column += 1;
+        if c == '\n' {
+            (line, column, comment) = (line + 1, 0, false);
+        }
+        match (quote, comment, c) {
+            (_, true, _) => {}
+            (Some('"'), _, '"') if previous != '\\' => quote = None,
+            (Some('\''), _, '\'') => quote = None,
+            (Some(_), ..) => {}
+            (None, _, '#') if previous.is_whitespace() => comment = true,
+            (None, _, '"' | '\'') if !previous.is_alphanumeric() => quote = Some(c),
+            (None, _, '[' | '{') => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Err(Error::Parse {
+                        line: Some(line),
+                        column: Some(column),
+                        message: alloc::format!(
+                            "collections nested more than {MAX_NESTING} levels deep"
+                        ),
+                    });
+                }
+            }
+            (None, _, ']' | '}') => depth = depth.saturating_sub(1),
+            (None, ..) => {}
+        }
+        previous = c;
+    }
+    Ok(())
 }
 
 /// What writing `spec` as YAML says differently from the engine: nothing, since the schema

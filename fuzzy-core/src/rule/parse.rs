@@ -86,7 +86,14 @@ fn tokenize(text: &str) -> PResult<Vec<Tok<'_>>> {
 struct Parser<'a> {
     toks: Vec<Tok<'a>>,
     pos: usize,
+    /// The `and`, `or` and `not` read so far: each is a level of the rule's tree, which the
+    /// compiler, the printer and `Drop` walk recursively.
+    operators: usize,
 }
+
+/// The most `and`, `or` and `not` a rule may hold: the depth of its tree (a flat chain of
+/// `and` is as deep as it is long) is bounded by it, so no rule can exhaust the stack.
+pub const MAX_OPERATORS: usize = 4096;
 
 impl<'a> Parser<'a> {
     fn peek(&self) -> &Tok<'a> {
@@ -162,12 +169,23 @@ impl<'a> Parser<'a> {
             Some(Tok::Open(_) | Tok::Close(_) | Tok::Num(..) | Tok::End(_)) | None => false,
         }
     }
+    fn count_operator(&mut self) -> PResult<()> {
+        self.operators += 1;
+        if self.operators > MAX_OPERATORS {
+            return err(
+                self.at(),
+                format!("a rule holds at most {MAX_OPERATORS} `and`, `or` and `not`"),
+            );
+        }
+        Ok(())
+    }
     fn expr(&mut self, depth: usize) -> PResult<Antecedent> {
         if depth > 64 {
             return err(self.at(), "expression nested too deeply");
         }
         let mut left = self.conj(depth)?;
         while self.keyword("or") {
+            self.count_operator()?;
             let right = self.conj(depth)?;
             left = Antecedent::Or(Box::new(left), Box::new(right));
         }
@@ -177,6 +195,7 @@ impl<'a> Parser<'a> {
         let mut left = self.factor(depth)?;
         // `and` inside the antecedent; `then` ends it.
         while self.keyword("and") {
+            self.count_operator()?;
             let right = self.factor(depth)?;
             left = Antecedent::And(Box::new(left), Box::new(right));
         }
@@ -184,6 +203,7 @@ impl<'a> Parser<'a> {
     }
     fn factor(&mut self, depth: usize) -> PResult<Antecedent> {
         if self.keyword("not") {
+            self.count_operator()?;
             return Ok(Antecedent::Not(Box::new(self.factor(depth + 1)?)));
         }
         if let Tok::Open(_) = self.peek() {
@@ -272,7 +292,11 @@ impl<'a> Parser<'a> {
 /// ```
 pub fn parse_rule(text: &str) -> core::result::Result<Rule, SyntaxError> {
     let toks = tokenize(text)?;
-    let mut p = Parser { toks, pos: 0 };
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        operators: 0,
+    };
     p.expect_kw("if")?;
     let antecedent = p.expr(0)?;
     p.expect_kw("then")?;

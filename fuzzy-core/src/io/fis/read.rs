@@ -432,6 +432,24 @@ pub fn parse(text: &str) -> Result<EngineSpec> {
             .collect::<Result<Vec<_>>>()?;
         Ok((name, range, terms))
     };
+    // MATLAB reads as many sections as the header counts: a count that contradicts the
+    // sections is an error (fuzzylite, which ignores the counts, writes them right).
+    for (key, found) in [
+        ("NumInputs", inputs.len()),
+        ("NumOutputs", outputs.len()),
+        ("NumRules", rule_lines.len()),
+    ] {
+        if let Some((_, v, line, col)) = get(key) {
+            let said = count(v, *line, *col)?;
+            if said != found && !(key == "NumRules" && mixed) {
+                return Err(located(
+                    *line,
+                    *col,
+                    format!("{key}={said}, but the file has {found}"),
+                ));
+            }
+        }
+    }
     let mut spec = EngineSpec {
         // A file in fuzzylite's dialect (its keys, shapes or system types) is fuzzylite's.
         semantics: if dialect || mixed || uses_fuzzylite_shapes {
