@@ -114,7 +114,9 @@ pub struct Control {
     /// Position law.
     pub position_law: PositionLaw,
     /// The gains of the paper's position PID (`position_law: paper_pid`), on the slider error
-    /// (m) giving the slider speed command (m/s).
+    /// (m) giving the slider speed command (m/s); the paper's Table 3 when absent (configs
+    /// written before the key existed).
+    #[serde(default = "paper_position_pid")]
     pub position_pid: fuzzy_pi::PidGains,
     /// Conventional force PI.
     pub force_pi: ForcePi,
@@ -319,6 +321,20 @@ impl Config {
                 "trajectory.waypoints_mm needs at least two finite (x, y) points".into(),
             ));
         }
+        // Bounded before anything runs: the simulated time and the steps it takes.
+        let duration = crate::trajectory::Trajectory::new(&self.trajectory, 0.0).duration();
+        if !(duration <= MAX_DURATION) {
+            return Err(Error::Config(format!(
+                "the trajectory lasts {duration} s, at most {MAX_DURATION} s (trajectory: initial_hold, segment_time, dwell_time, final_hold)"
+            )));
+        }
+        let steps = duration / self.simulation.step;
+        if !(steps <= MAX_STEPS) {
+            return Err(Error::Config(format!(
+                "simulation.step {} over {duration} s is {steps:.3e} steps, at most {MAX_STEPS:e}",
+                self.simulation.step
+            )));
+        }
         let ratio = self.control.sample_time / self.simulation.step;
         if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
             return Err(Error::Config(format!(
@@ -329,3 +345,14 @@ impl Config {
         Ok(())
     }
 }
+
+/// The paper's position PID (Table 3), for configurations that do not give `position_pid`.
+fn paper_position_pid() -> fuzzy_pi::PidGains {
+    fuzzy_pi::PidGains::PAPER_TABLE3_POSITION
+}
+
+/// The longest trajectory a configuration may ask for (s).
+pub const MAX_DURATION: f64 = 3600.0;
+
+/// The most integration steps a scenario may take (each keeps a few samples: bounds memory).
+pub const MAX_STEPS: f64 = 2e7;

@@ -193,6 +193,41 @@ fn bad_configurations_are_refused() {
     );
     let cfg = Config::default_config().unwrap();
     assert!(Simulation::new(&cfg, ForceLaw::FuzzyPi, false, 1, None).is_err());
+    // Bounded before anything runs (the reliability reproducers F6 and F7): a simulated time
+    // that never ends, a step that would take terabytes.
+    let yaml = robot_6pus_upu::params::DEFAULT_YAML;
+    let endless = regex_free_replace(yaml, "segment_time:", "segment_time: 1.0e9 #");
+    let err = Config::from_yaml(&endless).unwrap_err().to_string();
+    assert!(err.contains("at most 3600 s"), "{err}");
+    let tiny = regex_free_replace(
+        &regex_free_replace(yaml, "  step:", "  step: 1.0e-9 #"),
+        "sample_time:",
+        "sample_time: 1.0e-9 #",
+    );
+    let err = Config::from_yaml(&tiny).unwrap_err().to_string();
+    assert!(err.contains("steps, at most"), "{err}");
+}
+
+/// `text` with the first line that starts (after spaces) with `key` replaced by the same
+/// indentation and `with`, the rest of the line kept after it.
+fn regex_free_replace(text: &str, key: &str, with: &str) -> String {
+    let mut done = false;
+    text.lines()
+        .map(|l| {
+            if !done && l.trim_start().starts_with(key.trim_start()) {
+                done = true;
+                let indent = &l[..l.len() - l.trim_start().len()];
+                format!(
+                    "{indent}{}{}",
+                    with.trim_start(),
+                    &l.trim_start()[key.trim_start().len()..]
+                )
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 #[test]
