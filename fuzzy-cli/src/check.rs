@@ -154,7 +154,7 @@ pub fn report(engine: &Engine) -> String {
     }
     let mut used: Vec<(String, String)> = Vec::new();
     let mut never = Vec::new();
-    for (i, (t, rule)) in engine.rules().enumerate() {
+    for (i, (t, rule)) in (1..).zip(engine.rules()) {
         used_terms(&rule.antecedent, &mut used);
         used.extend(rule.consequents.iter().cloned());
         let (_, hi) = bounds(&rule.antecedent, spec);

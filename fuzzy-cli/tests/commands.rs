@@ -151,7 +151,7 @@ fn check_finds_unused_terms_and_dead_rules() {
     let out = ok(&["check", &path]);
     assert!(out.contains("unused terms (1): x.spare"), "{out}");
     assert!(out.contains("rules that can never fire (2):"), "{out}");
-    assert!(out.contains("rule 1: `if x is far then y is b`"), "{out}");
+    assert!(out.contains("rule 2: `if x is far then y is b`"), "{out}");
     let bad = tmp("bad.fll");
     std::fs::write(
         &bad,

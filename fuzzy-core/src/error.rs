@@ -39,9 +39,9 @@ pub enum Error {
         message: String,
     },
     /// A rule names a variable the engine does not have.
-    #[error("rule {index} `{rule}`: unknown variable `{name}`")]
+    #[error("rule {} `{rule}`: unknown variable `{name}`", index + 1)]
     UnknownVariable {
-        /// 0-based rule index in the rule base.
+        /// 0-based rule index in the rule base (messages count from 1).
         index: usize,
         /// The rule's text.
         rule: String,
@@ -49,9 +49,9 @@ pub enum Error {
         name: String,
     },
     /// A rule names a term its variable does not have.
-    #[error("rule {index} `{rule}`: variable `{variable}` has no term `{term}`")]
+    #[error("rule {} `{rule}`: variable `{variable}` has no term `{term}`", index + 1)]
     UnknownTerm {
-        /// 0-based rule index in the rule base.
+        /// 0-based rule index in the rule base (messages count from 1).
         index: usize,
         /// The rule's text.
         rule: String,
@@ -61,9 +61,9 @@ pub enum Error {
         term: String,
     },
     /// A text rule does not follow the grammar.
-    #[error("rule {index} `{rule}`, at character {position}: {message}")]
+    #[error("rule {} `{rule}`, at character {position}: {message}", index + 1)]
     RuleSyntax {
-        /// 0-based rule index in the rule base.
+        /// 0-based rule index in the rule base (messages count from 1).
         index: usize,
         /// The rule's text.
         rule: String,
