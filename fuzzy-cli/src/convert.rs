@@ -26,7 +26,7 @@ pub fn run(args: &Args) -> Result {
     // Validate before writing: a converted file is always one the engine accepts.
     Engine::new(spec.clone())
         .map_err(|e| CliError::input(format!("{}: {e}", args.input.display())))?;
-    let format = format_of(&args.output, args.to.as_deref())?;
+    let format = format_of(&args.output, args.to.as_deref(), "--to")?;
     let text = format
         .write(&spec)
         .map_err(|e| CliError::input(format!("{}: {e}", args.output.display())))?;

@@ -36,14 +36,15 @@ fn semantics_names() -> clap::builder::PossibleValuesParser {
 }
 
 /// The format `name` names, or the one `path`'s extension says.
-pub fn format_of(path: &Path, name: Option<&str>) -> Result<Format> {
+/// `flag` is the option that names a format here (`--format`, `--to`), for the message.
+pub fn format_of(path: &Path, name: Option<&str>, flag: &str) -> Result<Format> {
     match name {
         Some(n) => {
             Format::from_name(n).ok_or_else(|| CliError::usage(format!("unknown format `{n}`")))
         }
         None => Format::from_path(path).ok_or_else(|| {
             CliError::usage(format!(
-                "{}: unknown extension (use {}, or --format)",
+                "{}: unknown extension (use {}, or {flag})",
                 path.display(),
                 Format::extensions_text()
             ))
@@ -54,7 +55,7 @@ pub fn format_of(path: &Path, name: Option<&str>) -> Result<Format> {
 impl Load {
     /// Reads a rule base's specification, the defuzzifier override applied.
     pub fn spec(&self, path: &Path) -> Result<EngineSpec> {
-        let format = format_of(path, self.format.as_deref())?;
+        let format = format_of(path, self.format.as_deref(), "--format")?;
         let mut spec = fuzzy_core::io::read_file(path, Some(format))
             .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
         if let Some(name) = &self.semantics {

@@ -79,6 +79,15 @@ fn map_axes(map: &str) -> Result<(Vec<f64>, Vec<f64>)> {
 /// Runs the subcommand.
 pub fn run(args: &Args) -> Result {
     let map = args.map.as_deref().map(map_axes).transpose()?;
+    let time = match args.ts {
+        Some(ts) if !(ts.is_finite() && ts > 0.0) => {
+            return Err(CliError::usage(format!(
+                "--ts {ts}: the sample time must be finite and > 0"
+            )));
+        }
+        Some(ts) => Time::Discrete { ts },
+        None => Time::Continuous,
+    };
     let text = crate::text::read(&args.plant, &args.plant.display().to_string())?;
     let plant = PlantFile::parse(&text)
         .and_then(|f| f.to_state_space())
@@ -87,10 +96,6 @@ pub fn run(args: &Args) -> Result {
         LoopForm::Paper
     } else {
         LoopForm::Pi
-    };
-    let time = match args.ts {
-        Some(ts) => Time::Discrete { ts },
-        None => Time::Continuous,
     };
     let stdout = std::io::stdout();
     let mut out = stdout.lock();

@@ -214,6 +214,39 @@ fn bad_input_is_one_line_and_exit_code_1() {
 fn bad_usage_is_exit_code_2() {
     fails_with(&["eval"], 2, "Usage");
     fails_with(&["frobnicate"], 2, "unrecognized subcommand");
+    // Bad flag values are bad usage too, checked before any input is read.
+    let paper = paper();
+    let p = paper.to_str().unwrap();
+    fails_with(
+        &["surface", p, "--resolution", "0", "--out", "s.svg"],
+        2,
+        "--resolution 0",
+    );
+    fails_with(
+        &["eval", p, "--input", "-", "--defuzzifier", "wobble"],
+        2,
+        "wobble",
+    );
+    fails_with(&["surface", p, "--out", "x.png"], 2, ".svg or .csv");
+    fails_with(
+        &[
+            "stability",
+            "no-such-plant.yaml",
+            "--ts",
+            "0",
+            "--k1",
+            "1",
+            "--k2",
+            "1",
+        ],
+        2,
+        "--ts 0",
+    );
+    fails_with(
+        &["eval", p, "--input", "-", "--semantics", "wobble"],
+        2,
+        "wobble",
+    );
 }
 
 #[test]
