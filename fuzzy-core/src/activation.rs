@@ -166,33 +166,30 @@ impl Activation {
                     let a = rules.activation(i);
                     rules.memo()[i] = a;
                 }
+                // Pop the `most` first into the heap's tail (as `std::pop_heap` leaves them),
+                // then fire them in that order.
+                let (keys, slots) = rules.memo_and_heap();
                 let mut len = 0;
-                {
-                    let (keys, slots) = rules.memo_and_heap();
-                    let mut heap = Heap {
-                        slots,
-                        len: &mut len,
-                        keys,
-                        highest,
-                    };
-                    for i in 0..n {
-                        if fires(heap.keys[i]) {
-                            heap.push(i as u32);
-                        }
+                let mut heap = Heap {
+                    slots,
+                    len: &mut len,
+                    keys,
+                    highest,
+                };
+                for i in 0..n {
+                    if fires(heap.keys[i]) {
+                        heap.push(i as u32);
                     }
                 }
-                for _ in 0..most {
-                    let picked = {
-                        let (keys, slots) = rules.memo_and_heap();
-                        let mut heap = Heap {
-                            slots,
-                            len: &mut len,
-                            keys,
-                            highest,
-                        };
-                        heap.pop().map(|i| (i as usize, heap.keys[i as usize]))
-                    };
-                    let Some((i, a)) = picked else { break };
+                let candidates = *heap.len;
+                let picked = most.min(candidates);
+                for _ in 0..picked {
+                    heap.pop();
+                }
+                for j in 0..picked {
+                    let (keys, slots) = rules.memo_and_heap();
+                    let i = slots[candidates - 1 - j] as usize;
+                    let a = keys[i];
                     rules.fire(i, a);
                 }
             }
@@ -238,7 +235,8 @@ impl Heap<'_> {
         }
     }
 
-    /// The top, removed: libstdc++'s `pop_heap` (`__adjust_heap` then `__push_heap`).
+    /// The top, removed and left just past the heap's end: libstdc++'s `pop_heap`
+    /// (`__adjust_heap` then `__push_heap`).
     fn pop(&mut self) -> Option<u32> {
         if *self.len == 0 {
             return None;
@@ -265,6 +263,7 @@ impl Heap<'_> {
             hole = child - 1;
         }
         self.sift_up(hole, value);
+        self.slots[len] = top;
         Some(top)
     }
 }

@@ -120,7 +120,14 @@ impl Hedge {
             Semantics::Exact | Semantics::Fuzzylite | Semantics::Fuzzylite6 => Ok(self),
             Semantics::Matlab | Semantics::Octave => {
                 let tenths: u16 = match self {
-                    Hedge::Not | Hedge::Any | Hedge::Power { .. } => {
+                    // `X is any` is fuzzylite's; what Octave makes of the index `.99` (a power
+                    // 9.9 of a term 0?) is not known here: refused, not guessed.
+                    Hedge::Any => {
+                        return Err(
+                            "`any` is fuzzylite's hedge: MATLAB and Octave have no such proposition",
+                        );
+                    }
+                    Hedge::Not | Hedge::Power { .. } => {
                         return if place == Place::SetConsequent && self == Hedge::Not {
                             Err(
                                 "`not` on a Mamdani consequent (MATLAB and Octave complement the output term) is not supported yet",

@@ -3,12 +3,11 @@
 
 use super::MembershipFunction;
 use super::shape::Inverse;
-use super::shape::{Shape, params};
+use super::shape::{Shape, params, valid_inner};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use crate::hedge::Hedge;
 use alloc::boxed::Box;
-use alloc::format;
 use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 
@@ -61,15 +60,7 @@ impl Shape for Hedged {
         if self.hedges.is_empty() {
             return Err(ParameterError::new("needs at least one hedge"));
         }
-        if function.is_consequent() {
-            return Err(ParameterError::new(format!(
-                "a `{}` term cannot be hedged",
-                function.kind()
-            )));
-        }
-        function
-            .validate()
-            .map_err(|e| ParameterError::new(format!("{} {}", function.kind(), e.message)))
+        valid_inner(function, "hedged", false)
     }
 
     fn kinks(&self, kink: &mut dyn FnMut(f64)) {

@@ -2,7 +2,7 @@
 
 use super::MembershipFunction;
 use super::shape::Inverse;
-use super::shape::{Shape, finite, params};
+use super::shape::{Shape, finite, params, valid_inner};
 use crate::aggregate::segment::Segments;
 use crate::error::ParameterError;
 use alloc::boxed::Box;
@@ -56,15 +56,11 @@ impl Shape for Scaled {
                 "height must be >= 0, got {height}"
             )));
         }
-        if function.is_consequent() || matches!(**function, MembershipFunction::Scaled(_)) {
-            return Err(ParameterError::new(format!(
-                "a `{}` term cannot be scaled",
-                function.kind()
-            )));
-        }
-        function
-            .validate()
-            .map_err(|e| ParameterError::new(format!("{} {}", function.kind(), e.message)))
+        valid_inner(
+            function,
+            "scaled",
+            matches!(**function, MembershipFunction::Scaled(_)),
+        )
     }
 
     fn kinks(&self, kink: &mut dyn FnMut(f64)) {

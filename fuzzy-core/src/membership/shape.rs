@@ -170,3 +170,21 @@ pub(crate) fn ordered(names: &[&str], vals: &[f64]) -> Result<(), ParameterError
     }
     Ok(())
 }
+
+/// The shape a wrapper (a height, hedges) holds: valid, and not a Takagi-Sugeno consequent
+/// (nor refused for another reason, `refused`: a scaled shape scaled again).
+pub(super) fn valid_inner(
+    function: &super::MembershipFunction,
+    what: &str,
+    refused: bool,
+) -> Result<(), ParameterError> {
+    if function.is_consequent() || refused {
+        return Err(ParameterError::new(format!(
+            "a `{}` term cannot be {what}",
+            function.kind()
+        )));
+    }
+    function
+        .validate()
+        .map_err(|e| ParameterError::new(format!("{} {}", function.kind(), e.message)))
+}
