@@ -16,6 +16,19 @@ use std::path::Path;
 /// What a figure returns: plotters' errors, boxed.
 pub type Plot = core::result::Result<(), Box<dyn std::error::Error>>;
 
+/// The colour of `u` on `[lo, hi]`: blue at `lo`, red at `hi`, grey when not finite.
+fn heat(u: f64, [lo, hi]: [f64; 2]) -> RGBColor {
+    if !u.is_finite() {
+        return RGBColor(200, 200, 200);
+    }
+    let t = ((u - lo) / (hi - lo)).clamp(0.0, 1.0);
+    RGBColor(
+        (255.0 * t) as u8,
+        (80.0 + 100.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
+        (255.0 * (1.0 - t)) as u8,
+    )
+}
+
 /// A labelled, coloured line: `(label, colour, points)`.
 pub type Series<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
 
@@ -93,6 +106,21 @@ pub fn line_chart(path: &Path, title: &str, x_desc: &str, y_desc: &str, series: 
     let root = SVGBackend::new(path, (960, 520)).into_drawing_area();
     root.fill(&WHITE)?;
     draw_lines(&root, title, x_desc, y_desc, series)?;
+    root.present()?;
+    Ok(())
+}
+
+/// One panel of [`panels_chart`]: `(title, x label, y label, lines)`.
+pub type Panel<'a> = (&'a str, &'a str, &'a str, Vec<Series<'a>>);
+
+/// Line charts stacked in one SVG file, one panel under the other, each `height` pixels high.
+pub fn panels_chart(path: &Path, height: u32, panels: &[Panel]) -> Plot {
+    let n = panels.len().max(1);
+    let root = SVGBackend::new(path, (960, height * n as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    for (area, (title, x_desc, y_desc, series)) in root.split_evenly((n, 1)).iter().zip(panels) {
+        draw_lines(area, title, x_desc, y_desc, series)?;
+    }
     root.present()?;
     Ok(())
 }
@@ -200,16 +228,7 @@ pub fn surface_svg(
             .flat_map(|j| (0..nx).map(move |i| (i, j)))
             .map(|(i, j)| {
                 let u = s.at(i, j).unwrap_or(f64::NAN);
-                let c = if u.is_finite() {
-                    let t = ((u - ulo) / (uhi - ulo)).clamp(0.0, 1.0);
-                    RGBColor(
-                        (255.0 * t) as u8,
-                        (80.0 + 100.0 * (1.0 - (2.0 * t - 1.0).abs())) as u8,
-                        (255.0 * (1.0 - t)) as u8,
-                    )
-                } else {
-                    RGBColor(200, 200, 200)
-                };
+                let c = heat(u, [ulo, uhi]);
                 let (x, y) = (s.xs[i], s.ys[j]);
                 Rectangle::new(
                     [(x - dx / 2.0, y - dy / 2.0), (x + dx / 2.0, y + dy / 2.0)],
@@ -218,5 +237,103 @@ pub fn surface_svg(
             }),
     )?;
     root.present()?;
+    Ok(())
+}
+
+/// A control surface as a 3-D surface (MATLAB's `gensurf` view, the paper's Fig. 5), coloured
+/// by the output with a colour bar beside it; `s` as [`surface_svg`] takes it.
+pub fn surface_3d_svg(
+    path: &Path,
+    engine: &Engine,
+    s: &Surface,
+    axes: [&str; 2],
+    output: usize,
+    title: &str,
+) -> Plot {
+    let (nx, ny) = (s.xs.len(), s.ys.len());
+    if nx < 2 || ny < 2 {
+        return Err("a surface needs at least 2 x 2 points".into());
+    }
+    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", 17))?;
+    let (main, bar) = root.split_horizontally(780);
+    let (ex, ey) = ([s.xs[0], s.xs[nx - 1]], [s.ys[0], s.ys[ny - 1]]);
+    let range = engine.output_range(output).unwrap_or([-1.0, 1.0]);
+    let mut chart = ChartBuilder::on(&main).margin(20).build_cartesian_3d(
+        ex[0]..ex[1],
+        range[0]..range[1],
+        ey[0]..ey[1],
+    )?;
+    chart.with_projection(|mut p| {
+        p.pitch = 0.45;
+        p.yaw = 0.6;
+        p.scale = 0.85;
+        p.into_matrix()
+    });
+    chart
+        .configure_axes()
+        .light_grid_style(BLACK.mix(0.12))
+        .max_light_lines(3)
+        .draw()?;
+    // Quads from the far corner to the near one (x and y descending), so nearer ones cover
+    // farther ones: plotters draws in the order given.
+    let at = |i: usize, j: usize| s.at(i, j).unwrap_or(f64::NAN);
+    let mut quads = Vec::with_capacity((nx - 1) * (ny - 1));
+    for j in (0..ny - 1).rev() {
+        for i in (0..nx - 1).rev() {
+            let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+            let mean = corners.iter().map(|&(a, b)| at(a, b)).sum::<f64>() / 4.0;
+            let points: Vec<(f64, f64, f64)> = corners
+                .iter()
+                .map(|&(a, b)| (s.xs[a], at(a, b), s.ys[b]))
+                .collect();
+            quads.push(Polygon::new(points, heat(mean, range).filled()));
+        }
+    }
+    chart.draw_series(quads)?;
+    // Axis names at the ends of the x and y (depth) axes.
+    let style = ("sans-serif", 16).into_font().color(&BLACK);
+    chart.draw_series([
+        Text::new(axes[0].to_string(), (ex[1], range[0], ey[0]), style.clone()),
+        Text::new(axes[1].to_string(), (ex[0], range[0], ey[1]), style),
+    ])?;
+    colour_bar(
+        &bar,
+        range,
+        engine.output_names().nth(output).unwrap_or("output"),
+    )?;
+    root.present()?;
+    Ok(())
+}
+
+/// A vertical colour bar over `range`, labelled `name`.
+fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    range: [f64; 2],
+    name: &str,
+) -> core::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = ChartBuilder::on(area)
+        .margin_top(60)
+        .margin_bottom(60)
+        .margin_right(10)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..1.0, range[0]..range[1])?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .disable_x_axis()
+        .disable_y_mesh()
+        .y_desc(name)
+        .draw()?;
+    let steps = 64;
+    let h = (range[1] - range[0]) / steps as f64;
+    chart.draw_series((0..steps).map(|k| {
+        let lo = range[0] + h * k as f64;
+        Rectangle::new(
+            [(0.0, lo), (1.0, lo + h)],
+            heat(lo + h / 2.0, range).filled(),
+        )
+    }))?;
     Ok(())
 }

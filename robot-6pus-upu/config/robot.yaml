@@ -45,6 +45,11 @@ control:
     k_du: 0.75
     gain_factor: 2.0                                   # G_du = factor * K_FI / (k_du k_e): the PI's small-signal gains times factor ("fuzzy 2x"; pi_matched runs a PI at them)
     ec_filter: 0.005                                   # s (0: no filter)
+  fuzzy_positional:                                    # eq. 25 corrected: u_F = k_fp F + k_fi int(F dt), same rule base and EC filter (MODEL.md 7.2)
+    k_e: 0.1                                           # 1/N
+    k_ec: 0.0005                                       # s/N: K_P = k_fp k_e + k_fi k_ec = 1.243 + 0.057 = 1.30
+    k_fp: 12.43                                        # N
+    k_fi: 114.0                                        # N/s: K_I = k_fi k_e = 11.4 (the incremental law's 2x); K_D = k_fp k_ec = 0.0062 s (9.3 dB gain margin)
   sample_time: 0.0005                                  # controllers and min-norm reference (s): 2 kHz
 trajectory:                                            # MODEL.md 8.1 (mm); z fixed at home_height
   waypoints_mm: [[0, 0], [-100, -11], [0, 0], [100, 100]]

@@ -101,6 +101,39 @@ pub struct FuzzyForce {
     pub ec_filter: f64,
 }
 
+/// The positional fuzzy PI: `u_F = k_fp F + k_fi integral(F dt)`, with `F` the rule base's
+/// output normalised to slope 1 at the origin, on `E = k_e e` and `EC = k_ec de/dt`. Near zero
+/// error it is a PID with `K_P = k_fp k_e + k_fi k_ec`, `K_I = k_fi k_e` and
+/// `K_D = k_fp k_ec` (robot-6pus-upu/MODEL.md 7.2).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FuzzyPositional {
+    /// Error scaling (1/N).
+    pub k_e: f64,
+    /// Error-rate scaling (s/N).
+    pub k_ec: f64,
+    /// Proportional gain on F (N).
+    pub k_fp: f64,
+    /// Integral gain on F (N/s).
+    pub k_fi: f64,
+}
+
+impl Default for FuzzyPositional {
+    /// Twice Table 3's small-signal gains, as the incremental law's default: `K_I = 11.4`,
+    /// `K_P = 1.30` (1.243 through `k_fp`, 0.057 through `k_fi`), and `K_D = 0.0062 s`: with
+    /// `k_ec = k_e / 200` the derivative path leaves a 9.3 dB gain margin (half of `K_P`
+    /// through each path gives `K_D = 0.037 s` and a gain margin of -0.8 dB: unstable near zero
+    /// error, bounded only by EC's saturation).
+    fn default() -> FuzzyPositional {
+        FuzzyPositional {
+            k_e: 0.1,
+            k_ec: 0.0005,
+            k_fp: 12.43,
+            k_fi: 114.0,
+        }
+    }
+}
+
 /// Control settings.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -122,6 +155,10 @@ pub struct Control {
     pub force_pi: ForcePi,
     /// Fuzzy force PI.
     pub fuzzy: FuzzyForce,
+    /// The positional fuzzy PI (the paper's eq. 25, corrected), over the same rule base and EC
+    /// filter as `fuzzy`; its defaults give the incremental one's small-signal gains.
+    #[serde(default)]
+    pub fuzzy_positional: FuzzyPositional,
     /// Controller sample time (s).
     pub sample_time: f64,
 }
@@ -220,6 +257,28 @@ fn non_negative(name: &str, v: f64) -> Result<()> {
 }
 
 impl Config {
+    /// This configuration with the paper's settings taken literally where it prints them
+    /// (Table 3; robot-6pus-upu/MODEL.md 7.2 and 9, items 7-8): the PI's (0.65, 5.7); the
+    /// incremental fuzzy PI's `k_e = 0.1`, `k_ec = 0.17`, `k_du = 0.75` at equal integral gain
+    /// (`gain_factor` 1) with no EC filter; eq. 25 with `K_FP = 0.65`, `K_FI = 5.7` on the same
+    /// scalings; the position PID of Table 3 without feedforward. What the paper does not give
+    /// (the robot, the interference, the rule base's widths) stays as configured.
+    pub fn paper_settings(&self) -> Config {
+        let mut c = self.clone();
+        c.control.force_pi = ForcePi { kp: 0.65, ki: 5.7 };
+        let f = &mut c.control.fuzzy;
+        (f.k_e, f.k_ec, f.k_du, f.gain_factor, f.ec_filter) = (0.1, 0.17, 0.75, 1.0, 0.0);
+        c.control.fuzzy_positional = FuzzyPositional {
+            k_e: 0.1,
+            k_ec: 0.17,
+            k_fp: 0.65,
+            k_fi: 5.7,
+        };
+        c.control.position_law = PositionLaw::PaperPid;
+        c.control.position_pid = paper_position_pid();
+        c
+    }
+
     /// The shipped defaults.
     pub fn default_config() -> Result<Config> {
         Config::from_yaml(crate::params::DEFAULT_YAML)
@@ -291,6 +350,22 @@ impl Config {
             ("control.fuzzy.k_ec", self.control.fuzzy.k_ec),
             ("control.fuzzy.k_du", self.control.fuzzy.k_du),
             ("control.fuzzy.gain_factor", self.control.fuzzy.gain_factor),
+            (
+                "control.fuzzy_positional.k_e",
+                self.control.fuzzy_positional.k_e,
+            ),
+            (
+                "control.fuzzy_positional.k_ec",
+                self.control.fuzzy_positional.k_ec,
+            ),
+            (
+                "control.fuzzy_positional.k_fp",
+                self.control.fuzzy_positional.k_fp,
+            ),
+            (
+                "control.fuzzy_positional.k_fi",
+                self.control.fuzzy_positional.k_fi,
+            ),
             ("trajectory.segment_time", self.trajectory.segment_time),
             (
                 "interference.process_bandwidth",

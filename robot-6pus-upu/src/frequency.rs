@@ -166,19 +166,37 @@ pub fn plant(cfg: &Config, freqs: &[f64], amplitude: f64, threads: usize) -> Res
 
 /// A law's small-signal controller: fuzzy-pi's PI `u(k) = K_P e(k) + K_I Ts sum e`, its
 /// proportional path through the fuzzy PI's first-order EC filter (time constant `ec_filter`,
-/// `ec_f(k) = ec_f(k-1) + (ec(k) - ec_f(k-1)) Ts / (tf + Ts)`) if it has one.
+/// `ec_f(k) = ec_f(k-1) + (ec(k) - ec_f(k-1)) Ts / (tf + Ts)`) if it has one. The positional
+/// fuzzy PI adds a proportional path that bypasses the filter (`kp_direct = k_fp k_e`) and a
+/// derivative on the filtered error rate (`kd = k_fp k_ec`); both are 0 for the other laws.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Law {
-    /// Proportional gain.
+    /// Proportional gain (through the EC filter, when there is one).
     pub kp: f64,
     /// Integral gain (1/s).
     pub ki: f64,
-    /// The EC filter's time constant (s), for the fuzzy PI.
+    /// The EC filter's time constant (s), for the fuzzy PIs.
     pub ec_filter: Option<f64>,
+    /// Proportional gain that bypasses the filter.
+    pub kp_direct: f64,
+    /// Derivative gain (s) on the filtered error rate.
+    pub kd: f64,
 }
 
 impl Law {
-    /// `(F(z), K_I Ts z / (z - 1))` at `z = e^{jwTs}`: `C = K_P F + I`.
+    /// A PI `(kp, ki)` with the proportional path through the EC filter `ec_filter`.
+    pub fn pi(kp: f64, ki: f64, ec_filter: Option<f64>) -> Law {
+        Law {
+            kp,
+            ki,
+            ec_filter,
+            kp_direct: 0.0,
+            kd: 0.0,
+        }
+    }
+
+    /// `(F(z), R(z))` at `z = e^{jwTs}`: `C = K_P F + R`, with `R` the integral, the direct
+    /// proportional and the filtered derivative paths.
     fn parts(&self, hz: f64, ts: f64) -> (C, C) {
         let w = 2.0 * PI * hz * ts;
         let z = C(w.cos(), w.sin());
@@ -189,12 +207,18 @@ impl Law {
             }
             None => C(1.0, 0.0),
         };
-        (f, C(self.ki * ts, 0.0).mul(z.div(z.add(C(-1.0, 0.0)))))
+        let integral = C(self.ki * ts, 0.0).mul(z.div(z.add(C(-1.0, 0.0))));
+        // (1 - 1/z) / Ts, through the filter.
+        let derivative = C(1.0, 0.0)
+            .add(C(-1.0, 0.0).div(z))
+            .mul(C(self.kd / ts, 0.0))
+            .mul(f);
+        (f, integral.add(C(self.kp_direct, 0.0)).add(derivative))
     }
 
     fn at(&self, hz: f64, ts: f64) -> C {
-        let (f, i) = self.parts(hz, ts);
-        C(self.kp, 0.0).mul(f).add(i)
+        let (f, r) = self.parts(hz, ts);
+        C(self.kp, 0.0).mul(f).add(r)
     }
 }
 
@@ -403,37 +427,42 @@ pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyRespon
     let plant = plant(cfg, &frequencies(cfg, n), AMPLITUDE, threads)?;
     let (kp, ki) = (cfg.control.force_pi.kp, cfg.control.force_pi.ki);
     let f = cfg.control.fuzzy.ec_filter;
-    let laws: Vec<(String, Margins)> = [ForceLaw::Pi, ForceLaw::PiMatched, ForceLaw::FuzzyPi]
-        .iter()
-        .filter_map(|&law| {
-            let (kp, ki) = law.small_signal_gains(cfg)?;
-            // Only the fuzzy PI filters its EC (the proportional path near zero error).
-            let ec_filter = (law == ForceLaw::FuzzyPi && f > 0.0).then_some(f);
-            let l = Law { kp, ki, ec_filter };
-            Some((
-                crate::report::law_name(law).to_string(),
-                margins(&plant, l, ts),
-            ))
-        })
-        .collect();
-    let pi = margins(
-        &plant,
-        Law {
-            kp,
-            ki,
-            ec_filter: None,
-        },
-        ts,
-    );
+    let p = &cfg.control.fuzzy_positional;
+    let laws: Vec<(String, Margins)> = [
+        ForceLaw::Pi,
+        ForceLaw::PiMatched,
+        ForceLaw::FuzzyPi,
+        ForceLaw::FuzzyPiPositional,
+    ]
+    .iter()
+    .filter_map(|&law| {
+        let (kp, ki) = law.small_signal_gains(cfg)?;
+        // Only the fuzzy PIs filter their EC (the proportional path near zero error).
+        let filter = (f > 0.0).then_some(f);
+        let l = match law {
+            ForceLaw::FuzzyPi => Law::pi(kp, ki, filter),
+            // K_P = k_fp k_e (direct) + k_fi k_ec (through the filter).
+            ForceLaw::FuzzyPiPositional => Law {
+                kp: p.k_fi * p.k_ec,
+                ki,
+                ec_filter: filter,
+                kp_direct: p.k_fp * p.k_e,
+                kd: law.small_signal_kd(cfg),
+            },
+            ForceLaw::Pi | ForceLaw::PiMatched | ForceLaw::Feedforward => Law::pi(kp, ki, None),
+        };
+        Some((
+            crate::report::law_name(law).to_string(),
+            margins(&plant, l, ts),
+        ))
+    })
+    .collect();
+    let pi = margins(&plant, Law::pi(kp, ki, None), ts);
     let region = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]
         .iter()
         .filter_map(|f| {
             let k = f * ki.max(1e-9);
-            let l = Law {
-                kp: 1.0,
-                ki: k,
-                ec_filter: None,
-            };
+            let l = Law::pi(1.0, k, None);
             margins(&plant, l, ts).predicted_kp_limit.map(|p| [k, p])
         })
         .collect();

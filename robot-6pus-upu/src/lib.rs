@@ -14,7 +14,9 @@
 //!   from the encoders;
 //! - [`trajectory`]: the test trajectory; [`sim`]: the plant and the controller on one clock,
 //!   with the interference;
-//! - [`scenario`] and [`report`]: the showcase's runs, figures of merit, summary, CSV and SVG.
+//! - [`scenario`], [`report`], [`figures`] and [`html`]: the showcase's runs, figures of merit,
+//!   summary, CSV, SVG figures and the self-contained `report.html`; [`sweep`], [`frequency`] and
+//!   [`tuning`]: the sweeps, the force loop's frequency response, each law at its own optimum.
 //!
 //! The binary's `compare` subcommand is the project's main job.
 //!
@@ -48,7 +50,9 @@
 pub mod config;
 pub mod control;
 mod error;
+pub mod figures;
 pub mod frequency;
+pub mod html;
 pub mod model;
 pub mod params;
 pub mod report;

@@ -58,7 +58,7 @@ enum Command {
         #[arg(long)]
         tuned: Option<PathBuf>,
     },
-    /// Tune the PI and the fuzzy PI at their own optimum (same method, same budget) on
+    /// Tune the PI, the fuzzy PI and the positional fuzzy PI at their own optimum (same method, same budget) on
     /// training seeds (1001 on), and write their gains for `compare --tuned`.
     Tune {
         /// The file to write.
@@ -130,6 +130,12 @@ fn tune(
         r.fuzzy_cost[1],
         r.evaluations[1]
     );
+    if let (Some(p), Some((c, n))) = (&tuned.fuzzy_positional, r.positional) {
+        println!(
+            "positional fuzzy PI (k_e, k_ec, k_fp, k_fi) = ({:.4}, {:.5}, {:.4}, {:.4}): cost {:.3} -> {:.3} N in {n} simulations",
+            p.k_e, p.k_ec, p.k_fp, p.k_fi, c[0], c[1]
+        );
+    }
     println!(
         "{:.1} s. Wrote {}: judge with robot-6pus-upu compare --tuned {}",
         start.elapsed().as_secs_f64(),
@@ -204,6 +210,45 @@ fn sweep(
     Ok(())
 }
 
+/// The figures of merit of `outcomes`, one scenario per line, with the gains they ran at.
+fn print_table(outcomes: &[scenario::Outcome], cfg: &Config) {
+    println!(
+        "{:<34} {:>5} {:>15} {:>12} {:>12} {:>34} {:>10} {:>9}",
+        "scenario",
+        "seeds",
+        "K_P, K_I",
+        "eF6 max [N]",
+        "eF6 RMS [N]",
+        "max position error 1..5 [um]",
+        "internal",
+        "peak [A]"
+    );
+    for o in outcomes {
+        let m = &o.metrics;
+        let pos: Vec<String> = m
+            .position_error_max_mm
+            .iter()
+            .map(|v| format!("{:.1}", v * 1e3))
+            .collect();
+        let gains = o
+            .scenario
+            .law
+            .small_signal_gains(cfg)
+            .map_or("-".to_string(), |(kp, ki)| format!("{kp:.2}, {ki:.2}"));
+        println!(
+            "{:<34} {:>5} {:>15} {:>12.2} {:>12.2} {:>34} {:>10.2e} {:>9.2}",
+            o.scenario.name(),
+            o.seeds,
+            gains,
+            m.force_error_max_n,
+            m.force_error_rms_n,
+            pos.join(" "),
+            m.internal_force_index,
+            m.peak_current_a
+        );
+    }
+}
+
 fn compare(
     out: &Path,
     seeds: usize,
@@ -213,10 +258,8 @@ fn compare(
     let (cfg, tuned) = with_tuned(load_config(config)?, tuned)?;
     let engine = load_rule_base(&cfg.control.fuzzy.rule_base, config.and_then(Path::parent))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let runs: usize = scenario::Scenario::ALL
-        .iter()
-        .map(|s| if s.interference { seeds.max(1) } else { 1 })
-        .sum();
+    let runs = scenario::Scenario::runs(&scenario::Scenario::ALL, seeds)
+        + scenario::Scenario::runs(&scenario::Scenario::PAPER, seeds);
     let bar = if std::io::stdout().is_terminal() {
         let b = indicatif::ProgressBar::new(runs as u64);
         b.set_style(
@@ -243,6 +286,17 @@ fn compare(
         Some(p) => format!("{}: {e}", p.display()),
         None => e.to_string(),
     })?;
+    // The paper's literal settings, beside the configured ones.
+    let paper = cfg.paper_settings();
+    let paper_outcomes = scenario::run_all(
+        &paper,
+        &scenario::Scenario::PAPER,
+        seeds,
+        &engine,
+        threads,
+        &|| bar.inc(1),
+    )
+    .map_err(|e| format!("the paper's literal settings: {e}"))?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     // The force loop in the frequency domain: measured on the simulation, about 2 s.
@@ -250,46 +304,36 @@ fn compare(
         .map_err(|e| format!("frequency response: {e}"))?;
     robot_6pus_upu::frequency::write(out, &frequency, cfg.control.sample_time)
         .map_err(|e| format!("writing the frequency response: {e}"))?;
+    print_table(&outcomes, &cfg);
     println!(
-        "{:<26} {:>5} {:>15} {:>12} {:>12} {:>34} {:>10} {:>9}",
-        "scenario",
-        "seeds",
-        "K_P, K_I",
-        "eF6 max [N]",
-        "eF6 RMS [N]",
-        "max position error 1..5 [um]",
-        "internal",
-        "peak [A]"
+        "\nAt the paper's literal settings (Table 3 as printed, its position PID without feedforward):"
     );
-    for o in &outcomes {
-        let m = &o.metrics;
-        let pos: Vec<String> = m
-            .position_error_max_mm
-            .iter()
-            .map(|v| format!("{:.1}", v * 1e3))
-            .collect();
-        let gains = o
-            .scenario
-            .law
-            .small_signal_gains(&cfg)
-            .map_or("-".to_string(), |(kp, ki)| format!("{kp:.2}, {ki:.2}"));
-        println!(
-            "{:<26} {:>5} {:>15} {:>12.2} {:>12.2} {:>34} {:>10.2e} {:>9.2}",
-            o.scenario.name(),
-            o.seeds,
-            gains,
-            m.force_error_max_n,
-            m.force_error_rms_n,
-            pos.join(" "),
-            m.internal_force_index,
-            m.peak_current_a
-        );
-    }
+    print_table(&paper_outcomes, &paper);
+    let sweeps = robot_6pus_upu::sweep::found(&out.join("sweeps"));
+    let run = report::Run {
+        cfg: &cfg,
+        outcomes: &outcomes,
+        tuned: tuned.as_ref(),
+        paper_cfg: &paper,
+        paper_outcomes: &paper_outcomes,
+        frequency: &frequency,
+        sweeps: &sweeps,
+        wall,
+    };
     let (claims, comparisons) =
-        report::write_summary(out, &outcomes, &cfg, tuned.as_ref(), &frequency, wall)
-            .map_err(|e| format!("writing summary: {e}"))?;
+        report::write_summary(out, &run).map_err(|e| format!("writing summary: {e}"))?;
     report::write_csv(out, &outcomes).map_err(|e| format!("writing CSV: {e}"))?;
-    report::write_figures(out, &outcomes, &engine).map_err(|e| format!("writing figures: {e}"))?;
+    robot_6pus_upu::figures::write_figures(out, &outcomes, &engine, &cfg)
+        .map_err(|e| format!("writing figures: {e}"))?;
+    let report_file = robot_6pus_upu::html::write(
+        out,
+        &robot_6pus_upu::html::Report {
+            run: &run,
+            claims: &claims,
+            comparisons: &comparisons,
+        },
+    )
+    .map_err(|e| format!("writing the report: {e}"))?;
     println!("\nThe paper's claims:");
     for c in &claims {
         println!(
@@ -304,10 +348,25 @@ fn compare(
         Some(t) => t,
         None => &comparisons.as_configured,
     };
-    for comparison in [&comparisons.matched_gains, configured] {
+    for comparison in [&comparisons.matched_gains, configured]
+        .into_iter()
+        .chain(&comparisons.paper_settings)
+    {
+        let gains: Vec<String> = comparison
+            .gains
+            .iter()
+            .map(|(law, g)| {
+                if g.kd != 0.0 {
+                    format!("{law} ({:.2}, {:.2}, K_D {:.3})", g.kp, g.ki, g.kd)
+                } else {
+                    format!("{law} ({:.2}, {:.2})", g.kp, g.ki)
+                }
+            })
+            .collect();
         println!(
-            "\n{} (fuzzy PI minus PI, mean and 95% interval over seeds):",
-            comparison.what
+            "\n{}\n  small-signal (K_P, K_I): {}\n  (fuzzy law minus PI, mean and 95% interval over seeds):",
+            comparison.what,
+            gains.join(", ")
         );
         for c in &comparison.claims {
             println!(
@@ -323,9 +382,10 @@ fn compare(
     );
     for (name, m) in &frequency.laws {
         println!(
-            "  {name:<11} (K_P {:.2}, K_I {:.2}): gain margin {} at {}, phase margin {} at {}, sensitivity peak {:.2} dB, K_P limit {}",
-            m.law.kp,
+            "  {name:<19} (K_P {:.2}, K_I {:.2}, K_D {:.4}): gain margin {} at {}, phase margin {} at {}, sensitivity peak {:.2} dB, K_P limit {}",
+            m.law.kp + m.law.kp_direct,
             m.law.ki,
+            m.law.kd,
             opt(m.gain_margin_db, " dB"),
             opt(m.phase_crossover_hz, " Hz"),
             opt(m.phase_margin_deg, " deg"),
@@ -340,12 +400,17 @@ fn compare(
         opt(frequency.predicted_kp_limit, ""),
         opt(frequency.simulated_kp_limit, "")
     );
-    let simulated: f64 = outcomes.iter().map(|o| o.simulated).sum();
+    let simulated: f64 = outcomes
+        .iter()
+        .chain(&paper_outcomes)
+        .map(|o| o.simulated)
+        .sum();
     println!(
-        "\n{simulated:.1} s simulated in {wall:.2} s on {threads} threads: {:.0}x real time ({:.0}x per thread). Wrote {}/summary.json, *.csv, fig*.svg",
+        "\n{simulated:.1} s simulated in {wall:.2} s on {threads} threads: {:.0}x real time ({:.0}x per thread). Wrote {}/summary.json, *.csv, fig*.svg and {}",
         simulated / wall,
         simulated / wall / threads as f64,
-        out.display()
+        out.display(),
+        report_file.display()
     );
     Ok(())
 }

@@ -1,10 +1,8 @@
-//! The showcase's outputs: `summary.json` (figures of merit and the paper's claims), one CSV of
-//! time series per scenario, and SVG figures like the paper's Figs. 4, 5 and 7-11.
+//! The showcase's outputs: `summary.json` (figures of merit and the paper's claims) and one CSV
+//! of time series per scenario; the figures are [`crate::figures`]'s.
 
 use crate::control::ForceLaw;
 use crate::scenario::{Metrics, Outcome};
-use crate::sim::Sample;
-use plotters::prelude::*;
 use std::io::Write;
 use std::path::Path;
 
@@ -50,9 +48,11 @@ pub struct Gains {
     pub kp: f64,
     /// `K_I` (per second).
     pub ki: f64,
+    /// `K_D` (s): the positional fuzzy PI's derivative path, 0 for the others.
+    pub kd: f64,
 }
 
-/// One comparison of the fuzzy PI with a PI: the gains each ran with, the claims.
+/// One comparison of the fuzzy PIs with a PI: the gains each ran with, the claims.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Comparison {
     /// What the comparison is.
@@ -66,16 +66,20 @@ pub struct Comparison {
 /// The comparisons `summary.json` holds.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Comparisons {
-    /// The fuzzy PI against a PI at its own small-signal gains: only the rule base differs.
+    /// The fuzzy PIs against a PI at their own small-signal gains: only the rule base differs.
     pub matched_gains: Comparison,
-    /// The fuzzy PI as configured against the paper's Table 3 PI (the configured
+    /// The fuzzy PIs as configured against the paper's Table 3 PI (the configured
     /// `gain_factor` gives the fuzzy PI that many times the PI's small-signal gain).
     pub as_configured: Comparison,
     /// Each law at its own optimum (`compare --tuned`, else null).
     pub tuned: Option<Comparison>,
-    /// The paper's literal settings (not built yet: null).
+    /// The paper's literal settings ([`crate::config::Config::paper_settings`]), run beside
+    /// the configured ones.
     pub paper_settings: Option<Comparison>,
 }
+
+/// The fuzzy laws every comparison judges against its PI.
+pub const FUZZY_LAWS: [ForceLaw; 2] = [ForceLaw::FuzzyPi, ForceLaw::FuzzyPiPositional];
 
 /// The mean of `d` and its 95 % interval (Student's t with `n - 1` degrees of freedom; a
 /// point for one value).
@@ -93,15 +97,10 @@ pub fn mean_ci(d: &[f64]) -> (f64, [f64; 2]) {
     (mean, [mean - half, mean + half])
 }
 
-/// "The fuzzy PI's `what` is lower than `other`'s", per seed paired.
-fn lower(claim: String, fuzzy: &Outcome, other: &Outcome, metric: fn(&Metrics) -> f64) -> ClaimCi {
-    let d: Vec<f64> = fuzzy
-        .per_seed
-        .iter()
-        .zip(&other.per_seed)
-        .map(|(f, o)| metric(f) - metric(o))
-        .collect();
-    let (value, ci95) = mean_ci(&d);
+/// The claim that the per-seed values `d` are below 0: `holds` when the whole 95 % interval
+/// is, `fails` when none of it is, `undecided` otherwise.
+fn below_zero(claim: String, d: &[f64]) -> ClaimCi {
+    let (value, ci95) = mean_ci(d);
     let verdict = if ci95[1] < 0.0 {
         "holds"
     } else if ci95[0] > 0.0 {
@@ -117,7 +116,29 @@ fn lower(claim: String, fuzzy: &Outcome, other: &Outcome, metric: fn(&Metrics) -
     }
 }
 
-/// The fuzzy PI against `pi` (a PI law), without and with interference.
+/// "The fuzzy law's `metric` is lower than `other`'s", per seed paired.
+fn lower(claim: String, fuzzy: &Outcome, other: &Outcome, metric: fn(&Metrics) -> f64) -> ClaimCi {
+    let d: Vec<f64> = fuzzy
+        .per_seed
+        .iter()
+        .zip(&other.per_seed)
+        .map(|(f, o)| metric(f) - metric(o))
+        .collect();
+    below_zero(claim, &d)
+}
+
+/// A law's name in the claims' text.
+fn title(law: ForceLaw) -> &'static str {
+    match law {
+        ForceLaw::Feedforward => "feedforward",
+        ForceLaw::Pi => "PI",
+        ForceLaw::PiMatched => "matched PI",
+        ForceLaw::FuzzyPi => "fuzzy PI",
+        ForceLaw::FuzzyPiPositional => "positional fuzzy PI",
+    }
+}
+
+/// Every fuzzy law of `outcomes` against `pi` (a PI law), without and with interference.
 fn comparison(
     what: &'static str,
     outcomes: &[Outcome],
@@ -125,33 +146,36 @@ fn comparison(
     cfg: &crate::config::Config,
 ) -> Comparison {
     let mut gains = std::collections::BTreeMap::new();
-    for law in [pi, ForceLaw::FuzzyPi] {
+    for law in std::iter::once(pi).chain(FUZZY_LAWS) {
         if let Some((kp, ki)) = law.small_signal_gains(cfg) {
-            gains.insert(controller(law), Gains { kp, ki });
+            let kd = law.small_signal_kd(cfg);
+            gains.insert(controller(law), Gains { kp, ki, kd });
         }
     }
     let mut claims = Vec::new();
-    for interference in [false, true] {
-        let (Some(f), Some(p)) = (
-            find(outcomes, ForceLaw::FuzzyPi, interference),
-            find(outcomes, pi, interference),
-        ) else {
-            continue;
-        };
-        let label = if interference { "with" } else { "without" };
-        let name = controller(pi);
-        claims.push(lower(
-            format!("fuzzy PI's RMS force error below {name}'s {label} interference (N)"),
-            f,
-            p,
-            |m| m.force_error_rms_n,
-        ));
-        claims.push(lower(
-            format!("fuzzy PI's max force error below {name}'s {label} interference (N)"),
-            f,
-            p,
-            |m| m.force_error_max_n,
-        ));
+    for fuzzy in FUZZY_LAWS {
+        for interference in [false, true] {
+            let (Some(f), Some(p)) = (
+                find(outcomes, fuzzy, interference),
+                find(outcomes, pi, interference),
+            ) else {
+                continue;
+            };
+            let label = if interference { "with" } else { "without" };
+            let (name, other) = (title(fuzzy), title(pi));
+            claims.push(lower(
+                format!("{name}'s RMS force error below the {other}'s {label} interference (N)"),
+                f,
+                p,
+                |m| m.force_error_rms_n,
+            ));
+            claims.push(lower(
+                format!("{name}'s max force error below the {other}'s {label} interference (N)"),
+                f,
+                p,
+                |m| m.force_error_max_n,
+            ));
+        }
     }
     Comparison {
         what,
@@ -160,22 +184,58 @@ fn comparison(
     }
 }
 
-/// The comparisons of the fuzzy PI with the PI (matched gains, as configured, and each at its
-/// own optimum when the gains are `tuned`'s).
+/// The paper's literal settings (`paper`, run as `outcomes`): each fuzzy law against the
+/// Table 3 PI, and the position errors under the paper's own PID against its 1.5 mm.
+fn paper_comparison(outcomes: &[Outcome], paper: &crate::config::Config) -> Comparison {
+    let mut c = comparison(
+        "the paper's literal settings: Table 3's gains taken as printed (k_ec 0.17, no EC filter, k_du 0.75 at equal integral gain; eq. 25 with K_FP 0.65, K_FI 5.7) and its position PID without feedforward",
+        outcomes,
+        ForceLaw::Pi,
+        paper,
+    );
+    for law in FUZZY_LAWS {
+        let per_seed: Vec<f64> = outcomes
+            .iter()
+            .filter(|o| o.scenario.law == law)
+            .flat_map(|o| &o.per_seed)
+            .map(|m| {
+                m.position_error_max_mm
+                    .iter()
+                    .fold(0.0f64, |a, &b| a.max(b))
+                    - 1.5
+            })
+            .collect();
+        if !per_seed.is_empty() {
+            c.claims.push(below_zero(
+                format!(
+                    "{}: position errors of branches 1-5 below 1.5 mm (mm above 1.5, every run)",
+                    title(law)
+                ),
+                &per_seed,
+            ));
+        }
+    }
+    c
+}
+
+/// The comparisons of the fuzzy PIs with the PI (matched gains, as configured, each at its
+/// own optimum when the gains are `tuned`'s, and the paper's literal settings when `paper`
+/// holds their configuration and outcomes).
 pub fn comparisons(
     outcomes: &[Outcome],
     cfg: &crate::config::Config,
     tuned: Option<&crate::tuning::Tuned>,
+    paper: Option<(&crate::config::Config, &[Outcome])>,
 ) -> Comparisons {
     Comparisons {
         matched_gains: comparison(
-            "fuzzy PI against a PI at its own small-signal gains (only the rule base differs)",
+            "fuzzy PIs against a PI at the fuzzy PI's small-signal gains (only the rule base differs)",
             outcomes,
             ForceLaw::PiMatched,
             cfg,
         ),
         as_configured: comparison(
-            "fuzzy PI as configured against the paper's Table 3 PI",
+            "fuzzy PIs as configured against the paper's Table 3 PI",
             outcomes,
             ForceLaw::Pi,
             cfg,
@@ -188,7 +248,7 @@ pub fn comparisons(
                 cfg,
             )
         }),
-        paper_settings: None,
+        paper_settings: paper.map(|(c, o)| paper_comparison(o, c)),
     }
 }
 
@@ -196,9 +256,13 @@ pub fn comparisons(
 #[derive(serde::Serialize)]
 struct Summary<'a> {
     scenarios: Vec<ScenarioSummary<'a>>,
+    /// The scenarios at the paper's literal settings.
+    paper_scenarios: Vec<ScenarioSummary<'a>>,
     paper_claims: Vec<Claim>,
     comparisons: Comparisons,
     frequency_response: &'a crate::frequency::FrequencyResponse,
+    /// The sweep files found beside the outputs (`robot-6pus-upu sweep` writes them).
+    sweeps: Vec<String>,
     realtime_factor: f64,
     simulated_seconds: f64,
     wall_seconds: f64,
@@ -210,15 +274,10 @@ pub fn law_name(law: ForceLaw) -> &'static str {
 }
 
 fn controller(law: ForceLaw) -> &'static str {
-    match law {
-        ForceLaw::Feedforward => "feedforward",
-        ForceLaw::Pi => "pi",
-        ForceLaw::PiMatched => "pi_matched",
-        ForceLaw::FuzzyPi => "fuzzy_pi",
-    }
+    law.name()
 }
 
-fn find(outcomes: &[Outcome], law: ForceLaw, interference: bool) -> Option<&Outcome> {
+pub(crate) fn find(outcomes: &[Outcome], law: ForceLaw, interference: bool) -> Option<&Outcome> {
     outcomes
         .iter()
         .find(|o| o.scenario.law == law && o.scenario.interference == interference)
@@ -274,20 +333,43 @@ pub fn claims(outcomes: &[Outcome], cfg: &crate::config::Config) -> Vec<Claim> {
     out
 }
 
+/// Everything one `compare` run produced, as the summary and the report read it.
+pub struct Run<'a> {
+    /// The configuration (with `--tuned`'s gains applied).
+    pub cfg: &'a crate::config::Config,
+    /// Its scenarios' outcomes.
+    pub outcomes: &'a [Outcome],
+    /// The gains `--tuned` gave, if any.
+    pub tuned: Option<&'a crate::tuning::Tuned>,
+    /// The paper's literal settings ([`crate::config::Config::paper_settings`]).
+    pub paper_cfg: &'a crate::config::Config,
+    /// Their scenarios' outcomes.
+    pub paper_outcomes: &'a [Outcome],
+    /// The force loop's frequency response.
+    pub frequency: &'a crate::frequency::FrequencyResponse,
+    /// The sweep files found beside the outputs.
+    pub sweeps: &'a [std::path::PathBuf],
+    /// Wall-clock seconds the runs took.
+    pub wall: f64,
+}
+
 /// Writes `summary.json`: the claims and the comparisons it holds are returned for printing.
-pub fn write_summary(
-    dir: &Path,
-    outcomes: &[Outcome],
-    cfg: &crate::config::Config,
-    tuned: Option<&crate::tuning::Tuned>,
-    frequency_response: &crate::frequency::FrequencyResponse,
-    wall: f64,
-) -> std::io::Result<(Vec<Claim>, Comparisons)> {
-    let simulated: f64 = outcomes.iter().map(|o| o.simulated).sum();
+pub fn write_summary<'a>(dir: &Path, run: &Run<'a>) -> std::io::Result<(Vec<Claim>, Comparisons)> {
+    let (outcomes, cfg) = (run.outcomes, run.cfg);
+    let simulated: f64 = outcomes
+        .iter()
+        .chain(run.paper_outcomes)
+        .map(|o| o.simulated)
+        .sum();
     let paper_claims = claims(outcomes, cfg);
-    let comparisons = comparisons(outcomes, cfg, tuned);
-    let s = Summary {
-        scenarios: outcomes
+    let comparisons = comparisons(
+        outcomes,
+        cfg,
+        run.tuned,
+        Some((run.paper_cfg, run.paper_outcomes)),
+    );
+    let summarise = |outcomes: &'a [Outcome]| -> Vec<ScenarioSummary<'a>> {
+        outcomes
             .iter()
             .map(|o| ScenarioSummary {
                 name: o.scenario.name(),
@@ -296,13 +378,18 @@ pub fn write_summary(
                 seeds: o.seeds,
                 metrics: &o.metrics,
             })
-            .collect(),
+            .collect()
+    };
+    let s = Summary {
+        scenarios: summarise(outcomes),
+        paper_scenarios: summarise(run.paper_outcomes),
         paper_claims: paper_claims.clone(),
         comparisons: comparisons.clone(),
-        frequency_response,
-        realtime_factor: simulated / wall.max(1e-9),
+        frequency_response: run.frequency,
+        sweeps: run.sweeps.iter().map(|p| p.display().to_string()).collect(),
+        realtime_factor: simulated / run.wall.max(1e-9),
         simulated_seconds: simulated,
-        wall_seconds: wall,
+        wall_seconds: run.wall,
     };
     let text = serde_json::to_string_pretty(&s).map_err(std::io::Error::other)?;
     std::fs::write(dir.join("summary.json"), text + "\n")?;
@@ -333,124 +420,4 @@ pub fn write_csv(dir: &Path, outcomes: &[Outcome]) -> std::io::Result<()> {
         w.flush()?;
     }
     Ok(())
-}
-
-use fuzzy_core::plot::{Plot, Series, line_chart};
-
-fn pick(o: Option<&Outcome>, f: impl Fn(&Sample) -> f64) -> Vec<(f64, f64)> {
-    o.map(|o| o.samples.iter().step_by(4).map(|s| (s.t, f(s))).collect())
-        .unwrap_or_default()
-}
-
-const BRANCH_COLOURS: [RGBColor; 5] = [
-    RGBColor(200, 30, 30),
-    RGBColor(30, 120, 200),
-    RGBColor(30, 160, 60),
-    RGBColor(200, 120, 0),
-    RGBColor(120, 50, 170),
-];
-
-/// Branch 6's thrust under PI and fuzzy PI against the reference (taken from the fuzzy PI run).
-fn thrust_chart(path: &Path, title: &str, pi: Option<&Outcome>, fz: Option<&Outcome>) -> Plot {
-    line_chart(
-        path,
-        title,
-        "time t [s]",
-        "thrust f6 [N]",
-        &[
-            ("reference f6,ref", BLACK, pick(fz, |s| s.f6_ref)),
-            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6)),
-            ("fuzzy PI", RGBColor(200, 30, 30), pick(fz, |s| s.f6)),
-        ],
-    )
-}
-
-/// Writes the figures.
-pub fn write_figures(dir: &Path, outcomes: &[Outcome], engine: &fuzzy_core::Engine) -> Plot {
-    membership_figure(&dir.join("fig04_membership_functions.svg"), engine)?;
-    surface_figure(&dir.join("fig05_control_surface.svg"), engine)?;
-    let (pi, fz) = (
-        find(outcomes, ForceLaw::Pi, false),
-        find(outcomes, ForceLaw::FuzzyPi, false),
-    );
-    let (pii, fzi) = (
-        find(outcomes, ForceLaw::Pi, true),
-        find(outcomes, ForceLaw::FuzzyPi, true),
-    );
-    thrust_chart(
-        &dir.join("fig07_force_no_interference.svg"),
-        "Branch-6 thrust against its minimum-norm reference, no interference",
-        pi,
-        fz,
-    )?;
-    line_chart(
-        &dir.join("fig08_force_error_no_interference.svg"),
-        "Branch-6 force error f6,ref - f6, no interference",
-        "time t [s]",
-        "force error [N]",
-        &[
-            ("PI", RGBColor(30, 120, 200), pick(pi, |s| s.f6_ref - s.f6)),
-            (
-                "fuzzy PI",
-                RGBColor(200, 30, 30),
-                pick(fz, |s| s.f6_ref - s.f6),
-            ),
-        ],
-    )?;
-    thrust_chart(
-        &dir.join("fig09_force_interference.svg"),
-        "Branch-6 thrust with interference (process 20 N at 20 Hz, sensor 5 N), seed 1",
-        pii,
-        fzi,
-    )?;
-    let names = ["branch 1", "branch 2", "branch 3", "branch 4", "branch 5"];
-    let motion: Vec<Series> = (0..5)
-        .map(|k| (names[k], BRANCH_COLOURS[k], pick(fz, |s| s.rho[k] * 1e3)))
-        .collect();
-    line_chart(
-        &dir.join("fig10_branch_motion.svg"),
-        "Slider positions of branches 1-5 (fuzzy PI, no interference)",
-        "time t [s]",
-        "slider position rho [mm]",
-        &motion,
-    )?;
-    let errors: Vec<Series> = (0..5)
-        .map(|k| {
-            (
-                names[k],
-                BRANCH_COLOURS[k],
-                pick(fz, |s| (s.rho_d[k] - s.rho[k]) * 1e6),
-            )
-        })
-        .collect();
-    line_chart(
-        &dir.join("fig11_branch_errors.svg"),
-        "Position errors rho_d - rho of branches 1-5 (fuzzy PI, no interference)",
-        "time t [s]",
-        "position error [um]",
-        &errors,
-    )?;
-    Ok(())
-}
-
-fn membership_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
-    // Every variable of the paper's rule base has the same seven terms: one panel says it all.
-    let first: Vec<&str> = engine.input_names().take(1).collect();
-    fuzzy_core::plot::membership_svg(path, engine, &first)
-}
-
-fn surface_figure(path: &Path, engine: &fuzzy_core::Engine) -> Plot {
-    let s = engine.surface(0, 1, 0, 61, 61, &[0.0, 0.0])?;
-    let names: Vec<&str> = engine.input_names().collect();
-    fuzzy_core::plot::surface_svg(
-        path,
-        engine,
-        &s,
-        [
-            names.first().copied().unwrap_or("E"),
-            names.get(1).copied().unwrap_or("EC"),
-        ],
-        0,
-        "Control surface U(E, EC) of the paper's Table 1 (exact centroid): red U = +6 ... blue U = -6",
-    )
 }

@@ -15,10 +15,10 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// The showcase's scenarios: feedforward only, PI, PI at the fuzzy PI's small-signal gains
-    /// and fuzzy PI, without and with interference (feedforward only also with it, as the
-    /// baseline the feedback must beat).
-    pub const ALL: [Scenario; 8] = [
+    /// The showcase's scenarios: feedforward only, PI, PI at the fuzzy PI's small-signal gains,
+    /// fuzzy PI and positional fuzzy PI, without and with interference (feedforward only also
+    /// with it, as the baseline the feedback must beat).
+    pub const ALL: [Scenario; 10] = [
         Scenario {
             law: ForceLaw::Feedforward,
             interference: false,
@@ -36,6 +36,10 @@ impl Scenario {
             interference: false,
         },
         Scenario {
+            law: ForceLaw::FuzzyPiPositional,
+            interference: false,
+        },
+        Scenario {
             law: ForceLaw::Feedforward,
             interference: true,
         },
@@ -49,18 +53,54 @@ impl Scenario {
         },
         Scenario {
             law: ForceLaw::FuzzyPi,
+            interference: true,
+        },
+        Scenario {
+            law: ForceLaw::FuzzyPiPositional,
             interference: true,
         },
     ];
 
+    /// The scenarios run at the paper's literal settings: the PI and both fuzzy PIs, without
+    /// and with interference.
+    pub const PAPER: [Scenario; 6] = [
+        Scenario {
+            law: ForceLaw::Pi,
+            interference: false,
+        },
+        Scenario {
+            law: ForceLaw::FuzzyPi,
+            interference: false,
+        },
+        Scenario {
+            law: ForceLaw::FuzzyPiPositional,
+            interference: false,
+        },
+        Scenario {
+            law: ForceLaw::Pi,
+            interference: true,
+        },
+        Scenario {
+            law: ForceLaw::FuzzyPi,
+            interference: true,
+        },
+        Scenario {
+            law: ForceLaw::FuzzyPiPositional,
+            interference: true,
+        },
+    ];
+
+    /// The number of runs `scenarios` take over `seeds` seeds (one without interference).
+    pub fn runs(scenarios: &[Scenario], seeds: usize) -> usize {
+        scenarios
+            .iter()
+            .map(|s| if s.interference { seeds.max(1) } else { 1 })
+            .sum()
+    }
+
     /// A short name, also the CSV file name.
     pub fn name(&self) -> String {
-        let law = match self.law {
-            ForceLaw::Feedforward => "feedforward",
-            ForceLaw::Pi => "pi",
-            ForceLaw::PiMatched => "pi_matched",
-            ForceLaw::FuzzyPi => "fuzzy_pi",
-        };
+        let law = self.law.name();
         format!(
             "{law}_{}",
             if self.interference {

@@ -33,6 +33,10 @@ pub struct Sample {
     pub peak_current: f64,
     /// Interference force on slider 6 (N).
     pub disturbance: f64,
+    /// Every branch's driving force (thrust), true (N).
+    pub thrusts: [f64; 6],
+    /// The platform's pose `(x, y, z, alpha, beta)` (m, rad).
+    pub pose: [f64; 5],
 }
 
 /// The interference on branch 6 and its random source.
@@ -158,7 +162,8 @@ impl Simulation {
             Some(i) => i.sensor_noise(),
             None => 0.0,
         };
-        let f6 = self.plant.thrusts()[5];
+        let thrusts = *self.plant.thrusts();
+        let f6 = thrusts[5];
         self.f6_meas = f6 + noise;
         // The next tick's controllers need the desired pose's whole state: computed once.
         let rho_d = self.controller.desired_sliders(self.t)?;
@@ -174,6 +179,8 @@ impl Simulation {
             internal: self.plant.internal_force()?,
             peak_current: currents.iter().fold(0.0f64, |m, c| m.max(c.abs())),
             disturbance: d,
+            thrusts: core::array::from_fn(|k| thrusts[k]),
+            pose: core::array::from_fn(|k| self.plant.pose()[k]),
         })
     }
 

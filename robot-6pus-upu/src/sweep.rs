@@ -1,7 +1,8 @@
 //! Sweeps: the force error of each law against the process disturbance's level, against the
-//! sensor noise's level, against the process disturbance's bandwidth (its frequency), and
-//! against the fuzzy PI's EC filter, each apart, with 95 % bands over seeds; where the fuzzy PI wins and where it loses, in one
-//! figure.
+//! sensor noise's level, against the process disturbance's bandwidth (its frequency), against
+//! the fuzzy PIs' EC filter, against the gains, and with Table 1 as printed and made
+//! symmetric, each apart, with 95 % bands over seeds; where the fuzzy PIs win and where they
+//! lose, in one figure.
 
 use crate::config::Config;
 use crate::control::ForceLaw;
@@ -20,10 +21,14 @@ pub const BANDWIDTHS: [f64; 6] = [2.0, 5.0, 10.0, 20.0, 50.0, 100.0];
 /// The fuzzy PI's EC filter time constants swept (s; 0: no filter), the configuration's
 /// interference on (the PIs have no EC: their lines are flat).
 pub const EC_FILTERS: [f64; 5] = [0.0, 0.002, 0.005, 0.01, 0.02];
-/// The gain multiples swept: the PI at that multiple of the configuration's `(K_P, K_I)` and
+/// The gain multiples swept: the PI at that multiple of the configuration's `(K_P, K_I)`,
 /// the fuzzy PI at `gain_factor` 1 (its small-signal integral gain the same multiple; the
-/// matched PI runs at the fuzzy PI's small-signal gains); the configuration's interference on.
+/// matched PI runs at the fuzzy PI's small-signal gains) and the positional fuzzy PI's
+/// `k_fp`, `k_fi` scaled together to the same `K_I`; the configuration's interference on.
 pub const GAINS: [f64; 6] = [0.5, 1.0, 2.0, 4.0, 6.0, 8.0];
+/// The rule bases swept: 0 the configured one, 1 Table 1 made symmetric
+/// (`builtin:paper_table1_symmetric`); the configuration's interference on.
+pub const RULE_BASES: [f64; 2] = [0.0, 1.0];
 /// What a sweep varies (the others held: sensor noise off for the process and bandwidth
 /// sweeps, the process disturbance off for the sensor sweep, the configuration's interference
 /// for the EC filter and gain sweeps).
@@ -39,16 +44,20 @@ pub enum Sweep {
     EcFilter,
     /// Every law's gains, as one multiple of the configuration's (Table 3's by default).
     Gain,
+    /// The fuzzy PIs' rule base: the configured one (Table 1 as printed by default) or Table 1
+    /// made symmetric at its two asymmetric cells (the PIs' lines are flat).
+    RuleBase,
 }
 
 impl Sweep {
     /// Every sweep, in the order of the figure's panels.
-    pub const ALL: [Sweep; 5] = [
+    pub const ALL: [Sweep; 6] = [
         Sweep::Process,
         Sweep::Sensor,
         Sweep::Bandwidth,
         Sweep::EcFilter,
         Sweep::Gain,
+        Sweep::RuleBase,
     ];
 
     /// Its name in the outputs.
@@ -59,6 +68,7 @@ impl Sweep {
             Sweep::Bandwidth => "bandwidth",
             Sweep::EcFilter => "ec_filter",
             Sweep::Gain => "gain",
+            Sweep::RuleBase => "rule_base",
         }
     }
 
@@ -70,6 +80,7 @@ impl Sweep {
             Sweep::Bandwidth => &BANDWIDTHS,
             Sweep::EcFilter => &EC_FILTERS,
             Sweep::Gain => &GAINS,
+            Sweep::RuleBase => &RULE_BASES,
         }
     }
 
@@ -80,6 +91,23 @@ impl Sweep {
             Sweep::Bandwidth => "Hz",
             Sweep::EcFilter => "s",
             Sweep::Gain => "x",
+            Sweep::RuleBase => "",
+        }
+    }
+
+    /// The rule base at `level` of this sweep: `configured`, or the symmetric Table 1.
+    fn rule_base(self, level: f64, configured: &fuzzy_core::Engine) -> Result<fuzzy_core::Engine> {
+        match self {
+            Sweep::RuleBase if level > 0.0 => {
+                fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1_SYMMETRIC)
+                    .map_err(|e| crate::error::Error::Config(format!("the symmetric Table 1: {e}")))
+            }
+            Sweep::Process
+            | Sweep::Sensor
+            | Sweep::Bandwidth
+            | Sweep::EcFilter
+            | Sweep::Gain
+            | Sweep::RuleBase => Ok(configured.clone()),
         }
     }
 
@@ -93,16 +121,27 @@ impl Sweep {
             Sweep::EcFilter => cfg.control.fuzzy.ec_filter = level,
             // The fuzzy PI's gain is `gain_factor` times the PI's: at 1, both laws (and the
             // matched PI, then the PI itself) run at the same small-signal gains.
+            // The positional fuzzy PI's k_fp and k_fi scale together, its K_I to the PI's.
             Sweep::Gain => {
+                let p = &mut cfg.control.fuzzy_positional;
+                let scale = level * cfg.control.force_pi.ki / (p.k_fi * p.k_e);
+                (p.k_fp, p.k_fi) = (p.k_fp * scale, p.k_fi * scale);
                 cfg.control.force_pi.kp *= level;
                 cfg.control.force_pi.ki *= level;
                 cfg.control.fuzzy.gain_factor = 1.0;
             }
+            // The rule base is not in the configuration: see `rule_base`.
+            Sweep::RuleBase => {}
         }
     }
 }
 /// The laws compared.
-pub const LAWS: [ForceLaw; 3] = [ForceLaw::Pi, ForceLaw::PiMatched, ForceLaw::FuzzyPi];
+pub const LAWS: [ForceLaw; 4] = [
+    ForceLaw::Pi,
+    ForceLaw::PiMatched,
+    ForceLaw::FuzzyPi,
+    ForceLaw::FuzzyPiPositional,
+];
 
 /// One point of a sweep: a law at a level, its RMS force error's mean and band over seeds.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -148,7 +187,8 @@ pub fn run(
         for &level in sweep.levels() {
             let mut c = cfg.clone();
             sweep.apply(&mut c, level);
-            for o in run_all(&c, &scenarios, seeds, engine, threads, progress)? {
+            let engine = sweep.rule_base(level, engine)?;
+            for o in run_all(&c, &scenarios, seeds, &engine, threads, progress)? {
                 let rms: Vec<f64> = o.per_seed.iter().map(|m| m.force_error_rms_n).collect();
                 let (rms_n, ci95) = mean_ci(&rms);
                 points.push(Point {
@@ -164,6 +204,15 @@ pub fn run(
         }
     }
     Ok(points)
+}
+
+/// The files [`write()`] and the `sweep` command write, as found in `dir`.
+pub fn found(dir: &Path) -> Vec<PathBuf> {
+    ["sweeps.csv", "fig_sweeps.svg", "sweeps.json"]
+        .iter()
+        .map(|f| dir.join(f))
+        .filter(|p| p.is_file())
+        .collect()
 }
 
 /// Writes `sweeps.csv` and `fig_sweeps.svg` into `dir`: the files written.
@@ -189,7 +238,7 @@ pub fn write(dir: &Path, points: &[Point]) -> std::io::Result<Vec<PathBuf>> {
     Ok(vec![csv, svg])
 }
 
-/// Five panels (process, sensor, bandwidth, EC filter, gain): each law's mean RMS error against
+/// Six panels (process, sensor, bandwidth, EC filter, gain, rule base): each law's mean RMS error against
 /// the level, its band drawn as the interval's two bounds.
 fn figure(path: &Path, points: &[Point]) -> fuzzy_core::plot::Plot {
     use plotters::prelude::*;
@@ -200,6 +249,7 @@ fn figure(path: &Path, points: &[Point]) -> fuzzy_core::plot::Plot {
         RGBColor(30, 120, 200),
         RGBColor(90, 170, 90),
         RGBColor(200, 30, 30),
+        RGBColor(200, 120, 0),
     ];
     for (panel, sweep) in panels.iter().zip(Sweep::ALL) {
         let unit = sweep.unit();
@@ -227,6 +277,10 @@ fn figure(path: &Path, points: &[Point]) -> fuzzy_core::plot::Plot {
             Sweep::Gain => (
                 "RMS force error against the gains (multiple of Table 3's; interference on)",
                 "gain multiple".to_string(),
+            ),
+            Sweep::RuleBase => (
+                "RMS force error: Table 1 as printed (0) and symmetric (1); interference on",
+                "rule base".to_string(),
             ),
         };
         let mut chart = ChartBuilder::on(panel)

@@ -1,5 +1,5 @@
-//! Each force law at its own optimum: the PI's `(kp, ki)` and the fuzzy PI's
-//! `(k_e, k_ec, gain_factor)` tuned by the same method (fuzzy-tune's Nelder-Mead, argmin) and
+//! Each force law at its own optimum: the PI's `(kp, ki)`, the fuzzy PI's
+//! `(k_e, k_ec, gain_factor)` and the positional fuzzy PI's `(k_e, k_ec, k_fp, k_fi)` tuned by the same method (fuzzy-tune's Nelder-Mead, argmin) and
 //! budget on training seeds, to be judged by `compare --tuned` on seeds it never saw.
 //!
 //! The cost is the mean of the RMS force error without interference and its mean over the
@@ -36,6 +36,10 @@ pub struct Tuned {
     pub force_pi: crate::config::ForcePi,
     /// The fuzzy PI's scalings.
     pub fuzzy: FuzzyGains,
+    /// The positional fuzzy PI's gains (absent in files written before it was tuned: then it
+    /// runs at the configuration's).
+    #[serde(default)]
+    pub fuzzy_positional: Option<crate::config::FuzzyPositional>,
     /// How they were found.
     pub tuning: Record,
 }
@@ -71,6 +75,9 @@ pub struct Record {
     pub fuzzy_cost: [f64; 2],
     /// Simulations per law: `[PI, fuzzy PI]` cost evaluations.
     pub evaluations: [usize; 2],
+    /// `[start, tuned]` cost of the positional fuzzy PI (N) and its cost evaluations.
+    #[serde(default)]
+    pub positional: Option<([f64; 2], usize)>,
     /// The command that reproduces the file.
     pub command: String,
 }
@@ -85,6 +92,9 @@ impl Tuned {
         // own small-signal gain, whatever the PI's tuned ki.
         cfg.control.fuzzy.gain_factor =
             self.fuzzy.gain_factor * self.fuzzy.reference_ki / self.force_pi.ki;
+        if let Some(p) = &self.fuzzy_positional {
+            cfg.control.fuzzy_positional = p.clone();
+        }
     }
 
     /// Reads a file `tune` wrote.
@@ -96,12 +106,22 @@ impl Tuned {
     pub fn to_yaml(&self) -> String {
         let r = &self.tuning;
         let seeds: Vec<String> = r.train_seeds.iter().map(u64::to_string).collect();
+        let positional = self.fuzzy_positional.as_ref().map_or(String::new(), |p| {
+            format!(
+                "fuzzy_positional: {{ k_e: {:?}, k_ec: {:?}, k_fp: {:?}, k_fi: {:?} }}\n",
+                p.k_e, p.k_ec, p.k_fp, p.k_fi
+            )
+        });
+        let positional_cost = r.positional.map_or(String::new(), |(c, n)| {
+            format!("  positional: [[{:?}, {:?}], {n}]\n", c[0], c[1])
+        });
         format!(
             "# Force laws tuned at their own optimum by `{}`; judge with\n\
              # `robot-6pus-upu compare --tuned THIS_FILE` (seeds 1..N, never the training seeds).\n\
              force_pi: {{ kp: {:?}, ki: {:?} }}\n\
              fuzzy: {{ k_e: {:?}, k_ec: {:?}, gain_factor: {:?}, reference_ki: {:?} }}\n\
-             tuning:\n  method: {}\n  train_seeds: [{}]\n  iterations: {}\n  pi_cost: [{:?}, {:?}]\n  fuzzy_cost: [{:?}, {:?}]\n  evaluations: [{}, {}]\n  command: '{}'\n",
+             {}\
+             tuning:\n  method: {}\n  train_seeds: [{}]\n  iterations: {}\n  pi_cost: [{:?}, {:?}]\n  fuzzy_cost: [{:?}, {:?}]\n  evaluations: [{}, {}]\n{}  command: '{}'\n",
             r.command,
             self.force_pi.kp,
             self.force_pi.ki,
@@ -109,6 +129,7 @@ impl Tuned {
             self.fuzzy.k_ec,
             self.fuzzy.gain_factor,
             self.fuzzy.reference_ki,
+            positional,
             r.method,
             seeds.join(", "),
             r.iterations,
@@ -118,6 +139,7 @@ impl Tuned {
             r.fuzzy_cost[1],
             r.evaluations[0],
             r.evaluations[1],
+            positional_cost,
             r.command.replace('\'', "''"),
         )
     }
@@ -155,7 +177,18 @@ pub fn cost(cfg: &Config, law: ForceLaw, engine: &fuzzy_core::Engine, seeds: &[u
     0.5 * (values[0] + noisy_mean)
 }
 
-/// Tunes both laws from `cfg`'s gains with the same method and budget.
+/// The positional fuzzy PI's gains `[k_e, k_ec, k_fp, k_fi]`.
+fn positional(x: &[f64]) -> crate::config::FuzzyPositional {
+    let at = |i: usize| x.get(i).copied().unwrap_or(f64::NAN);
+    crate::config::FuzzyPositional {
+        k_e: at(0),
+        k_ec: at(1),
+        k_fp: at(2),
+        k_fi: at(3),
+    }
+}
+
+/// Tunes the three laws from `cfg`'s gains with the same method and budget.
 pub fn tune(
     cfg: &Config,
     engine: &fuzzy_core::Engine,
@@ -199,6 +232,19 @@ pub fn tune(
     };
     let fz = fuzzy_tune::closed_loop::minimise(&fuzzy_cost, &fuzzy_start, search, iterations)
         .map_err(failed)?;
+    let p = &cfg.control.fuzzy_positional;
+    let positional_start = [p.k_e, p.k_ec, p.k_fp, p.k_fi];
+    let positional_cost = |x: &[f64]| {
+        if !in_box(x, &positional_start) {
+            return f64::INFINITY;
+        }
+        let mut c = cfg.clone();
+        c.control.fuzzy_positional = positional(x);
+        cost(&c, ForceLaw::FuzzyPiPositional, engine, &seeds)
+    };
+    let pos =
+        fuzzy_tune::closed_loop::minimise(&positional_cost, &positional_start, search, iterations)
+            .map_err(failed)?;
     Ok(Tuned {
         force_pi: crate::config::ForcePi {
             kp: pi.x[0],
@@ -210,6 +256,7 @@ pub fn tune(
             gain_factor: fz.x[2],
             reference_ki: cfg.control.force_pi.ki,
         },
+        fuzzy_positional: Some(positional(&pos.x)),
         tuning: Record {
             method: format!(
                 "nelder-mead (argmin, through fuzzy-tune) on log-magnitudes, each gain within a factor {BOX} of its start"
@@ -219,6 +266,7 @@ pub fn tune(
             pi_cost: [pi.start_cost, pi.cost],
             fuzzy_cost: [fz.start_cost, fz.cost],
             evaluations: [pi.evaluations, fz.evaluations],
+            positional: Some(([pos.start_cost, pos.cost], pos.evaluations)),
             command,
         },
     })

@@ -58,7 +58,8 @@ fn compare_writes_summary_csv_and_figures() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("out/summary.json")).unwrap())
             .unwrap();
     let scenarios = summary["scenarios"].as_array().unwrap();
-    assert_eq!(scenarios.len(), 8);
+    assert_eq!(scenarios.len(), 10);
+    assert_eq!(summary["paper_scenarios"].as_array().unwrap().len(), 6);
     for s in scenarios {
         for key in [
             "name",
@@ -91,12 +92,21 @@ fn compare_writes_summary_csv_and_figures() {
     }
     // The comparisons: gains per law, claims with a verdict and a 95 % interval.
     let comparisons = &summary["comparisons"];
-    for name in ["matched_gains", "as_configured"] {
+    for (name, n) in [
+        ("matched_gains", 8),
+        ("as_configured", 8),
+        ("paper_settings", 10),
+    ] {
         let c = &comparisons[name];
         let gains = c["gains"].as_object().unwrap();
-        assert!(gains.contains_key("fuzzy_pi") && gains.len() == 2, "{c}");
+        assert!(
+            gains.contains_key("fuzzy_pi")
+                && gains.contains_key("fuzzy_pi_positional")
+                && gains.len() == 3,
+            "{c}"
+        );
         let claims = c["claims"].as_array().unwrap();
-        assert_eq!(claims.len(), 4, "{c}");
+        assert_eq!(claims.len(), n, "{c}");
         for claim in claims {
             let verdict = claim["verdict"].as_str().unwrap();
             assert!(
@@ -115,7 +125,11 @@ fn compare_writes_summary_csv_and_figures() {
     // The matched PI runs at the fuzzy PI's small-signal gains.
     let g = &comparisons["matched_gains"]["gains"];
     assert_eq!(g["pi_matched"], g["fuzzy_pi"]);
-    assert!(comparisons["tuned"].is_null() && comparisons["paper_settings"].is_null());
+    assert!(comparisons["tuned"].is_null());
+    // The paper's literal settings: Table 3's PI, k_ec 0.17 at equal integral gain.
+    let g = &comparisons["paper_settings"]["gains"];
+    assert_eq!(g["pi"]["kp"].as_f64().unwrap(), 0.65);
+    assert!((g["fuzzy_pi"]["kp"].as_f64().unwrap() - 5.7 * 0.17 / 0.1).abs() < 1e-9);
     assert!(summary["realtime_factor"].as_f64().unwrap() > 0.0);
     for f in [
         "pi_clean.csv",
@@ -128,6 +142,11 @@ fn compare_writes_summary_csv_and_figures() {
         "fig09_force_interference.svg",
         "fig10_branch_motion.svg",
         "fig11_branch_errors.svg",
+        "fig12_branch_forces.svg",
+        "fig13_pose.svg",
+        "fig_bode.svg",
+        "report.html",
+        "fuzzy_pi_positional_interference.csv",
     ] {
         let p = dir.join("out").join(f);
         assert!(
@@ -251,9 +270,13 @@ fn tune_then_compare_tuned() {
     let tuned_cmp = &summary["comparisons"]["tuned"];
     assert_eq!(
         tuned_cmp["claims"].as_array().unwrap().len(),
-        4,
+        8,
         "{tuned_cmp}"
     );
+    // The positional fuzzy PI runs at its own tuned gains.
+    let p = t.fuzzy_positional.as_ref().unwrap();
+    let pos = &tuned_cmp["gains"]["fuzzy_pi_positional"];
+    assert_eq!(pos["ki"].as_f64().unwrap(), p.k_fi * p.k_e);
     let pi = &tuned_cmp["gains"]["pi"];
     assert_eq!(pi["kp"].as_f64().unwrap(), t.force_pi.kp);
     assert_eq!(pi["ki"].as_f64().unwrap(), t.force_pi.ki);
@@ -283,7 +306,17 @@ fn sweep_writes_bands() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("out/sweeps.json")).unwrap())
             .unwrap();
     let points = json["points"].as_array().unwrap();
-    assert_eq!(points.len(), (5 + 5 + 6 + 5 + 6) * 3);
+    assert_eq!(points.len(), (5 + 5 + 6 + 5 + 6 + 2) * 4);
+    // The rule-base sweep runs the symmetric Table 1 at level 1: the fuzzy PI moves, the PI not.
+    let at = |law: &str, level: f64| {
+        points
+            .iter()
+            .find(|p| p["kind"] == "rule_base" && p["law"] == law && p["level"] == level)
+            .map(|p| p["rms_n"].as_f64().unwrap())
+            .unwrap()
+    };
+    assert_ne!(at("fuzzy_pi", 0.0), at("fuzzy_pi", 1.0));
+    assert_eq!(at("pi", 0.0), at("pi", 1.0));
     for p in points {
         let (lo, v, hi) = (
             p["ci95"][0].as_f64().unwrap(),
@@ -298,4 +331,93 @@ fn sweep_writes_bands() {
             "{f}"
         );
     }
+}
+
+/// The first headless browser found on the PATH (Debian's `chromium`, or Chrome).
+fn browser() -> Option<&'static str> {
+    [
+        "chromium",
+        "chromium-browser",
+        "google-chrome",
+        "google-chrome-stable",
+    ]
+    .into_iter()
+    .find(|b| {
+        Command::new(b)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    })
+}
+
+/// `report.html` renders in a real headless browser: every figure it embeds loads (the page's
+/// own script counts them into its title), and the verdict tables are there. Skipped, saying
+/// so, where no browser is installed (`.ci/run` installs Debian's chromium).
+#[test]
+fn report_renders_in_a_headless_browser() {
+    let (dir, config_path) = short_config("report", 0.3);
+    let out = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
+        .args(["compare", "--seeds", "2", "--config"])
+        .arg(&config_path)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    succeeded(&out);
+    let report = dir.join("out/report.html");
+    let html = std::fs::read_to_string(&report).unwrap();
+    // Self-contained: nothing fetched from elsewhere.
+    assert!(!html.contains("http://") && !html.contains("https://"));
+    assert!(
+        !html.contains("src=\"fig"),
+        "a figure is linked, not embedded"
+    );
+    let figures = robot_6pus_upu::figures::FIGURES.len() - 1; // no sweep run here
+    assert_eq!(html.matches("<img ").count(), figures);
+    let Some(browser) = browser() else {
+        eprintln!("skipped: no headless browser on the PATH (apt-get install chromium)");
+        return;
+    };
+    let url = format!("file://{}", report.canonicalize().unwrap().display());
+    let dom = Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--virtual-time-budget=10000",
+            "--dump-dom",
+        ])
+        .arg(&url)
+        .output()
+        .unwrap();
+    assert!(
+        dom.status.success(),
+        "{}",
+        String::from_utf8_lossy(&dom.stderr)
+    );
+    let dom = String::from_utf8_lossy(&dom.stdout);
+    let want = format!("<title>rendered {figures} of {figures} figures</title>");
+    assert!(dom.contains(&want), "{}", &dom[..dom.len().min(400)]);
+    for section in [
+        "Matched small-signal gains",
+        "The paper's literal settings",
+        "Settings",
+    ] {
+        assert!(dom.contains(section), "{section} missing");
+    }
+    let shot = dir.join("out/report.png");
+    let out = Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--window-size=1200,2000",
+        ])
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(&url)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    assert!(shot.metadata().map(|m| m.len() > 20_000).unwrap_or(false));
 }

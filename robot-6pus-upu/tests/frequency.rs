@@ -28,6 +28,17 @@ fn the_measured_loop_predicts_the_simulated_stability_limit() {
     let (p, s) = (r.predicted_kp_limit.unwrap(), r.simulated_kp_limit.unwrap());
     assert!((p - s).abs() <= 0.15 * s, "predicted {p}, simulated {s}");
     // Each law's loop, and the region's edge for several K_I.
-    assert_eq!(r.laws.len(), 3);
+    assert_eq!(r.laws.len(), 4);
+    // The positional fuzzy PI's default gains keep a gain margin (its derivative path is what
+    // limits it).
+    let (_, pos) = r
+        .laws
+        .iter()
+        .find(|(name, _)| name == "fuzzy_pi_positional")
+        .unwrap();
+    assert!(
+        pos.law.kd > 0.0 && pos.gain_margin_db.unwrap() > 6.0,
+        "{pos:?}"
+    );
     assert!(r.region.len() >= 5 && r.region.iter().all(|[_, kp]| *kp > 0.0));
 }

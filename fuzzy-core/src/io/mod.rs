@@ -105,10 +105,14 @@ impl Format {
 
 /// The rule bases this crate ships, by the name a configuration file gives them after
 /// `builtin:` (see [`read_named`]).
-pub const BUILTIN: &[(&str, &str)] = &[("paper_table1", yaml::PAPER_TABLE1)];
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("paper_table1", yaml::PAPER_TABLE1),
+    ("paper_table1_symmetric", yaml::PAPER_TABLE1_SYMMETRIC),
+];
 
 /// Reads the rule base a configuration file names: `builtin:NAME` for one this crate ships
-/// ([`BUILTIN`]: `builtin:paper_table1` is [`yaml::PAPER_TABLE1`]), else the file at that path,
+/// ([`BUILTIN`]: `builtin:paper_table1` is [`yaml::PAPER_TABLE1`],
+/// `builtin:paper_table1_symmetric` is [`yaml::PAPER_TABLE1_SYMMETRIC`]), else the file at that path,
 /// relative to `dir` (the configuration's folder) unless absolute, in the format its extension
 /// says.
 ///

@@ -16,6 +16,22 @@ use alloc::vec::Vec;
 /// ```
 pub const PAPER_TABLE1: &str = include_str!("../../rule-bases/paper_table1.yaml");
 
+/// [`PAPER_TABLE1`] made odd-symmetric, `U(-E, -EC) = -U(E, EC)`, at its two asymmetric cells
+/// (column E = NS: NS where EC = PM, NM where EC = PB; the table prints Z and NS there), as
+/// `rule-bases/paper_table1_symmetric.yaml`.
+///
+/// ```
+/// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1_SYMMETRIC)?;
+/// let (mut out, mut s) = ([0.0], engine.scratch());
+/// engine.evaluate(&[1.5, -2.5], &mut out, &mut s)?;
+/// let u = out[0];
+/// engine.evaluate(&[-1.5, 2.5], &mut out, &mut s)?;
+/// assert!((u + out[0]).abs() < 1e-12);
+/// # Ok::<(), fuzzy_core::Error>(())
+/// ```
+pub const PAPER_TABLE1_SYMMETRIC: &str =
+    include_str!("../../rule-bases/paper_table1_symmetric.yaml");
+
 /// The largest YAML document accepted (bounds time and memory on hostile input).
 pub const MAX_BYTES: usize = 16 << 20;
 
@@ -170,6 +186,43 @@ mod tests {
     use alloc::vec::Vec;
 
     const REFERENCE: &str = include_str!("yaml.md");
+
+    /// The symmetric variant differs from Table 1 at exactly its two asymmetric cells, and its
+    /// surface is odd on a grid over the universes (the printed one is not).
+    #[test]
+    fn symmetric_table1_is_odd_and_two_cells_apart() {
+        let printed = parse(PAPER_TABLE1).unwrap();
+        let symmetric = parse(PAPER_TABLE1_SYMMETRIC).unwrap();
+        let (a, b) = (
+            &printed.rules.tables[0].cells,
+            &symmetric.rules.tables[0].cells,
+        );
+        let mut differ = Vec::new();
+        for (r, (ra, rb)) in a.iter().zip(b).enumerate() {
+            for (c, (x, y)) in ra.iter().zip(rb).enumerate() {
+                if x != y {
+                    differ.push((r, c));
+                }
+            }
+        }
+        assert_eq!(differ, [(5, 2), (6, 2)]);
+        let odd_error = |text: &str| {
+            let e = crate::Engine::from_yaml_str(text).unwrap();
+            let (mut u, mut v, mut s) = ([0.0], [0.0], e.scratch());
+            let mut worst = 0.0f64;
+            for i in 0..=24 {
+                for j in 0..=24 {
+                    let (x, y) = (-6.0 + 0.5 * i as f64, -6.0 + 0.5 * j as f64);
+                    e.evaluate(&[x, y], &mut u, &mut s).unwrap();
+                    e.evaluate(&[-x, -y], &mut v, &mut s).unwrap();
+                    worst = worst.max((u[0] + v[0]).abs());
+                }
+            }
+            worst
+        };
+        assert!(odd_error(PAPER_TABLE1_SYMMETRIC) < 1e-9);
+        assert!(odd_error(PAPER_TABLE1) > 0.1);
+    }
 
     /// A place is said once, and a number beyond f64 is called so (reliability F12).
     #[test]

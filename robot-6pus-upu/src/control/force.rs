@@ -22,8 +22,11 @@ pub enum ForceLaw {
     /// A PI at the fuzzy PI's small-signal gains (`gain_factor` times Table 3's): the fair
     /// comparison, where the two differ only by the rule base's nonlinearity.
     PiMatched,
-    /// The fuzzy PI over the paper's rule base.
+    /// The fuzzy PI over the paper's rule base (incremental: eqs. 22-23).
     FuzzyPi,
+    /// The positional fuzzy PI over the same rule base (eq. 25 corrected:
+    /// `u_F = k_fp F + k_fi integral(F dt)`, `control.fuzzy_positional`).
+    FuzzyPiPositional,
 }
 
 impl ForceLaw {
@@ -32,14 +35,40 @@ impl ForceLaw {
     /// `K_I = gain_factor K_FI` and `K_P = K_I k_ec / k_e` (the surface's two slopes at the
     /// origin are equal for Table 1: robot-6pus-upu/MODEL.md 7.2), and the matched PI runs at
     /// those; none for feedforward.
+    /// The positional fuzzy PI's are `K_P = k_fp k_e + k_fi k_ec` and `K_I = k_fi k_e` (it also
+    /// has a derivative gain: [`ForceLaw::small_signal_kd`]).
     pub fn small_signal_gains(self, cfg: &Config) -> Option<(f64, f64)> {
         let (kp, ki) = (cfg.control.force_pi.kp, cfg.control.force_pi.ki);
         let f = &cfg.control.fuzzy;
         let ki_eq = f.gain_factor * ki;
+        let p = &cfg.control.fuzzy_positional;
         match self {
             ForceLaw::Feedforward => None,
             ForceLaw::Pi => Some((kp, ki)),
             ForceLaw::PiMatched | ForceLaw::FuzzyPi => Some((ki_eq * f.k_ec / f.k_e, ki_eq)),
+            ForceLaw::FuzzyPiPositional => Some((p.k_fp * p.k_e + p.k_fi * p.k_ec, p.k_fi * p.k_e)),
+        }
+    }
+
+    /// The small-signal derivative gain `K_D` (N s/N): `k_fp k_ec` for the positional fuzzy
+    /// PI, 0 for the others.
+    pub fn small_signal_kd(self, cfg: &Config) -> f64 {
+        let p = &cfg.control.fuzzy_positional;
+        match self {
+            ForceLaw::FuzzyPiPositional => p.k_fp * p.k_ec,
+            ForceLaw::Feedforward | ForceLaw::Pi | ForceLaw::PiMatched | ForceLaw::FuzzyPi => 0.0,
+        }
+    }
+
+    /// The law's name in the outputs (`feedforward`, `pi`, `pi_matched`, `fuzzy_pi`,
+    /// `fuzzy_pi_positional`).
+    pub fn name(self) -> &'static str {
+        match self {
+            ForceLaw::Feedforward => "feedforward",
+            ForceLaw::Pi => "pi",
+            ForceLaw::PiMatched => "pi_matched",
+            ForceLaw::FuzzyPi => "fuzzy_pi",
+            ForceLaw::FuzzyPiPositional => "fuzzy_pi_positional",
         }
     }
 }
@@ -59,6 +88,64 @@ enum Feedback {
     None,
     Pi(Pi),
     Fuzzy(Box<FuzzyPi>),
+}
+
+/// The fuzzy PI of `law` (incremental or positional) over `rule_base`, its output `U`
+/// normalised to slope 1 at the origin so that the gains are those of robot-6pus-upu/MODEL.md 7.2.
+fn fuzzy_law(
+    cfg: &Config,
+    law: ForceLaw,
+    rule_base: Option<&fuzzy_core::Engine>,
+) -> Result<FuzzyPi> {
+    let engine = rule_base
+        .ok_or_else(|| Error::Config("the fuzzy PI needs a rule base".into()))?
+        .clone();
+    let slope = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
+        .map_err(|e| Error::Config(format!("control.fuzzy.rule_base: {e}")))?
+        .k1
+        .abs();
+    // The gains below divide by the slope: a flat surface has no gain to match.
+    if !(slope.is_finite() && slope > 0.0) {
+        return Err(Error::Config(format!(
+            "control.fuzzy.rule_base: the surface's slope dU/dE at (0, 0) is {slope}, \
+             but the fuzzy PI's gain is set by it (robot-6pus-upu/MODEL.md 7.2): it \
+             must be finite and non-zero, as a rule base over E and EC centred on 0 has"
+        )));
+    }
+    let ts = cfg.control.sample_time;
+    let f = &cfg.control.fuzzy;
+    let (k_e, k_ec, form) = match law {
+        ForceLaw::FuzzyPiPositional => {
+            // u_F = k_fp U + k_fi integral(U dt) with U = -F / |slope|.
+            let p = &cfg.control.fuzzy_positional;
+            let form = Form::Positional {
+                k_fp: -p.k_fp / slope,
+                k_fi: -p.k_fi / slope,
+            };
+            (p.k_e, p.k_ec, form)
+        }
+        ForceLaw::FuzzyPi | ForceLaw::Feedforward | ForceLaw::Pi | ForceLaw::PiMatched => {
+            // u'_F = G k_du U with U = -F / |slope| (so that dU/dE = 1 at the origin) and
+            // G = factor K_FI / (k_du k_e): K_I,eq = G k_du k_e = factor K_FI and
+            // K_P,eq = G k_du k_ec = factor K_FP, equal linearisation with the PI for
+            // factor 1 (robot-6pus-upu/MODEL.md 7.2). The slope divides once, in U.
+            let g = f.gain_factor * cfg.control.force_pi.ki / (f.k_du * f.k_e);
+            let k_du = -g * f.k_du * ts / slope;
+            (f.k_e, f.k_ec, Form::Incremental { k_du })
+        }
+    };
+    let fc = FuzzyPiConfig {
+        k_e,
+        k_ec,
+        form,
+        ts,
+        error_sign: ErrorSign::SetpointMinusMeasurement,
+        rate: Rate::PerSecond,
+        ec_filter: (f.ec_filter > 0.0).then_some(f.ec_filter),
+        limits: Limits::NONE,
+        initial_output: 0.0,
+    };
+    FuzzyPi::new(engine, fc).map_err(config)
 }
 
 /// The force-controlled branch.
@@ -97,41 +184,8 @@ impl ForceBranch {
                     .unwrap_or((cfg.control.force_pi.kp, cfg.control.force_pi.ki));
                 Feedback::Pi(Pi::new(kp, ki, ts, Limits::NONE).map_err(config)?)
             }
-            ForceLaw::FuzzyPi => {
-                let engine = rule_base
-                    .ok_or_else(|| Error::Config("the fuzzy PI needs a rule base".into()))?
-                    .clone();
-                let slope = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
-                    .map_err(|e| Error::Config(format!("control.fuzzy.rule_base: {e}")))?
-                    .k1
-                    .abs();
-                // The gain G_du below divides by the slope: a flat surface has no gain to match.
-                if !(slope.is_finite() && slope > 0.0) {
-                    return Err(Error::Config(format!(
-                        "control.fuzzy.rule_base: the surface's slope dU/dE at (0, 0) is {slope}, \
-                         but the fuzzy PI's gain is set by it (robot-6pus-upu/MODEL.md 7.2): it \
-                         must be finite and non-zero, as a rule base over E and EC centred on 0 has"
-                    )));
-                }
-                let f = &cfg.control.fuzzy;
-                // u'_F = G k_du U with U = -F / |slope| (so that dU/dE = 1 at the origin) and
-                // G = factor K_FI / (k_du k_e): K_I,eq = G k_du k_e = factor K_FI and
-                // K_P,eq = G k_du k_ec = factor K_FP, equal linearisation with the PI for
-                // factor 1 (robot-6pus-upu/MODEL.md 7.2). The slope divides once, in U.
-                let g = f.gain_factor * cfg.control.force_pi.ki / (f.k_du * f.k_e);
-                let k_du = -g * f.k_du * ts / slope;
-                let fc = FuzzyPiConfig {
-                    k_e: f.k_e,
-                    k_ec: f.k_ec,
-                    form: Form::Incremental { k_du },
-                    ts,
-                    error_sign: ErrorSign::SetpointMinusMeasurement,
-                    rate: Rate::PerSecond,
-                    ec_filter: (f.ec_filter > 0.0).then_some(f.ec_filter),
-                    limits: Limits::NONE,
-                    initial_output: 0.0,
-                };
-                Feedback::Fuzzy(Box::new(FuzzyPi::new(engine, fc).map_err(config)?))
+            ForceLaw::FuzzyPi | ForceLaw::FuzzyPiPositional => {
+                Feedback::Fuzzy(Box::new(fuzzy_law(cfg, law, rule_base)?))
             }
         };
         let mut nominal_robot = cfg.robot.clone();
@@ -231,5 +285,36 @@ mod tests {
         assert!((k2 - kp).abs() <= 1e-3 * kp, "K_P {k2} against {kp}");
         let (mp, mi) = ForceLaw::PiMatched.small_signal_gains(&cfg).unwrap();
         assert!((mp - kp).abs() <= 1e-12 && (mi - ki).abs() <= 1e-12);
+    }
+
+    /// The positional fuzzy PI's small-signal gains, as its controller's own surface slopes
+    /// give them, are the ones it reports: `K_I = k_fi k_e`, `K_P = k_fp k_e + k_fi k_ec`,
+    /// `K_D = k_fp k_ec`.
+    #[test]
+    fn positional_gains_are_its_linearisation() {
+        let cfg = Config::default_config().unwrap();
+        let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
+        let branch = ForceBranch::new(&cfg, ForceLaw::FuzzyPiPositional, Some(&engine)).unwrap();
+        let Feedback::Fuzzy(fz) = &branch.feedback else {
+            panic!("not a fuzzy PI");
+        };
+        let c = fz.config();
+        let Form::Positional { k_fp, k_fi } = c.form else {
+            panic!("not positional");
+        };
+        let g = fuzzy_pi::linearize::local_gains(fz.engine(), 0.0, 0.0).unwrap();
+        let (p, d) = (g.k1 * c.k_e, g.k2 * c.k_ec);
+        let (kp, ki) = ForceLaw::FuzzyPiPositional
+            .small_signal_gains(&cfg)
+            .unwrap();
+        let kd = ForceLaw::FuzzyPiPositional.small_signal_kd(&cfg);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-3 * b.abs();
+        assert!(close(k_fi * p, ki), "K_I {} against {ki}", k_fi * p);
+        assert!(
+            close(k_fp * p + k_fi * d, kp),
+            "K_P {} against {kp}",
+            k_fp * p + k_fi * d
+        );
+        assert!(close(k_fp * d, kd), "K_D {} against {kd}", k_fp * d);
     }
 }
