@@ -100,14 +100,7 @@ pub fn closed_loop(
         (LoopForm::Pi, Time::Discrete { ts }) => {
             // z = [x(k); u(k-1); e(k-1)], u(k) = u(k-1) + g e(k) - K2 e(k-1), g = K1 Ts + K2:
             // the integrator is the command itself.
-            let g = k1 * ts + k2;
-            let pi = Taps {
-                a0: g,
-                a1: -k2,
-                b0: g,
-                b1: -k2,
-            };
-            taps_loop(plant, pi, ts)
+            taps_loop(plant, Taps::pi(k1, k2, ts), ts)
         }
     }
 }
@@ -129,9 +122,29 @@ pub struct Taps {
     pub b1: f64,
 }
 
+impl Taps {
+    /// The discrete PI `u(k) = u(k-1) + (K1 Ts + K2) e(k) - K2 e(k-1)` (`K1` the integral
+    /// gain, `K2` the proportional one): `a = b = (K1 Ts + K2, -K2)`.
+    pub fn pi(k1: f64, k2: f64, ts: f64) -> Taps {
+        let g = k1 * ts + k2;
+        Taps {
+            a0: g,
+            a1: -k2,
+            b0: g,
+            b1: -k2,
+        }
+    }
+}
+
 /// The closed-loop matrix of `plant` (zero-order hold, sample time `ts`) under the controller
 /// `taps`, on the state `z = [x(k); i(k-1); e(k-1)]` (the reference 0).
 pub fn taps_loop(plant: &StateSpace, taps: Taps, ts: f64) -> Result<DMatrix<f64>> {
+    sampled_taps_loop(&plant.zoh(ts)?, taps)
+}
+
+/// [`taps_loop`] on a plant already sampled: `d` is `x(k+1) = A x(k) + B u(k)`,
+/// `y(k) = C x(k)` (for example a model identified from a measured frequency response).
+pub fn sampled_taps_loop(d: &StateSpace, taps: Taps) -> Result<DMatrix<f64>> {
     let Taps { a0, a1, b0, b1 } = taps;
     if ![a0, a1, b0, b1].iter().all(|v| v.is_finite()) {
         return Err(Error::Parameter {
@@ -139,8 +152,7 @@ pub fn taps_loop(plant: &StateSpace, taps: Taps, ts: f64) -> Result<DMatrix<f64>
             message: format!("must be finite, got {taps:?}"),
         });
     }
-    let d = plant.zoh(ts)?;
-    let n = plant.order();
+    let n = d.order();
     // e(k) = -C x(k); x(k+1) = A x + B u(k); i(k) = i(k-1) + b0 e(k) + b1 e(k-1).
     let mut phi = DMatrix::zeros(n + 2, n + 2);
     phi.view_mut((0, 0), (n, n))

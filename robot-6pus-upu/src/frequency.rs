@@ -415,6 +415,11 @@ pub struct FrequencyResponse {
     pub region: Vec<[f64; 2]>,
     /// The plant measured.
     pub plant: Vec<Point>,
+    /// The plant identified as a sampled state-space model, and the PI's stability limit and
+    /// region fuzzy-pi's sampled-loop analysis finds on it ([`crate::loop_model`]).
+    pub loop_model: Option<crate::loop_model::LoopModel>,
+    /// Why the plant was not identified, if it was not (too few frequencies on a short run).
+    pub loop_model_error: Option<String>,
     /// The probe's amplitude (N).
     pub probe_amplitude_n: f64,
 }
@@ -458,10 +463,17 @@ pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyRespon
     })
     .collect();
     let pi = margins(&plant, Law::pi(kp, ki, None), ts);
-    let region = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]
+    let kis: Vec<f64> = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]
         .iter()
-        .filter_map(|f| {
-            let k = f * ki.max(1e-9);
+        .map(|f| f * ki.max(1e-9))
+        .collect();
+    let (loop_model, loop_model_error) = match crate::loop_model::identify(&plant, ts, ki, &kis) {
+        Ok(m) => (Some(m), None),
+        Err(e) => (None, Some(e.to_string())),
+    };
+    let region = kis
+        .iter()
+        .filter_map(|&k| {
             let l = Law::pi(1.0, k, None);
             margins(&plant, l, ts).predicted_kp_limit.map(|p| [k, p])
         })
@@ -475,6 +487,8 @@ pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyRespon
         laws,
         region,
         plant,
+        loop_model,
+        loop_model_error,
         probe_amplitude_n: AMPLITUDE,
     })
 }

@@ -179,10 +179,27 @@ pub fn write(dir: &Path, r: &Report) -> std::io::Result<PathBuf> {
             opt(m.predicted_kp_limit)
         );
     }
+    let model = r.run.frequency.loop_model.as_ref();
     let _ = writeln!(
         out,
-        "</table>\n<p>The PI's K<sub>P</sub> limit at its K<sub>I</sub>: predicted {} from the measured plant, simulated {}.</p>",
+        "</table>\n<p>The PI's K<sub>P</sub> limit at its K<sub>I</sub>: {} by the Nyquist criterion on the measured plant, {} by the eigenvalues of fuzzy-pi's sampled loop on the plant identified from it ({}), {} in the simulation.</p>",
         opt(r.run.frequency.predicted_kp_limit),
+        opt(model.and_then(|m| m.kp_limit)),
+        model.map_or_else(
+            || encode_text(
+                r.run
+                    .frequency
+                    .loop_model_error
+                    .as_deref()
+                    .unwrap_or("not identified")
+            )
+            .to_string(),
+            |m| format!(
+                "order {}, within {:.1} % of the measurement",
+                m.a.len(),
+                100.0 * m.fit_max_relative_error
+            )
+        ),
         opt(r.run.frequency.simulated_kp_limit)
     );
     out.push_str("<h2>Figures</h2>\n");

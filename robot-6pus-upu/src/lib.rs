@@ -53,6 +53,7 @@ mod error;
 pub mod figures;
 pub mod frequency;
 pub mod html;
+pub mod loop_model;
 pub mod model;
 pub mod params;
 pub mod report;

@@ -394,12 +394,29 @@ fn compare(
             opt(m.predicted_kp_limit, ""),
         );
     }
+    let model = frequency.loop_model.as_ref();
     println!(
-        "  the PI's K_P limit at K_I {:.2}: predicted {}, simulated {}",
+        "  the PI's K_P limit at K_I {:.2}: Nyquist on the measured plant {}, eigenvalues of fuzzy-pi's sampled loop on the identified plant {}, simulated {}",
         cfg.control.force_pi.ki,
         opt(frequency.predicted_kp_limit, ""),
+        opt(model.and_then(|m| m.kp_limit), ""),
         opt(frequency.simulated_kp_limit, "")
     );
+    match model {
+        Some(m) => println!(
+            "  (the plant identified as a sampled order-{} model: fit within {:.1} % at every frequency measured, poles within radius {:.3})",
+            m.a.len(),
+            100.0 * m.fit_max_relative_error,
+            m.pole_radius
+        ),
+        None => println!(
+            "  (the plant was not identified: {})",
+            frequency
+                .loop_model_error
+                .as_deref()
+                .unwrap_or("no reason given")
+        ),
+    }
     let simulated: f64 = outcomes
         .iter()
         .chain(&paper_outcomes)

@@ -27,6 +27,18 @@ fn the_measured_loop_predicts_the_simulated_stability_limit() {
     assert!(r.sensitivity_peak_db < 6.0);
     let (p, s) = (r.predicted_kp_limit.unwrap(), r.simulated_kp_limit.unwrap());
     assert!((p - s).abs() <= 0.15 * s, "predicted {p}, simulated {s}");
+    // The plant identified as a sampled state-space model: fuzzy-pi's sampled-loop analysis
+    // (closed-loop eigenvalues) finds the same limit as the Nyquist criterion on the
+    // measurement, and so the simulated one within 15 %.
+    let m = r.loop_model.as_ref().unwrap();
+    assert!(
+        m.fit_max_relative_error < 0.05 && m.pole_radius < 1.0,
+        "{m:?}"
+    );
+    let e = m.kp_limit.unwrap();
+    assert!((e - p).abs() <= 0.02 * p, "eigenvalues {e}, Nyquist {p}");
+    assert!((e - s).abs() <= 0.15 * s, "eigenvalues {e}, simulated {s}");
+    assert!(m.region.len() >= 5);
     // Each law's loop, and the region's edge for several K_I.
     assert_eq!(r.laws.len(), 4);
     // The positional fuzzy PI's default gains keep a gain margin (its derivative path is what
