@@ -20,6 +20,10 @@ pub struct Args {
     /// reported.
     #[arg(long, default_value_t = 10)]
     runs: usize,
+    /// Time `Engine::evaluate_batch` over all the points at once (columns in, columns out)
+    /// instead of one `evaluate` per point; the same numbers, bit for bit.
+    #[arg(long)]
+    batch: bool,
     #[command(flatten)]
     load: crate::load::Load,
 }
@@ -57,14 +61,30 @@ pub fn run(args: &Args) -> Result {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // The batch's columns, made before timing.
+    let n = points.rows.len();
+    let columns: Vec<Vec<f64>> = (0..engine.input_count())
+        .map(|i| points.rows.iter().map(|r| r[i]).collect())
+        .collect();
+    let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    let mut results = vec![vec![0.0; n]; engine.output_count()];
     for _ in 0..args.runs {
         bar.inc(1);
         let start = Instant::now();
-        for row in &points.rows {
-            let _ = engine.evaluate(row, &mut out, &mut scratch);
-            sink += out.first().copied().unwrap_or(0.0);
+        if args.batch {
+            let mut outputs: Vec<&mut [f64]> =
+                results.iter_mut().map(Vec::as_mut_slice).collect();
+            engine
+                .evaluate_batch(&inputs, &mut outputs, &mut scratch)
+                .map_err(|e| CliError::input(format!("{}: {e}", points.source)))?;
+            sink += results.first().and_then(|c| c.first()).copied().unwrap_or(0.0);
+        } else {
+            for row in &points.rows {
+                let _ = engine.evaluate(row, &mut out, &mut scratch);
+                sink += out.first().copied().unwrap_or(0.0);
+            }
         }
-        per_run.push(start.elapsed().as_nanos() as f64 / points.rows.len() as f64);
+        per_run.push(start.elapsed().as_nanos() as f64 / n as f64);
     }
     bar.finish_and_clear();
     std::hint::black_box(sink);
@@ -76,6 +96,7 @@ pub fn run(args: &Args) -> Result {
         "evaluations": points.rows.len() * args.runs,
         "points": points.rows.len(),
         "runs": args.runs,
+        "batch": args.batch,
         "ns_per_eval_min": per_run[0],
         "ns_per_eval_max": per_run[per_run.len() - 1],
     });

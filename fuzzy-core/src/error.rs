@@ -112,6 +112,14 @@ pub enum Error {
     /// An operation was asked of an engine that does not have the shape it needs.
     #[error("{0}")]
     Unsupported(String),
+    /// A batch evaluation failed at one of its points ([`crate::Engine::evaluate_batch`]).
+    #[error("point {} of the batch: {error}", point + 1)]
+    AtPoint {
+        /// 0-based index of the point (messages count from 1).
+        point: usize,
+        /// What went wrong there.
+        error: alloc::boxed::Box<Error>,
+    },
 }
 
 fn location_prefix(line: Option<usize>, column: Option<usize>) -> String {

@@ -51,6 +51,9 @@ pub struct Scratch {
     pub(super) rule_acts: Vec<f64>,
     /// The heap of rule indices the highest and lowest activation methods pick from.
     pub(super) rule_heap: Vec<u32>,
+    /// One point of a batch, and its outputs ([`Engine::evaluate_batch`]).
+    pub(super) point: Vec<f64>,
+    pub(super) point_out: Vec<f64>,
 }
 
 impl Engine {
@@ -85,6 +88,8 @@ impl Engine {
             previous: vec![f64::NAN; n_outputs],
             rule_acts: vec![0.0; n_rules],
             rule_heap: vec![0; n_rules],
+            point: vec![0.0; n_inputs],
+            point_out: vec![0.0; n_outputs],
         }
     }
 
