@@ -72,12 +72,15 @@ pub fn run(args: &Args) -> Result {
         bar.inc(1);
         let start = Instant::now();
         if args.batch {
-            let mut outputs: Vec<&mut [f64]> =
-                results.iter_mut().map(Vec::as_mut_slice).collect();
+            let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
             engine
                 .evaluate_batch(&inputs, &mut outputs, &mut scratch)
                 .map_err(|e| CliError::input(format!("{}: {e}", points.source)))?;
-            sink += results.first().and_then(|c| c.first()).copied().unwrap_or(0.0);
+            sink += results
+                .first()
+                .and_then(|c| c.first())
+                .copied()
+                .unwrap_or(0.0);
         } else {
             for row in &points.rows {
                 let _ = engine.evaluate(row, &mut out, &mut scratch);

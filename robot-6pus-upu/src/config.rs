@@ -156,7 +156,8 @@ pub struct Control {
     /// Fuzzy force PI.
     pub fuzzy: FuzzyForce,
     /// The positional fuzzy PI (the paper's eq. 25, corrected), over the same rule base and EC
-    /// filter as `fuzzy`; its defaults give the incremental one's small-signal gains.
+    /// filter as `fuzzy`; with the shipped configuration its defaults give the incremental one's
+    /// small-signal gains.
     #[serde(default)]
     pub fuzzy_positional: FuzzyPositional,
     /// Controller sample time (s).
@@ -321,7 +322,8 @@ impl Config {
         Ok(c)
     }
 
-    fn validate(&self) -> Result<()> {
+    /// Checks every number (finite, positive where it must be), naming the key.
+    pub fn validate(&self) -> Result<()> {
         self.robot.validate()?;
         let s = &self.servo;
         for (n, v) in [

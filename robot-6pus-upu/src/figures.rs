@@ -59,7 +59,7 @@ pub const FIGURES: [(&str, &str); 11] = [
     ),
     (
         "fig09_force_interference.svg",
-        "Fig. 9: branch 6's thrust with interference, one panel per law, and each law's error as a 50 ms moving RMS",
+        "Fig. 9: branch 6's thrust with interference under the PI and the fuzzy PI, a panel each, and every law's error as a 50 ms moving RMS",
     ),
     (
         "fig10_branch_motion.svg",
@@ -145,6 +145,11 @@ pub fn write_figures(
             ),
         ],
     )?;
+    let i = &cfg.interference;
+    let pi_title = format!(
+        "PI: branch-6 thrust with interference (process {} N at {} Hz, sensor {} N), seed 1",
+        i.process_sigma, i.process_bandwidth, i.sensor_sigma
+    );
     // 50 ms of samples: the error's envelope without the noise's spikes.
     let window = (0.05 / cfg.simulation.step).round().max(1.0) as usize;
     let error = |s: &Sample| s.f6_ref - s.f6;
@@ -153,7 +158,7 @@ pub fn write_figures(
         340,
         &[
             (
-                "PI: branch-6 thrust with interference (process 20 N at 20 Hz, sensor 5 N), seed 1",
+                &pi_title,
                 "time t [s]",
                 "thrust f6 [N]",
                 vec![
@@ -333,10 +338,7 @@ fn pose_figure(path: &Path, cfg: &crate::config::Config, run: Option<&Outcome>) 
         beside.draw_series([PathElement::new(hexagon(|v| (v.x, v.z)), c.stroke_width(2))])?;
         for (s, j) in sliders.iter().zip(&joints) {
             above.draw_series([PathElement::new(vec![(s.x, s.y), (j.x, j.y)], c.mix(0.6))])?;
-            beside.draw_series([
-                PathElement::new(vec![(s.x, s.z), (j.x, j.z)], c.mix(0.6)),
-                PathElement::new(vec![(s.x, s.z), (s.x, s.z)], c),
-            ])?;
+            beside.draw_series([PathElement::new(vec![(s.x, s.z), (j.x, j.z)], c.mix(0.6))])?;
             beside.draw_series([Circle::new((s.x, s.z), 4, c.filled())])?;
         }
         // The UPU leg, from the base's centre to the platform's.

@@ -241,7 +241,7 @@ fn unwrapped(values: impl Iterator<Item = C>) -> Vec<f64> {
     out
 }
 
-/// What the loop of a PI `(K_P, K_I)` with the measured plant gives.
+/// What the loop of a law (a PI, or a fuzzy PI near zero error) with the measured plant gives.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Margins {
     /// The controller.
@@ -407,14 +407,21 @@ pub struct FrequencyResponse {
     pub simulated_kp_limit: Option<f64>,
     /// The same limit predicted from the measured plant.
     pub predicted_kp_limit: Option<f64>,
-    /// Each law's small-signal loop (`pi`, `pi_matched`, `fuzzy_pi` near zero error: the
-    /// matched PI's gains, its proportional path through the EC filter).
+    /// Each law's small-signal loop ([`law_margins`]: `pi`, `pi_matched`, `fuzzy_pi` and
+    /// `fuzzy_pi_positional` near zero error, the fuzzy PIs' filtered paths through the EC
+    /// filter).
     pub laws: Vec<(String, Margins)>,
     /// The stability boundary at fixed `K_I`: `[K_I, smallest K_P > 0 with L = -1]` for the
     /// PI on the measured plant (the largest stable K_P where the loop is stable below it).
     pub region: Vec<[f64; 2]>,
     /// The plant measured.
     pub plant: Vec<Point>,
+    /// The laws at the paper's literal settings on the same measured plant (filled by
+    /// `compare`; the plant was measured under the configured position law, not the paper's
+    /// PID, which moves the mechanism differently). The paper's incremental fuzzy PI has a
+    /// small-signal K_P above the PI's limit: unstable near zero error, its loop is held only
+    /// by EC's saturation.
+    pub paper_laws: Vec<(String, Margins)>,
     /// The plant identified as a sampled state-space model, and the PI's stability limit and
     /// region fuzzy-pi's sampled-loop analysis finds on it ([`crate::loop_model`]).
     pub loop_model: Option<crate::loop_model::LoopModel>,
@@ -424,16 +431,14 @@ pub struct FrequencyResponse {
     pub probe_amplitude_n: f64,
 }
 
-/// The frequency response of `cfg`'s force loop: the plant at `n` frequencies (and the
-/// Nyquist one), each law's margins, the stable region's edge, and the simulated limit.
-pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyResponse> {
-    const AMPLITUDE: f64 = 2.0;
+/// Each law's small-signal loop on `plant` under `cfg` (the laws' own gains, the fuzzy PIs'
+/// filtered paths through the configured EC filter). For the positional fuzzy PI the
+/// predicted limit is left out: it would scale only its filtered proportional path.
+pub fn law_margins(cfg: &Config, plant: &[Point]) -> Vec<(String, Margins)> {
     let ts = cfg.control.sample_time;
-    let plant = plant(cfg, &frequencies(cfg, n), AMPLITUDE, threads)?;
-    let (kp, ki) = (cfg.control.force_pi.kp, cfg.control.force_pi.ki);
     let f = cfg.control.fuzzy.ec_filter;
-    let p = &cfg.control.fuzzy_positional;
-    let laws: Vec<(String, Margins)> = [
+    let filter = (f > 0.0).then_some(f);
+    [
         ForceLaw::Pi,
         ForceLaw::PiMatched,
         ForceLaw::FuzzyPi,
@@ -441,27 +446,39 @@ pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyRespon
     ]
     .iter()
     .filter_map(|&law| {
-        let (kp, ki) = law.small_signal_gains(cfg)?;
-        // Only the fuzzy PIs filter their EC (the proportional path near zero error).
-        let filter = (f > 0.0).then_some(f);
+        let g = law.small_signal(cfg)?;
+        // The PIs' proportional path is direct, the fuzzy PI's filtered: either is the `kp`
+        // the predicted limit scales.
         let l = match law {
-            ForceLaw::FuzzyPi => Law::pi(kp, ki, filter),
-            // K_P = k_fp k_e (direct) + k_fi k_ec (through the filter).
+            ForceLaw::Pi | ForceLaw::PiMatched | ForceLaw::Feedforward => {
+                Law::pi(g.kp_direct, g.ki, None)
+            }
+            ForceLaw::FuzzyPi => Law::pi(g.kp_filtered, g.ki, filter),
             ForceLaw::FuzzyPiPositional => Law {
-                kp: p.k_fi * p.k_ec,
-                ki,
+                kp: g.kp_filtered,
+                ki: g.ki,
                 ec_filter: filter,
-                kp_direct: p.k_fp * p.k_e,
-                kd: law.small_signal_kd(cfg),
+                kp_direct: g.kp_direct,
+                kd: g.kd,
             },
-            ForceLaw::Pi | ForceLaw::PiMatched | ForceLaw::Feedforward => Law::pi(kp, ki, None),
         };
-        Some((
-            crate::report::law_name(law).to_string(),
-            margins(&plant, l, ts),
-        ))
+        let mut m = margins(plant, l, ts);
+        if law == ForceLaw::FuzzyPiPositional {
+            m.predicted_kp_limit = None;
+        }
+        Some((law.name().to_string(), m))
     })
-    .collect();
+    .collect()
+}
+
+/// The frequency response of `cfg`'s force loop: the plant at `n` frequencies (and the
+/// Nyquist one), each law's margins, the stable region's edge, and the simulated limit.
+pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyResponse> {
+    const AMPLITUDE: f64 = 2.0;
+    let ts = cfg.control.sample_time;
+    let plant = plant(cfg, &frequencies(cfg, n), AMPLITUDE, threads)?;
+    let (kp, ki) = (cfg.control.force_pi.kp, cfg.control.force_pi.ki);
+    let laws = law_margins(cfg, &plant);
     let pi = margins(&plant, Law::pi(kp, ki, None), ts);
     let kis: Vec<f64> = [0.0, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]
         .iter()
@@ -487,6 +504,7 @@ pub fn analyse(cfg: &Config, n: usize, threads: usize) -> Result<FrequencyRespon
         laws,
         region,
         plant,
+        paper_laws: Vec::new(),
         loop_model,
         loop_model_error,
         probe_amplitude_n: AMPLITUDE,

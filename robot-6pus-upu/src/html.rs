@@ -6,7 +6,7 @@ use crate::figures::FIGURES;
 use crate::report::{Claim, Comparison, Comparisons, Run};
 use crate::scenario::Outcome;
 use base64::Engine as _;
-use html_escape::encode_text;
+use html_escape::{encode_double_quoted_attribute, encode_text};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -24,9 +24,10 @@ pub struct Report<'a> {
 fn figure(path: &Path, caption: &str) -> String {
     match std::fs::read(path) {
         Ok(bytes) => format!(
-            "<figure><img alt=\"{c}\" src=\"data:image/svg+xml;base64,{}\"><figcaption>{c}</figcaption></figure>\n",
+            "<figure><img alt=\"{}\" src=\"data:image/svg+xml;base64,{}\"><figcaption>{}</figcaption></figure>\n",
+            encode_double_quoted_attribute(caption),
             base64::engine::general_purpose::STANDARD.encode(bytes),
-            c = encode_text(caption)
+            encode_text(caption)
         ),
         Err(_) => format!(
             "<p class=\"missing\">{} ({}: not written)</p>\n",
@@ -179,6 +180,20 @@ pub fn write(dir: &Path, r: &Report) -> std::io::Result<PathBuf> {
             opt(m.predicted_kp_limit)
         );
     }
+    for (name, m) in &r.run.frequency.paper_laws {
+        let _ = writeln!(
+            out,
+            "<tr><td>{} (paper's literal settings)</td><td>{:.2}, {:.2}, {:.4}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
+            encode_text(name),
+            m.law.kp + m.law.kp_direct,
+            m.law.ki,
+            m.law.kd,
+            opt(m.gain_margin_db),
+            opt(m.phase_margin_deg),
+            m.sensitivity_peak_db,
+            opt(m.predicted_kp_limit)
+        );
+    }
     let model = r.run.frequency.loop_model.as_ref();
     let _ = writeln!(
         out,
@@ -210,9 +225,9 @@ pub fn write(dir: &Path, r: &Report) -> std::io::Result<PathBuf> {
                 None => {
                     let _ = writeln!(
                         out,
-                        "<p class=\"missing\">{}: not run (<code>robot-6pus-upu sweep --out {}</code> writes it, then run compare again).</p>",
+                        "<p class=\"missing\">{}: not shown: {}.</p>",
                         encode_text(caption),
-                        encode_text(&dir.join("sweeps").display().to_string())
+                        encode_text(r.run.sweeps_note.unwrap_or("no sweep found"))
                     );
                     continue;
                 }

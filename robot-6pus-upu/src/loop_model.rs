@@ -34,7 +34,8 @@ pub struct LoopModel {
     pub pole_radius: f64,
     /// The PI's `K_P` limit at the configured `K_I`, from the closed loop's eigenvalues.
     pub kp_limit: Option<f64>,
-    /// `[K_I, K_P limit]` along the stability boundary (`K_I > 0`: at 0 the PI's integrator
+    /// `[K_I, K_P limit]` along the stability boundary (a limit of 0: unstable at any `K_P`;
+    /// `K_I > 0`: at 0 the PI's integrator
     /// is a pole on the unit circle, marginal whatever `K_P`).
     pub region: Vec<[f64; 2]>,
 }
@@ -113,11 +114,12 @@ fn stable(model: &StateSpace, kp: f64, ki: f64, ts: f64) -> bool {
 }
 
 /// The smallest `K_P > 0` at `ki` where the identified loop turns unstable (scanned in steps
-/// of 2 % up to `kp_max`, then bisected), `None` if it stays stable up to `kp_max`.
+/// of 2 % up to `kp_max`, then bisected): 0 if it is unstable already at `K_P = 0.001`,
+/// `None` if it stays stable up to `kp_max`.
 fn kp_limit(model: &StateSpace, ki: f64, ts: f64, kp_max: f64) -> Option<f64> {
     let mut lo = 1e-3;
     if !stable(model, lo, ki, ts) {
-        return None;
+        return Some(0.0);
     }
     let mut hi = lo;
     while stable(model, hi, ki, ts) {
@@ -165,6 +167,14 @@ pub fn identify(plant: &[Point], ts: f64, ki: f64, kis: &[f64]) -> Result<LoopMo
         .iter()
         .map(|z| z.norm())
         .fold(0.0, f64::max);
+    // The plant is measured open loop, under feedforward: a model with a pole on or outside
+    // the unit circle is a bad fit, not the plant.
+    if !(pole_radius < 1.0) {
+        return Err(Error::Config(format!(
+            "identifying the force loop's plant: the order-{ORDER} model has a pole of modulus \
+             {pole_radius}, not inside the unit circle"
+        )));
+    }
     const KP_MAX: f64 = 1e3;
     Ok(LoopModel {
         kp_limit: kp_limit(&model, ki, ts, KP_MAX),
@@ -184,7 +194,8 @@ mod tests {
     use super::*;
 
     /// A known sampled plant is identified back from its own frequency response, and the
-    /// eigenvalue limit agrees with the closed loop's characteristic polynomial.
+    /// eigenvalue limit agrees with the Nyquist criterion on the same response
+    /// (`frequency::margins`, which knows nothing of state space).
     #[test]
     fn identifies_a_known_plant() {
         let ts = 5e-4;
@@ -208,8 +219,13 @@ mod tests {
         }
         assert!(m.pole_radius < 1.0);
         let limit = m.kp_limit.unwrap();
-        let model = state_space(&a, &b).unwrap();
-        assert!(stable(&model, 0.99 * limit, 5.7, ts));
-        assert!(!stable(&model, 1.01 * limit, 5.7, ts));
+        let nyquist =
+            crate::frequency::margins(&points, crate::frequency::Law::pi(1.0, 5.7, None), ts)
+                .predicted_kp_limit
+                .unwrap();
+        assert!(
+            (limit - nyquist).abs() <= 0.01 * nyquist,
+            "eigenvalues {limit}, Nyquist {nyquist}"
+        );
     }
 }

@@ -40,9 +40,10 @@ enum Command {
         #[arg(long)]
         tuned: Option<PathBuf>,
     },
-    /// Sweep the force error of the PI, the matched PI and the fuzzy PI against the process
-    /// disturbance's level, the sensor noise's level, the disturbance's bandwidth, the fuzzy
-    /// PI's EC filter and the gains (95% bands over seeds): sweeps.csv, fig_sweeps.svg and
+    /// Sweep the force error of the PI, the matched PI, the fuzzy PI and the positional fuzzy
+    /// PI against the process disturbance's level, the sensor noise's level, the
+    /// disturbance's bandwidth, the fuzzy PIs' EC filter, the gains and the rule base (Table 1
+    /// as printed and symmetric) (95% bands over seeds): sweeps.csv, fig_sweeps.svg and
     /// sweeps.json in DIR.
     Sweep {
         /// Output folder.
@@ -158,6 +159,8 @@ fn with_tuned(
     let t = robot_6pus_upu::tuning::Tuned::from_yaml(&text)
         .map_err(|e| format!("{}: {e}", p.display()))?;
     t.apply(&mut cfg);
+    cfg.validate()
+        .map_err(|e| format!("{}: the tuned gains: {e}", p.display()))?;
     Ok((cfg, Some(t)))
 }
 
@@ -184,7 +187,9 @@ fn sweep(
     bar.finish_and_clear();
     let files = robot_6pus_upu::sweep::write(out, &points)
         .map_err(|e| format!("{}: {e}", out.display()))?;
-    let json = serde_json::json!({ "points": points, "files": files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>() });
+    // The configuration is recorded (as its JSON text: numbers do not round-trip through a
+    // parse), so that `compare` uses this sweep only with it.
+    let json = serde_json::json!({ "points": points, "files": files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>(), "config": serde_json::to_string(&cfg).map_err(|e| e.to_string())? });
     std::fs::write(out.join("sweeps.json"), format!("{json:#}\n"))
         .map_err(|e| format!("{}: {e}", out.display()))?;
     println!(
@@ -195,7 +200,7 @@ fn sweep(
         println!(
             "{:<10} {:<12} {:>8} {:<2} {:>10.2} {:>10.2} .. {:<10.2}",
             p.kind,
-            robot_6pus_upu::report::law_name(p.law),
+            p.law.name(),
             format!("{}", p.level),
             p.unit,
             p.rms_n,
@@ -288,6 +293,9 @@ fn compare(
     })?;
     // The paper's literal settings, beside the configured ones.
     let paper = cfg.paper_settings();
+    paper
+        .validate()
+        .map_err(|e| format!("the paper's literal settings: {e}"))?;
     let paper_outcomes = scenario::run_all(
         &paper,
         &scenario::Scenario::PAPER,
@@ -300,8 +308,9 @@ fn compare(
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     // The force loop in the frequency domain: measured on the simulation, about 2 s.
-    let frequency = robot_6pus_upu::frequency::analyse(&cfg, 32, threads)
+    let mut frequency = robot_6pus_upu::frequency::analyse(&cfg, 32, threads)
         .map_err(|e| format!("frequency response: {e}"))?;
+    frequency.paper_laws = robot_6pus_upu::frequency::law_margins(&paper, &frequency.plant);
     robot_6pus_upu::frequency::write(out, &frequency, cfg.control.sample_time)
         .map_err(|e| format!("writing the frequency response: {e}"))?;
     print_table(&outcomes, &cfg);
@@ -309,7 +318,10 @@ fn compare(
         "\nAt the paper's literal settings (Table 3 as printed, its position PID without feedforward):"
     );
     print_table(&paper_outcomes, &paper);
-    let sweeps = robot_6pus_upu::sweep::found(&out.join("sweeps"));
+    let (sweeps, sweeps_note) = match robot_6pus_upu::sweep::found(&out.join("sweeps"), &cfg) {
+        Ok(files) => (files, None),
+        Err(why) => (Vec::new(), Some(why)),
+    };
     let run = report::Run {
         cfg: &cfg,
         outcomes: &outcomes,
@@ -318,6 +330,7 @@ fn compare(
         paper_outcomes: &paper_outcomes,
         frequency: &frequency,
         sweeps: &sweeps,
+        sweeps_note: sweeps_note.as_deref(),
         wall,
     };
     let (claims, comparisons) =
@@ -392,6 +405,20 @@ fn compare(
             opt(m.gain_crossover_hz, " Hz"),
             m.sensitivity_peak_db,
             opt(m.predicted_kp_limit, ""),
+        );
+    }
+    for (name, m) in &frequency.paper_laws {
+        println!(
+            "  at the paper's literal settings, {name:<19} (K_P {:.2}, K_I {:.2}, K_D {:.4}): gain margin {}{}",
+            m.law.kp + m.law.kp_direct,
+            m.law.ki,
+            m.law.kd,
+            opt(m.gain_margin_db, " dB"),
+            if m.gain_margin_db.is_some_and(|g| g < 0.0) {
+                " (unstable near zero error: held only by EC's saturation)"
+            } else {
+                ""
+            }
         );
     }
     let model = frequency.loop_model.as_ref();

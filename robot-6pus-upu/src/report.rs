@@ -138,6 +138,16 @@ fn title(law: ForceLaw) -> &'static str {
     }
 }
 
+/// Whether `a` and `b` have the same small-signal `(K_P, K_I)` under `cfg` (to 1e-9).
+fn same_gains(a: ForceLaw, b: ForceLaw, cfg: &crate::config::Config) -> bool {
+    match (a.small_signal_gains(cfg), b.small_signal_gains(cfg)) {
+        (Some((p1, i1)), Some((p2, i2))) => {
+            (p1 - p2).abs() <= 1e-9 * p2.abs() && (i1 - i2).abs() <= 1e-9 * i2.abs()
+        }
+        _ => false,
+    }
+}
+
 /// Every fuzzy law of `outcomes` against `pi` (a PI law), without and with interference.
 fn comparison(
     what: &'static str,
@@ -149,11 +159,16 @@ fn comparison(
     for law in std::iter::once(pi).chain(FUZZY_LAWS) {
         if let Some((kp, ki)) = law.small_signal_gains(cfg) {
             let kd = law.small_signal_kd(cfg);
-            gains.insert(controller(law), Gains { kp, ki, kd });
+            gains.insert(law.name(), Gains { kp, ki, kd });
         }
     }
     let mut claims = Vec::new();
     for fuzzy in FUZZY_LAWS {
+        // Against the matched PI, a fuzzy law counts only at the matched PI's K_P and K_I
+        // (the positional one is there by its defaults, not by construction).
+        if pi == ForceLaw::PiMatched && !same_gains(fuzzy, pi, cfg) {
+            continue;
+        }
         for interference in [false, true] {
             let (Some(f), Some(p)) = (
                 find(outcomes, fuzzy, interference),
@@ -229,7 +244,7 @@ pub fn comparisons(
 ) -> Comparisons {
     Comparisons {
         matched_gains: comparison(
-            "fuzzy PIs against a PI at the fuzzy PI's small-signal gains (only the rule base differs)",
+            "fuzzy PIs against a PI at the fuzzy PI's small-signal gains: only the rule base differs for the fuzzy PI; the positional one, judged here only when its K_P and K_I are those too, also has its derivative path",
             outcomes,
             ForceLaw::PiMatched,
             cfg,
@@ -266,15 +281,6 @@ struct Summary<'a> {
     realtime_factor: f64,
     simulated_seconds: f64,
     wall_seconds: f64,
-}
-
-/// A law's name in the outputs (`pi`, `pi_matched`, `fuzzy_pi`, `feedforward`).
-pub fn law_name(law: ForceLaw) -> &'static str {
-    controller(law)
-}
-
-fn controller(law: ForceLaw) -> &'static str {
-    law.name()
 }
 
 pub(crate) fn find(outcomes: &[Outcome], law: ForceLaw, interference: bool) -> Option<&Outcome> {
@@ -349,6 +355,8 @@ pub struct Run<'a> {
     pub frequency: &'a crate::frequency::FrequencyResponse,
     /// The sweep files found beside the outputs.
     pub sweeps: &'a [std::path::PathBuf],
+    /// Why there are none, if there are none.
+    pub sweeps_note: Option<&'a str>,
     /// Wall-clock seconds the runs took.
     pub wall: f64,
 }
@@ -373,7 +381,7 @@ pub fn write_summary<'a>(dir: &Path, run: &Run<'a>) -> std::io::Result<(Vec<Clai
             .iter()
             .map(|o| ScenarioSummary {
                 name: o.scenario.name(),
-                controller: controller(o.scenario.law),
+                controller: o.scenario.law.name(),
                 interference: o.scenario.interference,
                 seeds: o.seeds,
                 metrics: &o.metrics,

@@ -206,13 +206,31 @@ pub fn run(
     Ok(points)
 }
 
-/// The files [`write()`] and the `sweep` command write, as found in `dir`.
-pub fn found(dir: &Path) -> Vec<PathBuf> {
-    ["sweeps.csv", "fig_sweeps.svg", "sweeps.json"]
+/// The files [`write()`] and the `sweep` command write, as found in `dir`, if its
+/// `sweeps.json` says they were made with `cfg`; else why they are not used.
+pub fn found(dir: &Path, cfg: &Config) -> std::result::Result<Vec<PathBuf>, String> {
+    let json = dir.join("sweeps.json");
+    let text = std::fs::read_to_string(&json).map_err(|_| {
+        format!(
+            "no sweep in {} (`robot-6pus-upu sweep --out {}` makes one)",
+            dir.display(),
+            dir.display()
+        )
+    })?;
+    let recorded: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", json.display()))?;
+    let ours = serde_json::to_string(cfg).map_err(|e| e.to_string())?;
+    if recorded.get("config").and_then(|c| c.as_str()) != Some(ours.as_str()) {
+        return Err(format!(
+            "the sweep in {} was run with another configuration: run `robot-6pus-upu sweep` again with this one",
+            dir.display()
+        ));
+    }
+    Ok(["sweeps.csv", "fig_sweeps.svg", "sweeps.json"]
         .iter()
         .map(|f| dir.join(f))
         .filter(|p| p.is_file())
-        .collect()
+        .collect())
 }
 
 /// Writes `sweeps.csv` and `fig_sweeps.svg` into `dir`: the files written.
@@ -223,7 +241,7 @@ pub fn write(dir: &Path, points: &[Point]) -> std::io::Result<Vec<PathBuf>> {
         text += &format!(
             "{},{},{},{},{},{},{},{}\n",
             p.kind,
-            crate::report::law_name(p.law),
+            p.law.name(),
             p.level,
             p.unit,
             p.rms_n,
@@ -301,7 +319,7 @@ fn figure(path: &Path, points: &[Point]) -> fuzzy_core::plot::Plot {
             };
             chart
                 .draw_series(LineSeries::new(line(|p| p.rms_n), colour.stroke_width(2)))?
-                .label(crate::report::law_name(*law))
+                .label(law.name())
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
             for bound in [line(|p| p.ci95[0]), line(|p| p.ci95[1])] {
                 chart.draw_series(LineSeries::new(bound, colour.mix(0.35)))?;

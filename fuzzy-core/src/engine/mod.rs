@@ -260,7 +260,11 @@ impl Engine {
             .map(|c| c.len())
             .or_else(|| outputs.first().map(|c| c.len()))
             .unwrap_or(0);
-        for c in inputs.iter().map(|c| c.len()).chain(outputs.iter().map(|c| c.len())) {
+        for c in inputs
+            .iter()
+            .map(|c| c.len())
+            .chain(outputs.iter().map(|c| c.len()))
+        {
             if c != n {
                 return Err(Error::Arity {
                     what: "points in a column",
@@ -281,12 +285,10 @@ impl Engine {
             for (x, c) in point.iter_mut().zip(inputs) {
                 *x = c[k];
             }
-            let step = self
-                .fuzzify(&point, scratch)
-                .and_then(|()| {
-                    self.activate(scratch);
-                    self.defuzzify(&mut values, scratch)
-                });
+            let step = self.fuzzify(&point, scratch).and_then(|()| {
+                self.activate(scratch);
+                self.defuzzify(&mut values, scratch)
+            });
             if let Err(e) = step {
                 result = Err(Error::AtPoint {
                     point: k,

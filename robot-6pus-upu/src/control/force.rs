@@ -30,34 +30,53 @@ pub enum ForceLaw {
 }
 
 impl ForceLaw {
-    /// The small-signal gains `(K_P, K_I)` the law runs with under `cfg` (`u_F` in N, the
-    /// error in N): Table 3's for the PI; for the fuzzy PI near zero error
-    /// `K_I = gain_factor K_FI` and `K_P = K_I k_ec / k_e` (the surface's two slopes at the
-    /// origin are equal for Table 1: robot-6pus-upu/MODEL.md 7.2), and the matched PI runs at
-    /// those; none for feedforward.
-    /// The positional fuzzy PI's are `K_P = k_fp k_e + k_fi k_ec` and `K_I = k_fi k_e` (it also
-    /// has a derivative gain: [`ForceLaw::small_signal_kd`]).
-    pub fn small_signal_gains(self, cfg: &Config) -> Option<(f64, f64)> {
+    /// The law near zero error, path by path (`u_F` in N, the error in N): Table 3's PI for
+    /// the PI; for the fuzzy PI `K_I = gain_factor K_FI` and `K_P = K_I k_ec / k_e` through
+    /// the EC filter (the surface's two slopes at the origin are equal for Table 1:
+    /// robot-6pus-upu/MODEL.md 7.2), and the matched PI runs at those without a filter; for
+    /// the positional fuzzy PI `k_fp k_e` direct, `k_fi k_ec` through the filter,
+    /// `K_I = k_fi k_e` and `K_D = k_fp k_ec`; none for feedforward.
+    pub fn small_signal(self, cfg: &Config) -> Option<SmallSignal> {
         let (kp, ki) = (cfg.control.force_pi.kp, cfg.control.force_pi.ki);
         let f = &cfg.control.fuzzy;
         let ki_eq = f.gain_factor * ki;
         let p = &cfg.control.fuzzy_positional;
+        let pi = |kp, ki| SmallSignal {
+            kp_direct: kp,
+            kp_filtered: 0.0,
+            ki,
+            kd: 0.0,
+        };
         match self {
             ForceLaw::Feedforward => None,
-            ForceLaw::Pi => Some((kp, ki)),
-            ForceLaw::PiMatched | ForceLaw::FuzzyPi => Some((ki_eq * f.k_ec / f.k_e, ki_eq)),
-            ForceLaw::FuzzyPiPositional => Some((p.k_fp * p.k_e + p.k_fi * p.k_ec, p.k_fi * p.k_e)),
+            ForceLaw::Pi => Some(pi(kp, ki)),
+            ForceLaw::PiMatched => Some(pi(ki_eq * f.k_ec / f.k_e, ki_eq)),
+            ForceLaw::FuzzyPi => Some(SmallSignal {
+                kp_direct: 0.0,
+                kp_filtered: ki_eq * f.k_ec / f.k_e,
+                ki: ki_eq,
+                kd: 0.0,
+            }),
+            ForceLaw::FuzzyPiPositional => Some(SmallSignal {
+                kp_direct: p.k_fp * p.k_e,
+                kp_filtered: p.k_fi * p.k_ec,
+                ki: p.k_fi * p.k_e,
+                kd: p.k_fp * p.k_ec,
+            }),
         }
+    }
+
+    /// The small-signal gains `(K_P, K_I)` the law runs with under `cfg` (both proportional
+    /// paths of [`ForceLaw::small_signal`] together); none for feedforward.
+    pub fn small_signal_gains(self, cfg: &Config) -> Option<(f64, f64)> {
+        self.small_signal(cfg)
+            .map(|g| (g.kp_direct + g.kp_filtered, g.ki))
     }
 
     /// The small-signal derivative gain `K_D` (N s/N): `k_fp k_ec` for the positional fuzzy
     /// PI, 0 for the others.
     pub fn small_signal_kd(self, cfg: &Config) -> f64 {
-        let p = &cfg.control.fuzzy_positional;
-        match self {
-            ForceLaw::FuzzyPiPositional => p.k_fp * p.k_ec,
-            ForceLaw::Feedforward | ForceLaw::Pi | ForceLaw::PiMatched | ForceLaw::FuzzyPi => 0.0,
-        }
+        self.small_signal(cfg).map_or(0.0, |g| g.kd)
     }
 
     /// The law's name in the outputs (`feedforward`, `pi`, `pi_matched`, `fuzzy_pi`,
@@ -71,6 +90,20 @@ impl ForceLaw {
             ForceLaw::FuzzyPiPositional => "fuzzy_pi_positional",
         }
     }
+}
+
+/// A force law near zero error: `u_F = kp_direct e + kp_filtered e_f + K_I integral(e) +
+/// K_D de_f/dt`, `e_f` the error through the fuzzy PIs' EC filter (none for the PIs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SmallSignal {
+    /// Proportional gain on the error itself.
+    pub kp_direct: f64,
+    /// Proportional gain on the filtered error.
+    pub kp_filtered: f64,
+    /// Integral gain (1/s).
+    pub ki: f64,
+    /// Derivative gain (s), on the filtered error.
+    pub kd: f64,
 }
 
 /// A small sinusoid added to branch 6's force correction `u_F` (N) at every controller tick,
@@ -100,38 +133,55 @@ fn fuzzy_law(
     let engine = rule_base
         .ok_or_else(|| Error::Config("the fuzzy PI needs a rule base".into()))?
         .clone();
-    let slope = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
-        .map_err(|e| Error::Config(format!("control.fuzzy.rule_base: {e}")))?
-        .k1
-        .abs();
+    let g = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0)
+        .map_err(|e| Error::Config(format!("control.fuzzy.rule_base: {e}")))?;
+    // The signed slope dF/dE at the origin: U = F / slope has dU/dE = 1 whatever the rule
+    // base's sign (Table 1's slope is negative: it gives PB for E = NB).
+    let slope = g.k1;
     // The gains below divide by the slope: a flat surface has no gain to match.
-    if !(slope.is_finite() && slope > 0.0) {
+    if !(slope.is_finite() && slope != 0.0) {
         return Err(Error::Config(format!(
             "control.fuzzy.rule_base: the surface's slope dU/dE at (0, 0) is {slope}, \
              but the fuzzy PI's gain is set by it (robot-6pus-upu/MODEL.md 7.2): it \
              must be finite and non-zero, as a rule base over E and EC centred on 0 has"
         )));
     }
+    // The small-signal gains (ForceLaw::small_signal_gains) take dU/dEC = dU/dE, as Table 1
+    // has it: a rule base whose slopes differ would run at other gains than reported.
+    if !((g.k2 - g.k1).abs() <= 1e-3 * g.k1.abs()) {
+        return Err(Error::Config(format!(
+            "control.fuzzy.rule_base: the surface's slopes at (0, 0) differ (dU/dE {}, dU/dEC \
+             {}): the force laws' small-signal gains assume them equal (robot-6pus-upu/MODEL.md \
+             7.2), as Table 1 has them",
+            g.k1, g.k2
+        )));
+    }
     let ts = cfg.control.sample_time;
     let f = &cfg.control.fuzzy;
     let (k_e, k_ec, form) = match law {
         ForceLaw::FuzzyPiPositional => {
-            // u_F = k_fp U + k_fi integral(U dt) with U = -F / |slope|.
+            // u_F = k_fp U + k_fi integral(U dt) with U = F / slope.
             let p = &cfg.control.fuzzy_positional;
             let form = Form::Positional {
-                k_fp: -p.k_fp / slope,
-                k_fi: -p.k_fi / slope,
+                k_fp: p.k_fp / slope,
+                k_fi: p.k_fi / slope,
             };
             (p.k_e, p.k_ec, form)
         }
-        ForceLaw::FuzzyPi | ForceLaw::Feedforward | ForceLaw::Pi | ForceLaw::PiMatched => {
-            // u'_F = G k_du U with U = -F / |slope| (so that dU/dE = 1 at the origin) and
+        ForceLaw::FuzzyPi => {
+            // u'_F = G k_du U with U = F / slope (so that dU/dE = 1 at the origin) and
             // G = factor K_FI / (k_du k_e): K_I,eq = G k_du k_e = factor K_FI and
             // K_P,eq = G k_du k_ec = factor K_FP, equal linearisation with the PI for
             // factor 1 (robot-6pus-upu/MODEL.md 7.2). The slope divides once, in U.
             let g = f.gain_factor * cfg.control.force_pi.ki / (f.k_du * f.k_e);
-            let k_du = -g * f.k_du * ts / slope;
+            let k_du = g * f.k_du * ts / slope;
             (f.k_e, f.k_ec, Form::Incremental { k_du })
+        }
+        ForceLaw::Feedforward | ForceLaw::Pi | ForceLaw::PiMatched => {
+            return Err(Error::Config(format!(
+                "the {} law has no fuzzy PI",
+                law.name()
+            )));
         }
     };
     let fc = FuzzyPiConfig {
@@ -316,5 +366,42 @@ mod tests {
             k_fp * p + k_fi * d
         );
         assert!(close(k_fp * d, kd), "K_D {} against {kd}", k_fp * d);
+    }
+
+    /// A rule base of the usual sign (U rising with E: Table 1 with its output terms
+    /// mirrored) gets negative feedback too: the gains divide by the signed slope.
+    #[test]
+    fn either_slope_sign_gives_negative_feedback() {
+        let cfg = Config::default_config().unwrap();
+        let text = fuzzy_core::io::yaml::PAPER_TABLE1;
+        let at = text.find("outputs:").unwrap();
+        let mirrored = text[at..]
+            .replace("mean: -", "mean: @")
+            .replace("mean: ", "mean: -")
+            .replace("mean: -@", "mean: ");
+        let engine =
+            fuzzy_core::Engine::from_yaml_str(&format!("{}{mirrored}", &text[..at])).unwrap();
+        let g = fuzzy_pi::linearize::local_gains(&engine, 0.0, 0.0).unwrap();
+        assert!(g.k1 > 0.0, "the mirrored table's slope {}", g.k1);
+        for law in [ForceLaw::FuzzyPi, ForceLaw::FuzzyPiPositional] {
+            let branch = ForceBranch::new(&cfg, law, Some(&engine)).unwrap();
+            let Feedback::Fuzzy(fz) = &branch.feedback else {
+                panic!("not a fuzzy PI");
+            };
+            // One step of a positive error (setpoint above the measurement) raises u_F.
+            let mut fz = fz.clone();
+            let u = fz.update(1.0, 0.0).unwrap();
+            assert!(u > 0.0, "{law:?}: u_F {u}");
+        }
+        // And Table 1 itself, of the other sign, does the same.
+        let table1 = fuzzy_core::Engine::from_yaml_str(text).unwrap();
+        for law in [ForceLaw::FuzzyPi, ForceLaw::FuzzyPiPositional] {
+            let branch = ForceBranch::new(&cfg, law, Some(&table1)).unwrap();
+            let Feedback::Fuzzy(fz) = &branch.feedback else {
+                panic!("not a fuzzy PI");
+            };
+            let mut fz = fz.clone();
+            assert!(fz.update(1.0, 0.0).unwrap() > 0.0, "{law:?}");
+        }
     }
 }

@@ -8,7 +8,7 @@ mod force;
 mod position;
 
 pub use estimator::PoseTracker;
-pub use force::{ForceLaw, Probe};
+pub use force::{ForceLaw, Probe, SmallSignal};
 
 use crate::config::Config;
 use crate::error::Result;
