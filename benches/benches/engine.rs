@@ -75,5 +75,55 @@ fn fuzzylite_examples(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, paper_engine, fuzzylite_examples);
+/// The batch path (`Engine::evaluate_batch`) over 1024 points at once, per point: the paper
+/// engine at 100 cells and exact, and two of fuzzylite's examples.
+fn batch(c: &mut Criterion) {
+    let base = Engine::from_yaml_str(PAPER).expect("paper engine");
+    let points = benches::points(1024, -6.0, 6.0);
+    let columns: Vec<Vec<f64>> = (0..2)
+        .map(|i| points.iter().map(|p| p[i]).collect())
+        .collect();
+    let mut group = c.benchmark_group("batch");
+    group.throughput(Throughput::Elements(points.len() as u64));
+    for spec in ["centroid", "centroid-midpoint:100"] {
+        let d: Defuzzifier = spec.parse().expect("spec");
+        let engine = base.with_defuzzifier(d).expect("engine");
+        let mut scratch = engine.scratch();
+        let mut u = vec![0.0; points.len()];
+        group.bench_function(format!("paper {spec}"), |b| {
+            b.iter(|| {
+                engine
+                    .evaluate_batch(&[&columns[0], &columns[1]], &mut [&mut u], &mut scratch)
+                    .expect("evaluate");
+                black_box(u[0])
+            })
+        });
+    }
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../testdata/fuzzylite-examples");
+    for name in ["mamdani_SimpleDimmer", "takagi-sugeno_approximation"] {
+        let spec = fuzzy_core::io::fll::read_file(dir.join(format!("{name}.fll"))).expect("fll");
+        let engine = Engine::new(spec).expect("engine");
+        let data = fuzzy_core::io::fld::read_file(dir.join(format!("{name}.fld"))).expect("fld");
+        let ni = engine.input_count();
+        let cols: Vec<Vec<f64>> = (0..ni)
+            .map(|i| data.rows.iter().map(|r| r[i]).collect())
+            .collect();
+        let inputs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+        let mut results = vec![vec![0.0; data.rows.len()]; engine.output_count()];
+        let mut scratch = engine.scratch();
+        group.throughput(Throughput::Elements(data.rows.len() as u64));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let mut outputs: Vec<&mut [f64]> =
+                    results.iter_mut().map(Vec::as_mut_slice).collect();
+                let _ = engine.evaluate_batch(&inputs, &mut outputs, &mut scratch);
+                black_box(outputs[0][0])
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper_engine, fuzzylite_examples, batch);
 criterion_main!(benches);

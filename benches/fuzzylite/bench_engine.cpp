@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
     }
     std::sort(per_run.begin(), per_run.end());
     if (argc > 4) {
+        // A fresh engine: what an engine remembers (lock-previous) must not come from the timing.
+        delete engine;
+        engine = fl::FllImporter().fromFile(argv[1]);
         std::FILE* out = std::fopen(argv[4], "w");
         if (!out) { std::perror(argv[4]); return 1; }
         for (std::size_t k = 0; k < n; ++k) {

@@ -2,8 +2,10 @@
 # fuzzylite 6.0 (Debian's libfuzzylite) against fuzzy-core, in one run on one machine: every
 # example engine of Debian's fuzzylite (testdata/fuzzylite-debian) and, with --random N, the first
 # N random engines of testdata/random-fll, each on its own points, as its file defines it.
-# Prints a Markdown table: time per evaluation, the ratio, and the largest difference between the
-# two tools' outputs over every point (the same numbers, or not).
+# Prints a Markdown table: time per evaluation (the fastest of R runs over every point, on both
+# sides), the ratio, and the largest difference between the two tools' outputs over every point
+# (the same numbers, or not). fuzzy-core runs with fuzzylite 6.0's semantics (`--semantics
+# fuzzylite6`), single (`evaluate`) and batch (`evaluate_batch`).
 #   apt-get install -y g++ libfuzzylite-dev     # once
 #   benches/fuzzylite/compare.sh [--runs R] [--random N]
 set -euo pipefail
@@ -61,8 +63,9 @@ for a, b in zip(outs, ours):
             same = False
             continue
         worst = max(worst, abs(x - y))
-fl, us = theirs["ns_per_eval"], single["ns_per_eval"]
-ub = batch.get("ns_per_eval")
+# The fastest of the runs on both sides: the least disturbed by the rest of the machine.
+fl, us = theirs["ns_per_eval_min"], single["ns_per_eval_min"]
+ub = batch.get("ns_per_eval_min")
 fmt = lambda ns: f"{ns / 1000:.2f} us" if ns >= 1000 else f"{ns:.0f} ns"
 diff = f"{worst:.1e}" if same else f"{worst:.1e}, NaN/inf differ"
 cols = [sys.argv[6], fmt(fl), fmt(us), f"{fl / us:.1f}x",

@@ -24,6 +24,11 @@ pub struct Args {
     /// instead of one `evaluate` per point; the same numbers, bit for bit.
     #[arg(long)]
     batch: bool,
+    /// With `--batch`: split the batch over this many threads
+    /// (`Engine::evaluate_batch_parallel`; an engine that remembers between evaluations, or
+    /// fewer than 4096 points per thread, runs on one).
+    #[arg(long, default_value_t = 1, requires = "batch")]
+    threads: usize,
     #[command(flatten)]
     load: crate::load::Load,
 }
@@ -73,9 +78,12 @@ pub fn run(args: &Args) -> Result {
         let start = Instant::now();
         if args.batch {
             let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
-            engine
-                .evaluate_batch(&inputs, &mut outputs, &mut scratch)
-                .map_err(|e| CliError::input(format!("{}: {e}", points.source)))?;
+            let done = if args.threads > 1 {
+                engine.evaluate_batch_parallel(&inputs, &mut outputs, args.threads)
+            } else {
+                engine.evaluate_batch(&inputs, &mut outputs, &mut scratch)
+            };
+            done.map_err(|e| CliError::input(format!("{}: {e}", points.source)))?;
             sink += results
                 .first()
                 .and_then(|c| c.first())
@@ -100,6 +108,7 @@ pub fn run(args: &Args) -> Result {
         "points": points.rows.len(),
         "runs": args.runs,
         "batch": args.batch,
+        "threads": args.threads,
         "ns_per_eval_min": per_run[0],
         "ns_per_eval_max": per_run[per_run.len() - 1],
     });

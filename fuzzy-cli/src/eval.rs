@@ -26,7 +26,7 @@ pub struct Args {
     load: Load,
 }
 
-/// Runs the command: one row read, evaluated and written at a time, in constant memory.
+/// Runs the command: rows read, evaluated and written a block at a time, in constant memory.
 pub fn run(args: &Args) -> Result {
     let engine = args.load.engine(&args.engine)?;
     let mut points = points::Reader::open(&engine, &args.input, args.input_format)?;
@@ -57,20 +57,68 @@ pub fn run(args: &Args) -> Result {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    // Rows are read into blocks of columns and each block evaluated as one batch
+    // (`Engine::evaluate_batch`: the numbers of one evaluation per row, in order), so memory
+    // stays constant.
+    const BLOCK: usize = 1024;
+    let no = engine.output_count();
+    let mut ins = vec![vec![0.0; BLOCK]; ni];
+    let mut outs = vec![vec![0.0; BLOCK]; no];
+    let mut lines = vec![0usize; BLOCK];
     let mut done = 0u64;
-    loop {
-        let (ins, outs) = row.split_at_mut(ni);
-        let Some(line) = points.next(ins)? else {
-            break;
-        };
-        done += 1;
-        if done % 4096 == 0 {
-            bar.set_position(done);
+    let mut finished = false;
+    // A row that cannot be read ends the run after the rows before it are written.
+    let mut unreadable = None;
+    while !finished {
+        let mut n = 0;
+        while n < BLOCK {
+            let line = match points.next(&mut row[..ni]) {
+                Ok(Some(line)) => line,
+                Ok(None) => {
+                    finished = true;
+                    break;
+                }
+                Err(e) => {
+                    unreadable = Some(e);
+                    finished = true;
+                    break;
+                }
+            };
+            for (c, &x) in ins.iter_mut().zip(&row[..ni]) {
+                c[n] = x;
+            }
+            lines[n] = line;
+            n += 1;
         }
-        engine
-            .evaluate(ins, outs, &mut scratch)
-            .map_err(|e| CliError::input(format!("{} line {line}: {e}", points.source)))?;
-        writeln!(out, "{}", points::numbers(format, &row)).map_err(CliError::writing)?;
+        let inputs: Vec<&[f64]> = ins.iter().map(|c| &c[..n]).collect();
+        let mut outputs: Vec<&mut [f64]> = outs.iter_mut().map(|c| &mut c[..n]).collect();
+        // A refused point ends the run after the rows before it are written, as before.
+        let (good, failure) = match engine.evaluate_batch(&inputs, &mut outputs, &mut scratch) {
+            Ok(()) => (n, None),
+            Err(fuzzy_core::Error::AtPoint { point, error }) => (
+                point,
+                Some(CliError::input(format!(
+                    "{} line {}: {error}",
+                    points.source, lines[point]
+                ))),
+            ),
+            Err(other) => (
+                0,
+                Some(CliError::input(format!("{}: {other}", points.source))),
+            ),
+        };
+        for k in 0..good {
+            for (x, c) in row.iter_mut().zip(ins.iter().chain(&outs)) {
+                *x = c[k];
+            }
+            writeln!(out, "{}", points::numbers(format, &row)).map_err(CliError::writing)?;
+        }
+        if let Some(e) = failure.or(unreadable.take()) {
+            out.flush().map_err(CliError::writing)?;
+            return Err(e);
+        }
+        done += n as u64;
+        bar.set_position(done);
     }
     bar.finish_and_clear();
     out.flush().map_err(CliError::writing)

@@ -12,7 +12,9 @@
 //!
 //! Data flows one way: a specification ([`EngineSpec`], read from YAML by [`io::yaml`]) is
 //! validated once by [`Engine::new`], and the [`Engine`] is then evaluated with a reusable
-//! [`Scratch`], allocating nothing.
+//! [`Scratch`], allocating nothing; [`Engine::evaluate_batch`] evaluates many points at once
+//! (columns in, columns out, the same numbers bit for bit) and, with `std`,
+//! [`Engine::evaluate_batch_parallel`] splits a large batch over threads.
 //!
 //! ```
 //! use fuzzy_core::Engine;

@@ -94,18 +94,35 @@ impl Engine {
         );
         let xs = linspace(rx[0], rx[1], nx);
         let ys = linspace(ry[0], ry[1], ny);
-        let mut inputs = held.to_vec();
-        let mut outs = vec![0.0; self.output_count()];
-        let mut scratch = self.scratch();
-        let mut values = Vec::with_capacity(points);
-        for &yv in &ys {
-            for &xv in &xs {
-                inputs[x] = xv;
-                inputs[y] = yv;
-                self.evaluate(&inputs, &mut outs, &mut scratch)?;
-                values.push(outs[output]);
-            }
-        }
+        // One batch, row after row (x fastest), as the points were evaluated one by one.
+        let columns: Vec<Vec<f64>> = (0..n_in)
+            .map(|i| {
+                if i == x {
+                    ys.iter().flat_map(|_| xs.iter().copied()).collect()
+                } else if i == y {
+                    ys.iter().flat_map(|&v| xs.iter().map(move |_| v)).collect()
+                } else {
+                    vec![held[i]; points]
+                }
+            })
+            .collect();
+        let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+        let mut results = vec![vec![0.0; points]; self.output_count()];
+        let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+        #[cfg(feature = "std")]
+        let done = self.evaluate_batch_parallel(
+            &inputs,
+            &mut outputs,
+            std::thread::available_parallelism().map_or(1, |n| n.get()),
+        );
+        #[cfg(not(feature = "std"))]
+        let done = self.evaluate_batch(&inputs, &mut outputs, &mut self.scratch());
+        done.map_err(|e| match e {
+            // The point's own error, as a point-by-point surface gave it.
+            Error::AtPoint { error, .. } => *error,
+            other => other,
+        })?;
+        let values = results.swap_remove(output);
         Ok(Surface { xs, ys, values })
     }
 }

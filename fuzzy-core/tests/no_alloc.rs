@@ -1,5 +1,6 @@
 //! Evaluation allocates nothing once the engine and its scratch exist: counted with a global
-//! allocator, over every integration mode and defuzzifier of the paper engine and a few others.
+//! allocator, over every integration mode and defuzzifier of the paper engine and a few others,
+//! one point at a time and as one batch.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -21,7 +22,24 @@ fn allocations_during(engine: &fuzzy_core::Engine, points: &[Vec<f64>]) -> usize
         let _ = engine.evaluate(p, &mut out, &mut scratch);
     }
     let change = region.change();
-    change.allocations + change.reallocations
+    let single = change.allocations + change.reallocations;
+    // The batch path over the same points, as columns made beforehand.
+    let columns: Vec<Vec<f64>> = (0..engine.input_count())
+        .map(|i| points.iter().map(|p| p[i]).collect())
+        .collect();
+    let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    let mut results = vec![vec![0.0; points.len()]; engine.output_count()];
+    let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+    let region = Region::new(GLOBAL);
+    let done = engine.evaluate_batch(&inputs, &mut outputs, &mut scratch);
+    let change = region.change();
+    // An error (a refused point) allocates its message: only a clean batch is counted.
+    let batch = if done.is_ok() {
+        change.allocations + change.reallocations
+    } else {
+        0
+    };
+    single + batch
 }
 
 /// No test harness (`harness = false`): the counter is global, and libtest's own threads (which

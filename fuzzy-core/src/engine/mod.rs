@@ -9,6 +9,7 @@
 //! ([`defuzzify`]).
 
 mod activate;
+mod batch;
 mod build;
 mod defuzzify;
 mod explain;
@@ -217,92 +218,6 @@ impl Engine {
         self.fuzzify(inputs, s)?;
         self.activate(s);
         self.defuzzify(outputs, s)
-    }
-
-    /// Evaluates the engine at many points: `inputs[i]` holds input `i`'s value at every point
-    /// (one column per input, all of one length `n`) and `outputs[o]` receives output `o`'s
-    /// (one column per output, each of length `n`). The points are evaluated in order, with
-    /// what an engine remembers (lock-previous, formulas reading the last outputs) carried from
-    /// one to the next, so the numbers are bit for bit those of [`Engine::evaluate`] called on
-    /// each point in turn. Allocates nothing (but the error, if any).
-    ///
-    /// ```
-    /// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
-    /// let (e, ec) = ([-6.0, 0.0, 2.5], [-6.0, 0.0, -1.0]);
-    /// let mut u = [0.0; 3];
-    /// let mut scratch = engine.scratch();
-    /// engine.evaluate_batch(&[&e, &ec], &mut [&mut u], &mut scratch)?;
-    /// assert_eq!(u[0], engine.eval(&[-6.0, -6.0])?[0]);
-    /// # Ok::<(), fuzzy_core::Error>(())
-    /// ```
-    pub fn evaluate_batch(
-        &self,
-        inputs: &[&[f64]],
-        outputs: &mut [&mut [f64]],
-        scratch: &mut Scratch,
-    ) -> Result<()> {
-        if inputs.len() != self.inputs.len() {
-            return Err(Error::Arity {
-                what: "input columns",
-                expected: self.inputs.len(),
-                got: inputs.len(),
-            });
-        }
-        if outputs.len() != self.outputs.len() {
-            return Err(Error::Arity {
-                what: "output columns",
-                expected: self.outputs.len(),
-                got: outputs.len(),
-            });
-        }
-        let n = inputs
-            .first()
-            .map(|c| c.len())
-            .or_else(|| outputs.first().map(|c| c.len()))
-            .unwrap_or(0);
-        for c in inputs
-            .iter()
-            .map(|c| c.len())
-            .chain(outputs.iter().map(|c| c.len()))
-        {
-            if c != n {
-                return Err(Error::Arity {
-                    what: "points in a column",
-                    expected: n,
-                    got: c,
-                });
-            }
-        }
-        if !self.fits(scratch) {
-            *scratch = self.scratch();
-        }
-        // The point and its outputs, in the scratch's own rows (taken out and put back, so
-        // nothing is allocated).
-        let mut point = core::mem::take(&mut scratch.point);
-        let mut values = core::mem::take(&mut scratch.point_out);
-        let mut result = Ok(());
-        for k in 0..n {
-            for (x, c) in point.iter_mut().zip(inputs) {
-                *x = c[k];
-            }
-            let step = self.fuzzify(&point, scratch).and_then(|()| {
-                self.activate(scratch);
-                self.defuzzify(&mut values, scratch)
-            });
-            if let Err(e) = step {
-                result = Err(Error::AtPoint {
-                    point: k,
-                    error: alloc::boxed::Box::new(e),
-                });
-                break;
-            }
-            for (c, &y) in outputs.iter_mut().zip(&values) {
-                c[k] = y;
-            }
-        }
-        scratch.point = point;
-        scratch.point_out = values;
-        result
     }
 
     /// Evaluates and returns the outputs in a new vector (allocates; for scripts and tests).

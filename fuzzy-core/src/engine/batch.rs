@@ -1,0 +1,176 @@
+//! Evaluation over many points at once: [`Engine::evaluate_batch`] (columns in, columns out, one
+//! scratch, the points in order) and, with `std`, [`Engine::evaluate_batch_parallel`], which
+//! splits a batch over threads where the engine remembers nothing between evaluations.
+
+use super::{Engine, Scratch};
+use crate::error::{Error, Result};
+use crate::membership::MembershipFunction;
+
+impl Engine {
+    /// Evaluates the engine at many points: `inputs[i]` holds input `i`'s value at every point
+    /// (one column per input, all of one length `n`) and `outputs[o]` receives output `o`'s
+    /// (one column per output, each of length `n`). The points are evaluated in order, with
+    /// what an engine remembers (lock-previous, formulas reading the last outputs) carried from
+    /// one to the next, so the numbers are bit for bit those of [`Engine::evaluate`] called on
+    /// each point in turn. Allocates nothing (but the error, if any).
+    ///
+    /// ```
+    /// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
+    /// let (e, ec) = ([-6.0, 0.0, 2.5], [-6.0, 0.0, -1.0]);
+    /// let mut u = [0.0; 3];
+    /// let mut scratch = engine.scratch();
+    /// engine.evaluate_batch(&[&e, &ec], &mut [&mut u], &mut scratch)?;
+    /// assert_eq!(u[0], engine.eval(&[-6.0, -6.0])?[0]);
+    /// # Ok::<(), fuzzy_core::Error>(())
+    /// ```
+    pub fn evaluate_batch(
+        &self,
+        inputs: &[&[f64]],
+        outputs: &mut [&mut [f64]],
+        scratch: &mut Scratch,
+    ) -> Result<()> {
+        if inputs.len() != self.inputs.len() {
+            return Err(Error::Arity {
+                what: "input columns",
+                expected: self.inputs.len(),
+                got: inputs.len(),
+            });
+        }
+        if outputs.len() != self.outputs.len() {
+            return Err(Error::Arity {
+                what: "output columns",
+                expected: self.outputs.len(),
+                got: outputs.len(),
+            });
+        }
+        let n = inputs
+            .first()
+            .map(|c| c.len())
+            .or_else(|| outputs.first().map(|c| c.len()))
+            .unwrap_or(0);
+        for c in inputs
+            .iter()
+            .map(|c| c.len())
+            .chain(outputs.iter().map(|c| c.len()))
+        {
+            if c != n {
+                return Err(Error::Arity {
+                    what: "points in a column",
+                    expected: n,
+                    got: c,
+                });
+            }
+        }
+        if !self.fits(scratch) {
+            *scratch = self.scratch();
+        }
+        // The point and its outputs, in the scratch's own rows (taken out and put back, so
+        // nothing is allocated).
+        let mut point = core::mem::take(&mut scratch.point);
+        let mut values = core::mem::take(&mut scratch.point_out);
+        let mut result = Ok(());
+        for k in 0..n {
+            for (x, c) in point.iter_mut().zip(inputs) {
+                *x = c[k];
+            }
+            let step = self.fuzzify(&point, scratch).and_then(|()| {
+                self.activate(scratch);
+                self.defuzzify(&mut values, scratch)
+            });
+            if let Err(e) = step {
+                result = Err(Error::AtPoint {
+                    point: k,
+                    error: alloc::boxed::Box::new(e),
+                });
+                break;
+            }
+            for (c, &y) in outputs.iter_mut().zip(&values) {
+                c[k] = y;
+            }
+        }
+        scratch.point = point;
+        scratch.point_out = values;
+        result
+    }
+
+    /// Whether every evaluation's numbers are independent of the evaluations before it: no
+    /// output with lock-previous, and no formula term (which may name an output's last value).
+    /// Then a batch may be split anywhere and give the same numbers.
+    pub fn is_stateless(&self) -> bool {
+        let spec = self.spec();
+        !spec.outputs.iter().any(|o| o.lock_previous)
+            && !spec
+                .variables()
+                .flat_map(|v| v.terms)
+                .any(|t| matches!(t.function, MembershipFunction::Function(_)))
+    }
+
+    /// [`Engine::evaluate_batch`] on up to `threads` threads, one scratch each, for a
+    /// [stateless](Engine::is_stateless) engine and at least 4096 points per thread; else (an
+    /// engine that remembers, a small batch, one thread) the sequential batch. Either way the
+    /// numbers are those of the sequential batch, bit for bit. On an error, the smallest
+    /// failing point is named and the outputs at other points are unspecified.
+    #[cfg(feature = "std")]
+    pub fn evaluate_batch_parallel(
+        &self,
+        inputs: &[&[f64]],
+        outputs: &mut [&mut [f64]],
+        threads: usize,
+    ) -> Result<()> {
+        const MIN_PER_THREAD: usize = 4096;
+        let n = inputs.first().map_or(0, |c| c.len());
+        let threads = threads.min(n / MIN_PER_THREAD).max(1);
+        if threads == 1 || !self.is_stateless() {
+            return self.evaluate_batch(inputs, outputs, &mut self.scratch());
+        }
+        // Columns of other lengths (or counts): the sequential batch says what is wrong.
+        if inputs.len() != self.input_count()
+            || outputs.len() != self.output_count()
+            || inputs.iter().any(|c| c.len() != n)
+            || outputs.iter().any(|c| c.len() != n)
+        {
+            return self.evaluate_batch(inputs, outputs, &mut self.scratch());
+        }
+        let chunk = n.div_ceil(threads);
+        // Each output column cut into the chunks' pieces, then regrouped by chunk.
+        let mut pieces: alloc::vec::Vec<alloc::vec::Vec<&mut [f64]>> =
+            (0..threads).map(|_| alloc::vec::Vec::new()).collect();
+        for column in outputs.iter_mut() {
+            for (k, piece) in column.chunks_mut(chunk).enumerate() {
+                pieces[k].push(piece);
+            }
+        }
+        let results: alloc::vec::Vec<Result<()>> = std::thread::scope(|scope| {
+            let handles: alloc::vec::Vec<_> = pieces
+                .into_iter()
+                .enumerate()
+                .map(|(k, mut outs)| {
+                    let start = k * chunk;
+                    let end = (start + chunk).min(n);
+                    let ins: alloc::vec::Vec<&[f64]> =
+                        inputs.iter().map(|c| &c[start..end]).collect();
+                    scope.spawn(move || {
+                        self.evaluate_batch(&ins, &mut outs, &mut self.scratch())
+                            .map_err(|e| match e {
+                                Error::AtPoint { point, error } => Error::AtPoint {
+                                    point: start + point,
+                                    error,
+                                },
+                                other => other,
+                            })
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| {
+                    h.join().unwrap_or_else(|_| {
+                        Err(Error::Unsupported("a batch thread panicked".into()))
+                    })
+                })
+                .collect()
+        });
+        // Chunks are in point order: the first error is the smallest failing point.
+        results.into_iter().collect()
+    }
+}

@@ -1,0 +1,202 @@
+//! `Engine::evaluate_batch` gives the numbers of `Engine::evaluate` called on each point in
+//! turn, bit for bit: every example engine of Debian's fuzzylite in its three formats, under
+//! fuzzylite 6.0's and 7's semantics and the exact ones, on its own dataset's rows, and the
+//! paper engine under every integration. Skipped, saying so, where testdata/ is absent (the
+//! published crate).
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use fuzzy_core::io::{self, fld};
+use fuzzy_core::{Engine, Semantics};
+
+mod common;
+
+/// Evaluates `rows` one `evaluate` at a time and as one batch: the first difference, if any.
+fn same_bits(engine: &Engine, rows: &[Vec<f64>]) -> Result<(), String> {
+    let (ni, no) = (engine.input_count(), engine.output_count());
+    let mut scratch = engine.scratch();
+    let mut out = vec![0.0; no];
+    let mut single = Vec::with_capacity(rows.len());
+    for row in rows {
+        let r = engine.evaluate(&row[..ni], &mut out, &mut scratch);
+        single.push(r.map(|()| out.clone()).map_err(|e| e.to_string()));
+    }
+    let columns: Vec<Vec<f64>> = (0..ni)
+        .map(|i| rows.iter().map(|r| r[i]).collect())
+        .collect();
+    let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+    let mut results = vec![vec![0.0; rows.len()]; no];
+    let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+    let mut batch_scratch = engine.scratch();
+    let batch = engine.evaluate_batch(&inputs, &mut outputs, &mut batch_scratch);
+    // The batch stops at the first point evaluate refuses, and names it.
+    let first_error = single.iter().position(Result::is_err);
+    match (batch, first_error) {
+        (Ok(()), None) => {}
+        (Err(fuzzy_core::Error::AtPoint { point, .. }), Some(k)) if point == k => {}
+        (b, k) => return Err(format!("batch {b:?}, first refused point {k:?}")),
+    }
+    for (k, s) in single
+        .iter()
+        .enumerate()
+        .take(first_error.unwrap_or(rows.len()))
+    {
+        let s = s.as_ref().unwrap();
+        for o in 0..no {
+            let (a, b) = (s[o], results[o][k]);
+            if a.to_bits() != b.to_bits() {
+                return Err(format!("point {k} output {o}: evaluate {a:?}, batch {b:?}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
+    let Some(dir) = common::workspace_path("testdata/fuzzylite-debian") else {
+        eprintln!("skipped: testdata/fuzzylite-debian is absent");
+        return;
+    };
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.unwrap().path();
+            (p.extension()? == "fll").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
+        })
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 18);
+    let mut checked = 0;
+    for name in &names {
+        let rows = fld::read_file(dir.join(format!("{name}.fld")))
+            .unwrap()
+            .rows;
+        for format in ["fll", "fis", "fcl"] {
+            let Ok(spec) = io::read_file(dir.join(format!("{name}.{format}")), None) else {
+                continue;
+            };
+            for semantics in [
+                Semantics::Fuzzylite6,
+                Semantics::Fuzzylite,
+                Semantics::Exact,
+            ] {
+                let mut spec = spec.clone();
+                spec.use_semantics(semantics);
+                let Ok(engine) = Engine::new(spec) else {
+                    continue;
+                };
+                same_bits(&engine, &rows)
+                    .unwrap_or_else(|e| panic!("{name}.{format} {semantics:?}: {e}"));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 100, "{checked} engines checked");
+}
+
+#[test]
+fn batch_is_evaluate_bit_for_bit_on_the_paper_engine() {
+    let rows: Vec<Vec<f64>> = (0..997)
+        .map(|k| {
+            let x = -7.0 + 14.0 * ((0.5 + 0.754_877_666_246_692_7 * k as f64) % 1.0);
+            let y = -7.0 + 14.0 * ((0.5 + 0.569_840_290_998_053_2 * k as f64) % 1.0);
+            vec![x, y]
+        })
+        .chain([vec![f64::NAN, 0.0], vec![f64::INFINITY, 1.0]])
+        .collect();
+    for d in [
+        "centroid",
+        "centroid-midpoint:100",
+        "centroid-trapezoid:101",
+        "centroid-samples:101",
+        "bisector",
+        "mom",
+    ] {
+        same_bits(&common::paper_engine(d), &rows).unwrap_or_else(|e| panic!("{d}: {e}"));
+    }
+}
+
+#[test]
+fn batch_checks_its_columns() {
+    let engine = common::paper_engine("centroid");
+    let mut s = engine.scratch();
+    let (a, b) = ([0.0; 3], [0.0; 2]);
+    let mut u = [0.0; 3];
+    let e = engine
+        .evaluate_batch(&[&a, &b], &mut [&mut u], &mut s)
+        .unwrap_err();
+    assert!(e.to_string().contains("points in a column"), "{e}");
+    let e = engine
+        .evaluate_batch(&[&a], &mut [&mut u], &mut s)
+        .unwrap_err();
+    assert!(e.to_string().contains("input columns"), "{e}");
+    // No points: nothing to do.
+    engine
+        .evaluate_batch(&[&[], &[]], &mut [&mut []], &mut s)
+        .unwrap();
+}
+
+#[test]
+fn parallel_batch_is_the_sequential_batch() {
+    let engine = common::paper_engine("centroid");
+    assert!(engine.is_stateless());
+    let n = 20_000;
+    let e: Vec<f64> = (0..n)
+        .map(|k| -6.0 + 12.0 * ((0.5 + 0.7548776662466927 * k as f64) % 1.0))
+        .collect();
+    let ec: Vec<f64> = (0..n)
+        .map(|k| -6.0 + 12.0 * ((0.5 + 0.5698402909980532 * k as f64) % 1.0))
+        .collect();
+    let mut seq = vec![0.0; n];
+    engine
+        .evaluate_batch(&[&e, &ec], &mut [&mut seq], &mut engine.scratch())
+        .unwrap();
+    for threads in [1, 2, 3, 8] {
+        let mut par = vec![0.0; n];
+        engine
+            .evaluate_batch_parallel(&[&e, &ec], &mut [&mut par], threads)
+            .unwrap();
+        assert!(
+            seq.iter()
+                .zip(&par)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "{threads} threads"
+        );
+    }
+    // The smallest failing point is named, with its index in the whole batch.
+    let mut bad = e.clone();
+    bad[15_000] = f64::NAN;
+    bad[17_000] = f64::NAN;
+    let mut par = vec![0.0; n];
+    match engine.evaluate_batch_parallel(&[&bad, &ec], &mut [&mut par], 2) {
+        Err(fuzzy_core::Error::AtPoint { point, .. }) => assert_eq!(point, 15_000),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn an_engine_that_remembers_is_not_split() {
+    let Some(dir) = common::workspace_path("testdata/fuzzylite-debian") else {
+        eprintln!("skipped: testdata/fuzzylite-debian is absent");
+        return;
+    };
+    // lock-previous: each point may take the last one's value.
+    let spec = io::read_file(dir.join("takagi-sugeno_approximation.fll"), None).unwrap();
+    let engine = Engine::new(spec).unwrap();
+    assert!(!engine.is_stateless());
+    let rows = fld::read_file(dir.join("takagi-sugeno_approximation.fld"))
+        .unwrap()
+        .rows;
+    let x: Vec<f64> = rows.iter().cycle().take(10_000).map(|r| r[0]).collect();
+    let (mut seq, mut par) = (vec![vec![0.0; x.len()]; 3], vec![vec![0.0; x.len()]; 3]);
+    let mut s: Vec<&mut [f64]> = seq.iter_mut().map(Vec::as_mut_slice).collect();
+    engine
+        .evaluate_batch(&[&x], &mut s, &mut engine.scratch())
+        .unwrap();
+    let mut p: Vec<&mut [f64]> = par.iter_mut().map(Vec::as_mut_slice).collect();
+    engine.evaluate_batch_parallel(&[&x], &mut p, 4).unwrap();
+    for (a, b) in seq.iter().zip(&par) {
+        assert!(a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits()));
+    }
+}
