@@ -1,0 +1,50 @@
+from os import PathLike
+from typing import Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+class FuzzyError(ValueError):
+    """What fuzzy-core refused, with the library's message (file, line, column, rule, variable)."""
+
+class Engine:
+    """A fuzzy inference engine, validated once, evaluated on numpy arrays."""
+
+    @staticmethod
+    def load(
+        path: Union[str, PathLike[str]],
+        format: Optional[str] = None,
+        semantics: Optional[str] = None,
+        defuzzifier: Optional[str] = None,
+    ) -> "Engine":
+        """Reads a rule base from a file (.yaml/.yml, .fll, .fis, .fcl, or `format`), evaluated
+        as `semantics` says (exact, fuzzylite, fuzzylite6, matlab, octave; default the file's
+        tool's), every output's defuzzifier replaced by `defuzzifier` if given."""
+    @staticmethod
+    def from_string(
+        text: str,
+        format: str = "yaml",
+        semantics: Optional[str] = None,
+        defuzzifier: Optional[str] = None,
+    ) -> "Engine":
+        """Reads a rule base from a string in `format` (yaml, fll, fis or fcl)."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def input_names(self) -> list[str]: ...
+    @property
+    def output_names(self) -> list[str]: ...
+    @property
+    def input_ranges(self) -> list[tuple[float, float]]: ...
+    @property
+    def output_ranges(self) -> list[tuple[float, float]]: ...
+    @property
+    def terms(self) -> dict[str, list[str]]:
+        """Each variable's term names."""
+    def evaluate(
+        self, x: Union[npt.ArrayLike, Sequence[Sequence[float]]]
+    ) -> npt.NDArray[np.float64]:
+        """Rows of `x` (shape (n, inputs), or one point of shape (inputs,)) to outputs
+        (shape (n, outputs), or (outputs,)), in order, with the GIL released."""

@@ -1,0 +1,234 @@
+//! `fuzzycore`: fuzzy-core for Python. An [`Engine`](PyEngine) read from YAML, fuzzylite's
+//! `.fll`, MATLAB's `.fis` or FCL (a path or a string), evaluated on numpy arrays of shape
+//! `(n, inputs)` through the engine's batch path (`Engine::evaluate_batch_parallel`) with the GIL
+//! released, the numbers bit for bit those of one evaluation per row. Errors are
+//! `fuzzycore.FuzzyError` (a `ValueError`) with the library's message: file, line, column.
+//!
+//! Built by maturin from the repository's `pyproject.toml` (`pip install .`); one abi3 wheel
+//! serves every CPython from 3.9.
+
+#![forbid(unsafe_code)]
+
+use numpy::ndarray::{Array1, Array2, ArrayView2, Axis};
+use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
+use pyo3::prelude::*;
+
+pyo3::create_exception!(
+    fuzzycore,
+    FuzzyError,
+    pyo3::exceptions::PyValueError,
+    "What fuzzy-core refused: a file it cannot read, a rule base it does not accept, a point it \
+     cannot evaluate. The message says what and where (file, line, column, rule, variable)."
+);
+
+fn error(e: impl std::fmt::Display) -> PyErr {
+    FuzzyError::new_err(e.to_string())
+}
+
+/// A fuzzy inference engine (Mamdani, Takagi-Sugeno, Tsukamoto), validated once and then
+/// evaluated on numpy arrays.
+///
+/// >>> import fuzzycore
+/// >>> e = fuzzycore.Engine.load("fuzzy-core/rule-bases/paper_table1.yaml")
+/// >>> e.evaluate([[-6.0, -6.0]])   # array of shape (1, 1): U at E = EC = -6
+#[pyclass(name = "Engine", module = "fuzzycore", frozen)]
+struct PyEngine {
+    engine: fuzzy_core::Engine,
+}
+
+impl PyEngine {
+    /// The engine of `spec`, evaluated as `semantics` says (the file's own when `None`), every
+    /// output's defuzzifier then replaced by `defuzzifier` if given.
+    fn new(
+        mut spec: fuzzy_core::EngineSpec,
+        semantics: Option<&str>,
+        defuzzifier: Option<&str>,
+    ) -> PyResult<PyEngine> {
+        if let Some(name) = semantics {
+            spec.use_semantics(name.parse::<fuzzy_core::Semantics>().map_err(error)?);
+        }
+        let mut engine = fuzzy_core::Engine::new(spec).map_err(error)?;
+        if let Some(d) = defuzzifier {
+            let d: fuzzy_core::Defuzzifier = d.parse().map_err(error)?;
+            engine = engine.with_defuzzifier(d).map_err(error)?;
+        }
+        Ok(PyEngine { engine })
+    }
+
+    /// The points of `x` (shape `(n, inputs)`) as one column per input.
+    fn columns(&self, x: ArrayView2<'_, f64>) -> PyResult<Vec<Vec<f64>>> {
+        let ni = self.engine.input_count();
+        if x.ncols() != ni {
+            return Err(error(format!(
+                "the points have {} columns, but the engine `{}` has {ni} inputs ({})",
+                x.ncols(),
+                self.engine.name(),
+                self.engine.input_names().collect::<Vec<_>>().join(", ")
+            )));
+        }
+        Ok(x.axis_iter(Axis(1)).map(|c| c.to_vec()).collect())
+    }
+}
+
+#[pymethods]
+impl PyEngine {
+    /// Reads a rule base from a file, in the format its extension says (`.yaml`/`.yml`,
+    /// `.fll`, `.fis`, `.fcl`) unless `format` names one. Latin-1, CRLF and a BOM are read as
+    /// people write them.
+    ///
+    /// `semantics` evaluates it as a tool does where tools differ: `exact`, `fuzzylite` (7),
+    /// `fuzzylite6`, `matlab`, `octave` (default: the file's own: fuzzylite's for `.fll`,
+    /// MATLAB's for `.fis`). `defuzzifier` then replaces every output's: `centroid` (exact),
+    /// `centroid-midpoint:N` (fuzzylite), `centroid-trapezoid:N` (Octave),
+    /// `centroid-samples:N` (MATLAB), `bisector`, `mom`, `som`, `lom` with the same
+    /// integrations, `weighted_average`, `weighted_sum`.
+    #[staticmethod]
+    #[pyo3(signature = (path, format = None, semantics = None, defuzzifier = None))]
+    fn load(
+        path: std::path::PathBuf,
+        format: Option<&str>,
+        semantics: Option<&str>,
+        defuzzifier: Option<&str>,
+    ) -> PyResult<PyEngine> {
+        let format = format.map(parse_format).transpose()?;
+        let spec = fuzzy_core::io::read_file(&path, format).map_err(error)?;
+        PyEngine::new(spec, semantics, defuzzifier)
+    }
+
+    /// Reads a rule base from a string in `format` (`yaml`, `fll`, `fis` or `fcl`);
+    /// `semantics` and `defuzzifier` as for `load`.
+    #[staticmethod]
+    #[pyo3(signature = (text, format = "yaml", semantics = None, defuzzifier = None))]
+    fn from_string(
+        text: &str,
+        format: &str,
+        semantics: Option<&str>,
+        defuzzifier: Option<&str>,
+    ) -> PyResult<PyEngine> {
+        let spec = parse_format(format)?.parse(text).map_err(error)?;
+        PyEngine::new(spec, semantics, defuzzifier)
+    }
+
+    /// The engine's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.engine.name().to_string()
+    }
+
+    /// The input variables' names, in order.
+    #[getter]
+    fn input_names(&self) -> Vec<String> {
+        self.engine.input_names().map(String::from).collect()
+    }
+
+    /// The output variables' names, in order.
+    #[getter]
+    fn output_names(&self) -> Vec<String> {
+        self.engine.output_names().map(String::from).collect()
+    }
+
+    /// Each input's range `(lo, hi)`, in order.
+    #[getter]
+    fn input_ranges(&self) -> Vec<(f64, f64)> {
+        (0..self.engine.input_count())
+            .filter_map(|i| self.engine.input_range(i).map(|[lo, hi]| (lo, hi)))
+            .collect()
+    }
+
+    /// Each output's range `(lo, hi)`, in order.
+    #[getter]
+    fn output_ranges(&self) -> Vec<(f64, f64)> {
+        (0..self.engine.output_count())
+            .filter_map(|o| self.engine.output_range(o).map(|[lo, hi]| (lo, hi)))
+            .collect()
+    }
+
+    /// Each variable's terms' names: a dict from variable name to list of term names.
+    #[getter]
+    fn terms(&self) -> std::collections::BTreeMap<String, Vec<String>> {
+        self.engine
+            .spec()
+            .variables()
+            .map(|v| {
+                (
+                    v.name.to_string(),
+                    v.terms.iter().map(|t| t.name.to_string()).collect(),
+                )
+            })
+            .collect()
+    }
+
+    /// Evaluates the engine at every row of `x`, a float array of shape `(n, inputs)` (a
+    /// list of lists is converted), and returns an array of shape `(n, outputs)`; a 1-D `x`
+    /// is one point and gives a 1-D array of the outputs. The rows are evaluated in order,
+    /// as one evaluation each would (what the engine remembers, lock-previous, carried from
+    /// row to row), on every core when the engine remembers nothing, with the GIL released.
+    #[pyo3(signature = (x))]
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+    ) -> PyResult<Py<PyAny>> {
+        let view = x.as_array();
+        let (one_point, points) = match view.ndim() {
+            1 => (
+                true,
+                view.insert_axis(Axis(0))
+                    .into_dimensionality()
+                    .map_err(error)?,
+            ),
+            2 => (false, view.into_dimensionality().map_err(error)?),
+            d => {
+                return Err(error(format!(
+                    "the points must be a 1-D or 2-D array, not {d}-D"
+                )));
+            }
+        };
+        let columns = self.columns(points)?;
+        let n = points.nrows();
+        let no = self.engine.output_count();
+        let engine = &self.engine;
+        let results = py.detach(move || -> Result<Vec<Vec<f64>>, fuzzy_core::Error> {
+            let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+            let mut results = vec![vec![0.0; n]; no];
+            let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+            let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+            engine.evaluate_batch_parallel(&inputs, &mut outputs, threads)?;
+            Ok(results)
+        });
+        let results = results.map_err(error)?;
+        if one_point {
+            let row: Array1<f64> = results.iter().map(|c| c[0]).collect();
+            return Ok(row.into_pyarray(py).into_any().unbind());
+        }
+        let out = Array2::from_shape_fn((n, no), |(k, o)| results[o][k]);
+        Ok(out.into_pyarray(py).into_any().unbind())
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Engine({:?}: inputs {:?}, outputs {:?})",
+            self.engine.name(),
+            self.input_names(),
+            self.output_names()
+        )
+    }
+}
+
+/// A format's name (`yaml`, `yml`, `fll`, `fis`, `fcl`).
+fn parse_format(name: &str) -> PyResult<fuzzy_core::io::Format> {
+    fuzzy_core::io::Format::from_name(name).ok_or_else(|| {
+        error(format!(
+            "`{name}`: not a rule-base format (yaml, fll, fis or fcl)"
+        ))
+    })
+}
+
+/// fuzzy-core's fuzzy inference engine.
+#[pymodule]
+fn _fuzzycore(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyEngine>()?;
+    m.add("FuzzyError", m.py().get_type::<FuzzyError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -1,0 +1,97 @@
+"""fuzzycore from Python: loading, evaluation against fuzzylite's own numbers, errors."""
+
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+import fuzzycore
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+PAPER = ROOT / "fuzzy-core" / "rule-bases" / "paper_table1.yaml"
+DEBIAN = ROOT / "testdata" / "fuzzylite-debian"
+
+
+def test_paper_engine_value_and_metadata():
+    e = fuzzycore.Engine.load(PAPER)
+    assert e.name == "paper_table1"
+    assert e.input_names == ["E", "EC"] and e.output_names == ["U"]
+    assert e.input_ranges == [(-6.0, 6.0), (-6.0, 6.0)]
+    assert e.terms["E"] == ["NB", "NM", "NS", "Z", "PS", "PM", "PB"]
+    u = e.evaluate(np.array([[-6.0, -6.0]]))
+    assert u.shape == (1, 1) and u.dtype == np.float64
+    assert abs(u[0, 0] - 5.3222103698428649) < 1e-12
+    # One point, 1-D in and out; lists are converted.
+    assert e.evaluate([-6.0, -6.0]).shape == (1,)
+    assert e.evaluate([[0.0, 0.0], [1.0, 2.0]]).shape == (2, 1)
+
+
+def test_batch_is_row_by_row_bit_for_bit():
+    e = fuzzycore.Engine.load(PAPER)
+    x = np.random.default_rng(7).uniform(-7, 7, size=(20_000, 2))
+    batch = e.evaluate(x)
+    rows = np.array([e.evaluate(p) for p in x[:500]])
+    assert np.array_equal(batch[:500], rows)
+    # Column-major and non-contiguous inputs give the same numbers.
+    assert np.array_equal(e.evaluate(np.asfortranarray(x)), batch)
+    assert np.array_equal(e.evaluate(np.hstack([x, x])[:, :2]), batch)
+
+
+def test_from_string_every_format():
+    for fmt in ["yaml", "fll", "fis", "fcl"]:
+        path = PAPER if fmt == "yaml" else DEBIAN / f"mamdani_SimpleDimmer.{fmt}"
+        if not path.exists():
+            pytest.skip(f"{path} is absent")
+        e = fuzzycore.Engine.from_string(path.read_text(encoding="latin-1"), fmt)
+        assert e.input_names and e.output_names
+
+
+@pytest.mark.skipif(not DEBIAN.exists(), reason="testdata/fuzzylite-debian is absent")
+@pytest.mark.parametrize("fmt", ["fll", "fis", "fcl"])
+def test_fuzzylites_examples_give_fuzzylites_numbers(fmt):
+    """Each of Debian's fuzzylite examples in each format, read with fuzzylite 6.0's semantics,
+    gives fuzzylite 6.0's own evaluation of that file on every row, to 1e-6 (rows in order)."""
+    agree = 0
+    files = sorted(DEBIAN.glob(f"*.{fmt}"))
+    assert files
+    for path in files:
+        reference = DEBIAN / f"{path.name}.fld"
+        if not reference.exists():
+            continue
+        e = fuzzycore.Engine.load(path, semantics="fuzzylite6")
+        lines = reference.read_text().split("\n")
+        rows = np.array([[float(w) for w in l.split()] for l in lines[1:] if l.strip()])
+        ni = len(e.input_names)
+        ours = e.evaluate(rows[:, :ni])
+        theirs = rows[:, ni:]
+        same = np.isclose(ours, theirs, rtol=1e-6, atol=1e-6, equal_nan=True).all()
+        agree += bool(same)
+    assert agree == len(files), f"{agree} of {len(files)}"
+
+
+def test_errors_say_what_and_where():
+    with pytest.raises(fuzzycore.FuzzyError, match="missing.fll"):
+        fuzzycore.Engine.load(ROOT / "missing.fll")
+    with pytest.raises(fuzzycore.FuzzyError, match=r"line 4, column 16"):
+        fuzzycore.Engine.from_string("name: a\ninputs:\n  - name: x\n    range: [0, 1e400]\n")
+    with pytest.raises(fuzzycore.FuzzyError, match="not a rule-base format"):
+        fuzzycore.Engine.from_string("", "xml")
+    e = fuzzycore.Engine.load(PAPER)
+    with pytest.raises(fuzzycore.FuzzyError, match="2 inputs"):
+        e.evaluate([[1.0, 2.0, 3.0]])
+    with pytest.raises(fuzzycore.FuzzyError, match="point 2 of the batch"):
+        e.evaluate([[0.0, 0.0], [math.nan, 0.0]])
+    with pytest.raises(fuzzycore.FuzzyError, match="1-D or 2-D"):
+        e.evaluate(np.zeros((2, 2, 2)))
+    with pytest.raises(fuzzycore.FuzzyError, match="semantics `nonsense`"):
+        fuzzycore.Engine.load(PAPER, semantics="nonsense")
+    assert issubclass(fuzzycore.FuzzyError, ValueError)
+
+
+def test_semantics_and_defuzzifier():
+    exact = fuzzycore.Engine.load(PAPER)
+    grid = fuzzycore.Engine.load(PAPER, defuzzifier="centroid-midpoint:100")
+    x = [[1.3, -2.1]]
+    a, b = exact.evaluate(x)[0, 0], grid.evaluate(x)[0, 0]
+    assert a != b and abs(a - b) < 1e-2
