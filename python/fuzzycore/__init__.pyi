@@ -18,6 +18,7 @@ class Engine:
         format: Optional[str] = None,
         semantics: Optional[str] = None,
         defuzzifier: Optional[str] = None,
+        firing_threshold: Optional[float] = None,
     ) -> "Engine":
         """Reads a rule base from a file (.yaml/.yml, .fll, .fis, .fcl, or `format`), evaluated
         as `semantics` says (exact, fuzzylite, fuzzylite6, matlab, octave; default the file's
@@ -28,6 +29,7 @@ class Engine:
         format: str = "yaml",
         semantics: Optional[str] = None,
         defuzzifier: Optional[str] = None,
+        firing_threshold: Optional[float] = None,
     ) -> "Engine":
         """Reads a rule base from a string in `format` (yaml, fll, fis or fcl)."""
     @property
@@ -43,6 +45,18 @@ class Engine:
     @property
     def terms(self) -> dict[str, list[str]]:
         """Each variable's term names."""
+    def to_string(self, format: str) -> str:
+        """The rule base written in `format` (yaml, fll, fis or fcl)."""
+    def surface(
+        self,
+        x: int = 0,
+        y: int = 1,
+        output: int = 0,
+        nx: int = 61,
+        ny: int = 61,
+        held: Optional[Sequence[float]] = None,
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(xs, ys, values of shape (ny, nx)): `output` over inputs `x` and `y`."""
     def evaluate(
         self, x: Union[npt.ArrayLike, Sequence[Sequence[float]]]
     ) -> npt.NDArray[np.float64]:

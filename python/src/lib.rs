@@ -41,8 +41,7 @@ impl PyEngine {
     /// output's defuzzifier then replaced by `defuzzifier` if given.
     fn new(
         mut spec: fuzzy_core::EngineSpec,
-        semantics: Option<&str>,
-        defuzzifier: Option<&str>,
+        (semantics, defuzzifier, firing_threshold): Options<'_>,
     ) -> PyResult<PyEngine> {
         if let Some(name) = semantics {
             spec.use_semantics(name.parse::<fuzzy_core::Semantics>().map_err(error)?);
@@ -51,6 +50,9 @@ impl PyEngine {
         if let Some(d) = defuzzifier {
             let d: fuzzy_core::Defuzzifier = d.parse().map_err(error)?;
             engine = engine.with_defuzzifier(d).map_err(error)?;
+        }
+        if let Some(t) = firing_threshold {
+            engine = engine.with_firing_threshold(t).map_err(error)?;
         }
         Ok(PyEngine { engine })
     }
@@ -81,32 +83,80 @@ impl PyEngine {
     /// MATLAB's for `.fis`). `defuzzifier` then replaces every output's: `centroid` (exact),
     /// `centroid-midpoint:N` (fuzzylite), `centroid-trapezoid:N` (Octave),
     /// `centroid-samples:N` (MATLAB), `bisector`, `mom`, `som`, `lom` with the same
-    /// integrations, `weighted_average`, `weighted_sum`.
+    /// integrations, `weighted_average`, `weighted_sum`. `firing_threshold` last: the
+    /// activation below which a rule does not fire (fuzzylite 6 and 7: 1e-6, which their
+    /// `.fll` files get; pyfuzzylite 8: 0).
     #[staticmethod]
-    #[pyo3(signature = (path, format = None, semantics = None, defuzzifier = None))]
+    #[pyo3(signature = (path, format = None, semantics = None, defuzzifier = None, firing_threshold = None))]
     fn load(
         path: std::path::PathBuf,
         format: Option<&str>,
         semantics: Option<&str>,
         defuzzifier: Option<&str>,
+        firing_threshold: Option<f64>,
     ) -> PyResult<PyEngine> {
         let format = format.map(parse_format).transpose()?;
         let spec = fuzzy_core::io::read_file(&path, format).map_err(error)?;
-        PyEngine::new(spec, semantics, defuzzifier)
+        PyEngine::new(spec, (semantics, defuzzifier, firing_threshold))
     }
 
     /// Reads a rule base from a string in `format` (`yaml`, `fll`, `fis` or `fcl`);
-    /// `semantics` and `defuzzifier` as for `load`.
+    /// `semantics`, `defuzzifier` and `firing_threshold` as for `load`.
     #[staticmethod]
-    #[pyo3(signature = (text, format = "yaml", semantics = None, defuzzifier = None))]
+    #[pyo3(signature = (text, format = "yaml", semantics = None, defuzzifier = None, firing_threshold = None))]
     fn from_string(
         text: &str,
         format: &str,
         semantics: Option<&str>,
         defuzzifier: Option<&str>,
+        firing_threshold: Option<f64>,
     ) -> PyResult<PyEngine> {
         let spec = parse_format(format)?.parse(text).map_err(error)?;
-        PyEngine::new(spec, semantics, defuzzifier)
+        PyEngine::new(spec, (semantics, defuzzifier, firing_threshold))
+    }
+
+    /// The rule base written in `format` (`yaml`, `fll`, `fis` or `fcl`): an error names
+    /// what the format cannot express.
+    fn to_string(&self, format: &str) -> PyResult<String> {
+        parse_format(format)?
+            .write(self.engine.spec())
+            .map_err(error)
+    }
+
+    /// The control surface of `output` over inputs `x` and `y` (indices), on `nx` by `ny`
+    /// points spanning their ranges, the other inputs held at `held` (one value per input;
+    /// default each range's middle): `(xs, ys, values)` with `values` of shape `(ny, nx)`.
+    #[pyo3(signature = (x = 0, y = 1, output = 0, nx = 61, ny = 61, held = None))]
+    #[allow(clippy::too_many_arguments)] // Python's keyword arguments, each with its default
+    fn surface<'py>(
+        &self,
+        py: Python<'py>,
+        x: usize,
+        y: usize,
+        output: usize,
+        nx: usize,
+        ny: usize,
+        held: Option<Vec<f64>>,
+    ) -> PyResult<(Py<PyAny>, Py<PyAny>, Py<PyAny>)> {
+        let held = held.unwrap_or_else(|| {
+            (0..self.engine.input_count())
+                .map(|i| {
+                    self.engine
+                        .input_range(i)
+                        .map_or(0.0, |[lo, hi]| 0.5 * (lo + hi))
+                })
+                .collect()
+        });
+        let engine = &self.engine;
+        let s = py
+            .detach(move || engine.surface(x, y, output, nx, ny, &held))
+            .map_err(error)?;
+        let values = Array2::from_shape_vec((s.ys.len(), s.xs.len()), s.values).map_err(error)?;
+        Ok((
+            Array1::from(s.xs).into_pyarray(py).into_any().unbind(),
+            Array1::from(s.ys).into_pyarray(py).into_any().unbind(),
+            values.into_pyarray(py).into_any().unbind(),
+        ))
     }
 
     /// The engine's name.
@@ -214,6 +264,9 @@ impl PyEngine {
         )
     }
 }
+
+/// `(semantics, defuzzifier, firing_threshold)` of `load` and `from_string`.
+type Options<'a> = (Option<&'a str>, Option<&'a str>, Option<f64>);
 
 /// A format's name (`yaml`, `yml`, `fll`, `fis`, `fcl`).
 fn parse_format(name: &str) -> PyResult<fuzzy_core::io::Format> {

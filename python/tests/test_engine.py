@@ -95,3 +95,34 @@ def test_semantics_and_defuzzifier():
     x = [[1.3, -2.1]]
     a, b = exact.evaluate(x)[0, 0], grid.evaluate(x)[0, 0]
     assert a != b and abs(a - b) < 1e-2
+
+
+def test_surface_and_conversion():
+    e = fuzzycore.Engine.load(PAPER)
+    xs, ys, values = e.surface(nx=7, ny=5)
+    assert xs.shape == (7,) and ys.shape == (5,) and values.shape == (5, 7)
+    # The surface is the engine's value at each (x, y).
+    assert values[2, 3] == e.evaluate([xs[3], ys[2]])[0]
+    # Written as .fll and read back, it is evaluated as fuzzylite evaluates that file
+    # (fuzzylite's semantics, where the YAML engine had the exact ones with fuzzylite's grid):
+    # the same to within what the two semantics differ by.
+    grid = fuzzycore.Engine.load(PAPER, defuzzifier="centroid-midpoint:100")
+    text = grid.to_string("fll")
+    assert text.startswith("Engine: paper_table1")
+    back = fuzzycore.Engine.from_string(text, "fll")
+    x = np.random.default_rng(3).uniform(-6, 6, size=(200, 2))
+    assert np.allclose(back.evaluate(x), grid.evaluate(x), rtol=0, atol=1e-5)
+    # The exact centroid has no .fll form: the error says so.
+    with pytest.raises(fuzzycore.FuzzyError, match="midpoint"):
+        e.to_string("fll")
+
+
+def test_firing_threshold():
+    loose = fuzzycore.Engine.load(PAPER, defuzzifier="centroid-midpoint:100", firing_threshold=0.0)
+    strict = fuzzycore.Engine.load(
+        PAPER, defuzzifier="centroid-midpoint:100", firing_threshold=1e-6
+    )
+    x = np.random.default_rng(1).uniform(-6, 6, size=(200, 2))
+    # Rules below 1e-6 move the centroid by up to about 1e-5 (pyfuzzylite 8 fires them all).
+    d = np.abs(loose.evaluate(x) - strict.evaluate(x)).max()
+    assert 1e-9 < d < 1e-4

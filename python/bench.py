@@ -1,0 +1,181 @@
+"""fuzzycore against pyfuzzylite (vectorised and per point), scikit-fuzzy and simpful on the
+paper engine, in one run on one machine, with the largest difference in the numbers.
+
+    pip install . pyfuzzylite scikit-fuzzy networkx simpful
+    python python/bench.py [--points 1000]
+
+Each tool evaluates the paper's rule base (fuzzy-core/testdata/paper-engine/paper.fll: seven
+Gaussian terms per variable, Table 1's 49 rules, min/max, centroid) as its own file or API
+defines it. Times are the fastest of several runs, per point.
+"""
+
+import argparse
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+# The installed module, not the source folder this script sits in (which has no compiled part).
+HERE = pathlib.Path(__file__).resolve().parent
+sys.path = [p for p in sys.path if pathlib.Path(p or ".").resolve() != HERE]
+import fuzzycore  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+FLL = ROOT / "fuzzy-core" / "testdata" / "paper-engine" / "paper.fll"
+TERMS = ["NB", "NM", "NS", "Z", "PS", "PM", "PB"]
+# Table 1, rows EC, columns E (robot-6pus-upu/MODEL.md 7.2).
+TABLE = [
+    "PB PB PB PB PM PS Z",
+    "PB PB PM PM PS Z Z",
+    "PB PM PM PS Z Z NS",
+    "PM PS PS Z NS NS NM",
+    "PS Z Z NS NM NM NB",
+    "Z Z Z NM NM NB NB",
+    "Z NS NS NB NB NB NB",
+]
+SIGMA = 0.8493218002880191
+
+
+def best(f, repeat):
+    """The fastest of `repeat` calls of `f`, in seconds."""
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def ours(x, cells):
+    # pyfuzzylite 8 integrates by the midpoint rule and fires every rule (no 1e-6 threshold).
+    e = fuzzycore.Engine.load(FLL, defuzzifier=f"centroid-midpoint:{cells}", firing_threshold=0.0)
+    return e, lambda: e.evaluate(x)
+
+
+def pyfuzzylite(x, cells):
+    import fuzzylite as fl
+
+    e = fl.FllImporter().from_file(str(FLL))
+    e.output_variables[0].defuzzifier.resolution = cells
+
+    def vectorised():
+        e.input_variables[0].value = x[:, 0]
+        e.input_variables[1].value = x[:, 1]
+        e.process()
+        return np.asarray(e.output_variables[0].value, dtype=float)
+
+    def per_point(n):
+        out = []
+        for p in x[:n]:
+            e.input_variables[0].value = p[0]
+            e.input_variables[1].value = p[1]
+            e.process()
+            out.append(float(np.asarray(e.output_variables[0].value).reshape(-1)[0]))
+        return np.array(out)
+
+    return vectorised, per_point
+
+
+def scikit_fuzzy(universe_points):
+    import skfuzzy as fuzz
+    from skfuzzy import control as ctrl
+
+    u = np.linspace(-6, 6, universe_points)
+    E, EC = ctrl.Antecedent(u, "E"), ctrl.Antecedent(u, "EC")
+    U = ctrl.Consequent(u, "U", defuzzify_method="centroid")
+    for v in (E, EC, U):
+        for k, t in enumerate(TERMS):
+            v[t] = fuzz.gaussmf(u, -6 + 2 * k, SIGMA)
+    rules = [
+        ctrl.Rule(E[TERMS[c]] & EC[TERMS[r]], U[cell])
+        for r, row in enumerate(TABLE)
+        for c, cell in enumerate(row.split())
+    ]
+    # No cache: each point is computed (the cache would answer repeated runs from memory).
+    sim = ctrl.ControlSystemSimulation(ctrl.ControlSystem(rules), cache=False)
+
+    def per_point(points):
+        out = []
+        for p in points:
+            sim.input["E"], sim.input["EC"] = p[0], p[1]
+            sim.compute()
+            out.append(sim.output["U"])
+        return np.array(out)
+
+    return per_point
+
+
+def simpful_engine():
+    import simpful as sf
+
+    fs = sf.FuzzySystem(show_banner=False)
+    for v in ("E", "EC", "U"):
+        sets = [sf.FuzzySet(function=sf.Gaussian_MF(-6 + 2 * k, SIGMA), term=t) for k, t in enumerate(TERMS)]
+        fs.add_linguistic_variable(v, sf.LinguisticVariable(sets, universe_of_discourse=[-6, 6]))
+    fs.add_rules(
+        [
+            f"IF (E IS {TERMS[c]}) AND (EC IS {TERMS[r]}) THEN (U IS {cell})"
+            for r, row in enumerate(TABLE)
+            for c, cell in enumerate(row.split())
+        ]
+    )
+
+    def per_point(points):
+        out = []
+        for p in points:
+            fs.set_variable("E", p[0])
+            fs.set_variable("EC", p[1])
+            out.append(fs.Mamdani_inference(["U"])["U"])
+        return np.array(out)
+
+    return per_point
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--points", type=int, default=1000)
+    args = ap.parse_args()
+    x = np.random.default_rng(1).uniform(-6, 6, size=(args.points, 2))
+    rows = []
+    for cells in (100, 1000):
+        e, run = ours(x, cells)
+        t_ours = best(run, 20) / len(x)
+        mine = run()[:, 0]
+        vec, per_point = pyfuzzylite(x, cells)
+        t_vec = best(vec, 5) / len(x)
+        theirs = vec()
+        n = min(200, len(x))
+        t_pp = best(lambda: per_point(n), 2) / n
+        diff = np.nanmax(np.abs(mine - theirs))
+        rows.append((f"paper engine, {cells} cells", "pyfuzzylite vectorised", t_vec, t_ours, diff))
+        rows.append((f"paper engine, {cells} cells", "pyfuzzylite per point", t_pp, t_ours, np.nanmax(np.abs(mine[:n] - per_point(n)))))
+    for universe in (101, 1001):
+        sk = scikit_fuzzy(universe)
+        n = 20
+        t_sk = best(lambda: sk(x[:n]), 2) / n
+        # fuzzycore on scikit-fuzzy's own grid: the trapezoid rule on `universe` samples.
+        e = fuzzycore.Engine.load(FLL, defuzzifier=f"centroid-trapezoid:{universe}")
+        t_ours = best(lambda: e.evaluate(x), 20) / len(x)
+        diff = np.nanmax(np.abs(e.evaluate(x[:n])[:, 0] - sk(x[:n])))
+        rows.append((f"paper engine, {universe} samples", "scikit-fuzzy 0.5", t_sk, t_ours, diff))
+    sp = simpful_engine()
+    n = 20
+    t_sp = best(lambda: sp(x[:n]), 2) / n
+    e = fuzzycore.Engine.load(FLL, defuzzifier="centroid")
+    t_ours = best(lambda: e.evaluate(x), 20) / len(x)
+    diff = np.nanmax(np.abs(e.evaluate(x[:n])[:, 0] - sp(x[:n])))
+    rows.append(("paper engine, exact centroid", "simpful", t_sp, t_ours, diff))
+
+    def fmt(s):
+        return f"{s * 1e9:.0f} ns" if s < 1e-6 else f"{s * 1e6:.1f} us" if s < 1e-3 else f"{s * 1e3:.1f} ms"
+
+    print(f"{args.points} points; fuzzycore {fuzzycore.__version__}")
+    print("| case | other tool | other | fuzzycore | ratio | largest difference |")
+    print("|---|---|---|---|---|---|")
+    for case, tool, t_other, t_us, diff in rows:
+        print(f"| {case} | {tool} | {fmt(t_other)} | {fmt(t_us)} | {t_other / t_us:,.0f}x | {diff:.1e} |")
+
+
+if __name__ == "__main__":
+    main()
