@@ -6,6 +6,6 @@ YAML, fuzzylite's .fll, MATLAB's .fis or FCL, evaluated on numpy arrays.
 >>> engine.evaluate([[-6.0, -6.0], [0.0, 0.0]])          # shape (2, 1)
 """
 
-from ._fuzzycore import Engine, FuzzyError, __version__
+from ._fuzzycore import Engine, FuzzyError, FuzzyPi, __version__
 
-__all__ = ["Engine", "FuzzyError", "__version__"]
+__all__ = ["Engine", "FuzzyError", "FuzzyPi", "__version__"]

@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Optional, Sequence, Union
+from typing import Any, Mapping, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -57,8 +57,26 @@ class Engine:
         held: Optional[Sequence[float]] = None,
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         """(xs, ys, values of shape (ny, nx)): `output` over inputs `x` and `y`."""
+    @overload
+    def evaluate(self, x: Mapping[str, npt.ArrayLike]) -> dict[str, npt.NDArray[np.float64]]: ...
+    @overload
     def evaluate(
         self, x: Union[npt.ArrayLike, Sequence[Sequence[float]]]
     ) -> npt.NDArray[np.float64]:
         """Rows of `x` (shape (n, inputs), or one point of shape (inputs,)) to outputs
-        (shape (n, outputs), or (outputs,)), in order, with the GIL released."""
+        (shape (n, outputs), or (outputs,)), in order, with the GIL released; a dict of input
+        columns gives a dict of output columns."""
+
+class FuzzyPi:
+    """fuzzy-pi's fuzzy PI controller over an engine (inputs E, EC; output U)."""
+
+    def __init__(self, engine: Engine, config: Mapping[str, Any]) -> None: ...
+    @staticmethod
+    def paper_table3(engine: Engine, ts: float) -> "FuzzyPi": ...
+    def step(self, setpoint: float, measurement: float) -> float: ...
+    def reset(self) -> None: ...
+    @property
+    def last_fuzzy_output(self) -> float: ...
+    def stability(
+        self, a: Sequence[Sequence[float]], b: Sequence[float], c: Sequence[float]
+    ) -> dict[str, Any]: ...

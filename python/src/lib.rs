@@ -12,6 +12,7 @@
 use numpy::ndarray::{Array1, Array2, ArrayView2, Axis};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 pyo3::create_exception!(
     fuzzycore,
@@ -55,6 +56,22 @@ impl PyEngine {
             engine = engine.with_firing_threshold(t).map_err(error)?;
         }
         Ok(PyEngine { engine })
+    }
+
+    /// The engine on `n` points given as input columns, with the GIL released: the output
+    /// columns.
+    fn run(&self, py: Python<'_>, columns: Vec<Vec<f64>>, n: usize) -> PyResult<Vec<Vec<f64>>> {
+        let no = self.engine.output_count();
+        let engine = &self.engine;
+        py.detach(move || -> Result<Vec<Vec<f64>>, fuzzy_core::Error> {
+            let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+            let mut results = vec![vec![0.0; n]; no];
+            let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+            let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+            engine.evaluate_batch_parallel(&inputs, &mut outputs, threads)?;
+            Ok(results)
+        })
+        .map_err(error)
     }
 
     /// The points of `x` (shape `(n, inputs)`) as one column per input.
@@ -213,12 +230,15 @@ impl PyEngine {
     /// is one point and gives a 1-D array of the outputs. The rows are evaluated in order,
     /// as one evaluation each would (what the engine remembers, lock-previous, carried from
     /// row to row), on every core when the engine remembers nothing, with the GIL released.
+    ///
+    /// `x` may also be a dict from each input's name to an array of its values (all of one
+    /// length); then the result is a dict from each output's name to its array.
     #[pyo3(signature = (x))]
-    fn evaluate<'py>(
-        &self,
-        py: Python<'py>,
-        x: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
-    ) -> PyResult<Py<PyAny>> {
+    fn evaluate<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
+        if let Ok(d) = x.cast::<PyDict>() {
+            return self.evaluate_dict(py, d);
+        }
+        let x: PyArrayLikeDyn<'py, f64, AllowTypeChange> = x.extract()?;
         let view = x.as_array();
         let (one_point, points) = match view.ndim() {
             1 => (
@@ -236,23 +256,52 @@ impl PyEngine {
         };
         let columns = self.columns(points)?;
         let n = points.nrows();
-        let no = self.engine.output_count();
-        let engine = &self.engine;
-        let results = py.detach(move || -> Result<Vec<Vec<f64>>, fuzzy_core::Error> {
-            let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
-            let mut results = vec![vec![0.0; n]; no];
-            let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
-            let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
-            engine.evaluate_batch_parallel(&inputs, &mut outputs, threads)?;
-            Ok(results)
-        });
-        let results = results.map_err(error)?;
+        let results = self.run(py, columns, n)?;
         if one_point {
             let row: Array1<f64> = results.iter().map(|c| c[0]).collect();
             return Ok(row.into_pyarray(py).into_any().unbind());
         }
-        let out = Array2::from_shape_fn((n, no), |(k, o)| results[o][k]);
+        let out = Array2::from_shape_fn((n, results.len()), |(k, o)| results[o][k]);
         Ok(out.into_pyarray(py).into_any().unbind())
+    }
+
+    /// `evaluate` on a dict of input columns: a dict of output columns.
+    fn evaluate_dict<'py>(&self, py: Python<'py>, d: &Bound<'py, PyDict>) -> PyResult<Py<PyAny>> {
+        let names: Vec<String> = self.input_names();
+        if let Some(extra) = d
+            .keys()
+            .iter()
+            .filter_map(|k| k.extract::<String>().ok())
+            .find(|k| !names.contains(k))
+        {
+            return Err(error(format!(
+                "`{extra}` is not an input of `{}` (inputs: {})",
+                self.engine.name(),
+                names.join(", ")
+            )));
+        }
+        let mut columns = Vec::with_capacity(names.len());
+        for name in &names {
+            let Some(v) = d.get_item(name)? else {
+                return Err(error(format!("no values for the input `{name}`")));
+            };
+            let a: numpy::PyArrayLike1<'py, f64, AllowTypeChange> = v.extract()?;
+            columns.push(a.as_array().to_vec());
+        }
+        let n = columns.first().map_or(0, Vec::len);
+        if let Some((name, c)) = names.iter().zip(&columns).find(|(_, c)| c.len() != n) {
+            return Err(error(format!(
+                "the input `{name}` has {} values, `{}` has {n}",
+                c.len(),
+                names[0]
+            )));
+        }
+        let results = self.run(py, columns, n)?;
+        let out = PyDict::new(py);
+        for (name, c) in self.output_names().into_iter().zip(results) {
+            out.set_item(name, Array1::from(c).into_pyarray(py))?;
+        }
+        Ok(out.into_any().unbind())
     }
 
     fn __repr__(&self) -> String {
@@ -262,6 +311,78 @@ impl PyEngine {
             self.input_names(),
             self.output_names()
         )
+    }
+}
+
+/// The fuzzy PI controller of fuzzy-pi over an engine whose inputs are E and EC and whose one
+/// output is U: `FuzzyPi(engine, config)` with `config` a dict as fuzzy-pi's `FuzzyPiConfig`
+/// reads it, for example `{"k_e": 0.1, "k_ec": 0.17, "form": {"incremental": {"k_du": 0.75}},
+/// "ts": 0.001}` (optional: `error_sign` `measurement_minus_setpoint` or
+/// `setpoint_minus_measurement`, `rate` `difference` or `per_second`, `ec_filter` (s),
+/// `limits` `{"min": .., "max": ..}`, `initial_output`), or `FuzzyPi.paper_table3(engine, ts)`.
+#[pyclass(name = "FuzzyPi", module = "fuzzycore")]
+struct PyFuzzyPi {
+    controller: fuzzy_pi::FuzzyPi,
+}
+
+#[pymethods]
+impl PyFuzzyPi {
+    #[new]
+    fn new(py: Python<'_>, engine: &PyEngine, config: &Bound<'_, PyDict>) -> PyResult<PyFuzzyPi> {
+        let json: String = py
+            .import("json")?
+            .call_method1("dumps", (config,))?
+            .extract()?;
+        let config: fuzzy_pi::FuzzyPiConfig = serde_json::from_str(&json)
+            .map_err(|e| error(format!("the fuzzy PI's config: {e}")))?;
+        Ok(PyFuzzyPi {
+            controller: fuzzy_pi::FuzzyPi::new(engine.engine.clone(), config).map_err(error)?,
+        })
+    }
+
+    /// The paper's Table 3 gains taken literally (`k_e = 0.1`, `k_ec = 0.17`, `k_du = 0.75`,
+    /// incremental, `e = y - r`, `ec` as a difference) at sample time `ts`.
+    #[staticmethod]
+    fn paper_table3(engine: &PyEngine, ts: f64) -> PyResult<PyFuzzyPi> {
+        let config = fuzzy_pi::FuzzyPiConfig::paper_table3(ts);
+        Ok(PyFuzzyPi {
+            controller: fuzzy_pi::FuzzyPi::new(engine.engine.clone(), config).map_err(error)?,
+        })
+    }
+
+    /// One sample: the command for `setpoint` and `measurement`.
+    fn step(&mut self, setpoint: f64, measurement: f64) -> PyResult<f64> {
+        use fuzzy_pi::Controller;
+        self.controller.update(setpoint, measurement).map_err(error)
+    }
+
+    /// Back to the state before the first sample.
+    fn reset(&mut self) {
+        use fuzzy_pi::Controller;
+        self.controller.reset();
+    }
+
+    /// The rule base's output at the last sample.
+    #[getter]
+    fn last_fuzzy_output(&self) -> f64 {
+        self.controller.last_fuzzy_output()
+    }
+
+    /// The linearised stability analysis on a continuous plant `x' = A x + B u`, `y = C x`
+    /// (`a` a list of rows, `b` and `c` lists), sampled at the controller's `ts`: a dict with
+    /// the local gains, the loop gains, the sampled and continuous verdicts, the gain box and
+    /// the margin (fuzzy-pi's `analysis::analyse`).
+    fn stability(
+        &self,
+        py: Python<'_>,
+        a: Vec<Vec<f64>>,
+        b: Vec<f64>,
+        c: Vec<f64>,
+    ) -> PyResult<Py<PyAny>> {
+        let plant = fuzzy_pi::StateSpace::from_rows(&a, &b, &c).map_err(error)?;
+        let report = fuzzy_pi::analysis::analyse(&self.controller, &plant).map_err(error)?;
+        let json = serde_json::to_string(&report).map_err(error)?;
+        Ok(py.import("json")?.call_method1("loads", (json,))?.unbind())
     }
 }
 
@@ -281,6 +402,7 @@ fn parse_format(name: &str) -> PyResult<fuzzy_core::io::Format> {
 #[pymodule]
 fn _fuzzycore(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyEngine>()?;
+    m.add_class::<PyFuzzyPi>()?;
     m.add("FuzzyError", m.py().get_type::<FuzzyError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -126,3 +126,36 @@ def test_firing_threshold():
     # Rules below 1e-6 move the centroid by up to about 1e-5 (pyfuzzylite 8 fires them all).
     d = np.abs(loose.evaluate(x) - strict.evaluate(x)).max()
     assert 1e-9 < d < 1e-4
+
+
+def test_dict_inputs_give_dict_outputs():
+    e = fuzzycore.Engine.load(PAPER)
+    x = np.random.default_rng(5).uniform(-6, 6, size=(50, 2))
+    out = e.evaluate({"E": x[:, 0], "EC": list(x[:, 1])})
+    assert list(out) == ["U"] and np.array_equal(out["U"], e.evaluate(x)[:, 0])
+    with pytest.raises(fuzzycore.FuzzyError, match="`X` is not an input"):
+        e.evaluate({"E": [0.0], "EC": [0.0], "X": [1.0]})
+    with pytest.raises(fuzzycore.FuzzyError, match="no values for the input `EC`"):
+        e.evaluate({"E": [0.0]})
+    with pytest.raises(fuzzycore.FuzzyError, match="has 2 values"):
+        e.evaluate({"E": [0.0], "EC": [0.0, 1.0]})
+
+
+def test_fuzzy_pi_steps_resets_and_analyses():
+    e = fuzzycore.Engine.load(PAPER)
+    c = fuzzycore.FuzzyPi(
+        e, {"k_e": 0.1, "k_ec": 0.01, "form": {"incremental": {"k_du": 0.5}}, "ts": 0.01}
+    )
+    first = [c.step(1.0, y) for y in (0.0, 0.2, 0.5)]
+    c.reset()
+    assert [c.step(1.0, y) for y in (0.0, 0.2, 0.5)] == first
+    # Table 1 gives PB for E = NB: with the default e = y - r, a measurement below the
+    # setpoint raises the command.
+    assert first[0] > 0 and c.last_fuzzy_output != 0
+    report = c.stability([[-1.0]], [1.0], [1.0])
+    assert {"local_gains", "loop_gains", "sampled", "continuous", "margin"} <= set(report)
+    assert isinstance(report["sampled"]["stable"], bool)
+    paper = fuzzycore.FuzzyPi.paper_table3(e, 0.001)
+    assert paper.step(0.0, 0.0) == 0.0
+    with pytest.raises(fuzzycore.FuzzyError, match="config"):
+        fuzzycore.FuzzyPi(e, {"k_e": 0.1})
