@@ -6,6 +6,20 @@
 use crate::math::{fmax, fmin};
 use serde::{Deserialize, Serialize};
 
+/// Runs `$body` with `$n` bound to the norm `$value` as a constant of its variant (one arm per
+/// variant, the list exhaustive: a new variant is a compile error here), so that the norm's
+/// `match` inside `$body` folds away and each arm's loop is straight-line arithmetic.
+macro_rules! each_norm {
+    ($value:expr, $ty:ident, [$($v:ident),* $(,)?], |$n:ident| $body:block) => {
+        match $value {
+            $($ty::$v => {
+                let $n = $ty::$v;
+                $body
+            })*
+        }
+    };
+}
+
 /// A t-norm: commutative, associative, monotone, with 1 as identity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -43,6 +57,29 @@ impl TNorm {
     #[inline]
     pub fn apply(self, a: f64, b: f64) -> f64 {
         self.apply_within(a, b, 0.0)
+    }
+
+    /// `out[j] = self(a, xs[j])` ([`Self::apply_within`] at every `j`, bit for bit), with the
+    /// norm chosen once for the whole slice so that the loop can be vectorised.
+    pub fn apply_slice(self, a: f64, xs: &[f64], out: &mut [f64], eps: f64) {
+        each_norm!(
+            self,
+            Self,
+            [
+                Minimum,
+                Product,
+                BoundedDifference,
+                DrasticProduct,
+                EinsteinProduct,
+                HamacherProduct,
+                NilpotentMinimum
+            ],
+            |n| {
+                for (o, &b) in out.iter_mut().zip(xs) {
+                    *o = n.apply_within(a, b, eps);
+                }
+            }
+        );
     }
 
     /// `T(a, b)` with fuzzylite's comparisons: two numbers closer than `eps` are equal
@@ -128,6 +165,30 @@ impl SNorm {
     #[inline]
     pub fn apply(self, a: f64, b: f64) -> f64 {
         self.apply_within(a, b, 0.0)
+    }
+
+    /// `acc[j] = self(acc[j], xs[j])` ([`Self::apply_within`] at every `j`, bit for bit), with
+    /// the norm chosen once for the whole slice so that the loop can be vectorised.
+    pub fn accumulate_slice(self, acc: &mut [f64], xs: &[f64], eps: f64) {
+        each_norm!(
+            self,
+            Self,
+            [
+                Maximum,
+                ProbabilisticSum,
+                BoundedSum,
+                DrasticSum,
+                EinsteinSum,
+                HamacherSum,
+                NilpotentMaximum,
+                Sum
+            ],
+            |n| {
+                for (v, &b) in acc.iter_mut().zip(xs) {
+                    *v = n.apply_within(*v, b, eps);
+                }
+            }
+        );
     }
 
     /// `S(a, b)` with fuzzylite's comparisons (see [`TNorm::apply_within`]).

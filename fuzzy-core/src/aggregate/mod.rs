@@ -152,12 +152,17 @@ impl AggregatedSet<'_> {
                 acts,
                 aggregation,
             } => {
+                // The implication, then the aggregation, each over a block of the grid with its
+                // norm chosen once (the same operations per point as one loop of both).
+                const BLOCK: usize = 64;
+                let mut shaped = [0.0; BLOCK];
                 for &(o, t, a) in acts {
                     if o == output {
                         let row = row(t as usize);
-                        for (v, &m) in e.iter_mut().zip(row) {
-                            let m = self.implication.apply_within(a, m, self.tolerance);
-                            *v = aggregation.apply_within(*v, m, self.tolerance);
+                        for (e, row) in e.chunks_mut(BLOCK).zip(row.chunks(BLOCK)) {
+                            let shaped = &mut shaped[..row.len()];
+                            self.implication.apply_slice(a, row, shaped, self.tolerance);
+                            aggregation.accumulate_slice(e, shaped, self.tolerance);
                         }
                     }
                 }
