@@ -14,8 +14,8 @@ runs=20
 random=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    --runs) runs=$2; shift 2 ;;
-    --random) random=$2; shift 2 ;;
+    --runs) runs=${2:?--runs needs a number}; shift 2 ;;
+    --random) random=${2:?--random needs a number}; shift 2 ;;
     *) echo "usage: $0 [--runs R] [--random N]" >&2; exit 2 ;;
   esac
 done

@@ -24,9 +24,9 @@ pub struct Args {
     /// instead of one `evaluate` per point; the same numbers, bit for bit.
     #[arg(long)]
     batch: bool,
-    /// With `--batch`: split the batch over this many threads
-    /// (`Engine::evaluate_batch_parallel`; an engine that remembers between evaluations, or
-    /// fewer than 4096 points per thread, runs on one).
+    /// With `--batch`: split the batch over up to this many threads
+    /// (`Engine::evaluate_batch_parallel`: at most one per 4096 points, and 256; an engine that
+    /// remembers between evaluations runs on one). The JSON line's `threads` is this number.
     #[arg(long, default_value_t = 1, requires = "batch")]
     threads: usize,
     #[command(flatten)]

@@ -400,3 +400,32 @@ fn tables_with_marks_crlf_and_comments_read() {
         assert_eq!(v.to_bits(), u.to_bits(), "{name}: {text}");
     }
 }
+
+/// Rows are evaluated a block of 1024 at a time: a row the engine refuses in the second block
+/// (an unreadable one, or a NaN) still gets its line number, and every row before it is written.
+#[test]
+fn a_bad_row_past_the_first_block_is_named_and_the_rows_before_written() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    for (name, bad) in [("nan.csv", "NaN,0"), ("text.csv", "x,0")] {
+        let mut text = String::from("E,EC\n");
+        for k in 0..1499 {
+            text.push_str(&format!("{},0\n", -6.0 + 12.0 * k as f64 / 1500.0));
+        }
+        text.push_str(bad);
+        text.push_str("\n1,1\n");
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let out = fuzzy(&[
+            "eval",
+            paper().to_str().unwrap(),
+            "--input",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(1), "{name}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("line 1501"), "{name}: {err}");
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        // The header and the 1499 good rows.
+        assert_eq!(stdout.lines().count(), 1500, "{name}");
+    }
+}

@@ -52,6 +52,9 @@ pub(crate) fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 impl Engine {
     /// Samples output `output` over inputs `x` and `y` on `nx` by `ny` points spanning their
     /// ranges; any other inputs take their value from `held` (indexed by input, ignored for x, y).
+    /// The points are evaluated row after row (x fastest) through the batch path, in blocks of
+    /// 65 536 points; with `std`, a [stateless](Engine::is_stateless) engine's blocks are split
+    /// over every core (`Engine::evaluate_batch_parallel`), with the same numbers.
     ///
     /// ```
     /// # let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
@@ -94,35 +97,52 @@ impl Engine {
         );
         let xs = linspace(rx[0], rx[1], nx);
         let ys = linspace(ry[0], ry[1], ny);
-        // One batch, row after row (x fastest), as the points were evaluated one by one.
-        let columns: Vec<Vec<f64>> = (0..n_in)
-            .map(|i| {
+        // Row after row (x fastest), as the points were evaluated one by one, in blocks of
+        // rows so that memory stays within a few blocks whatever the engine's size; an engine
+        // that remembers runs on one scratch throughout, a stateless one on every core.
+        const BLOCK_POINTS: usize = 1 << 16;
+        let rows_per_block = (BLOCK_POINTS / nx.max(1)).max(1);
+        let mut values = Vec::with_capacity(points);
+        let mut scratch = self.scratch();
+        let mut results = vec![Vec::new(); self.output_count()];
+        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); n_in];
+        for rows in ys.chunks(rows_per_block) {
+            let m = rows.len() * nx;
+            for (i, c) in columns.iter_mut().enumerate() {
+                c.clear();
                 if i == x {
-                    ys.iter().flat_map(|_| xs.iter().copied()).collect()
+                    c.extend(rows.iter().flat_map(|_| xs.iter().copied()));
                 } else if i == y {
-                    ys.iter().flat_map(|&v| xs.iter().map(move |_| v)).collect()
+                    c.extend(rows.iter().flat_map(|&v| xs.iter().map(move |_| v)));
                 } else {
-                    vec![held[i]; points]
+                    c.resize(m, held[i]);
                 }
-            })
-            .collect();
-        let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
-        let mut results = vec![vec![0.0; points]; self.output_count()];
-        let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
-        #[cfg(feature = "std")]
-        let done = self.evaluate_batch_parallel(
-            &inputs,
-            &mut outputs,
-            std::thread::available_parallelism().map_or(1, |n| n.get()),
-        );
-        #[cfg(not(feature = "std"))]
-        let done = self.evaluate_batch(&inputs, &mut outputs, &mut self.scratch());
-        done.map_err(|e| match e {
-            // The point's own error, as a point-by-point surface gave it.
-            Error::AtPoint { error, .. } => *error,
-            other => other,
-        })?;
-        let values = results.swap_remove(output);
+            }
+            for r in &mut results {
+                r.clear();
+                r.resize(m, 0.0);
+            }
+            let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+            let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
+            #[cfg(feature = "std")]
+            let done = if self.is_stateless() {
+                self.evaluate_batch_parallel(
+                    &inputs,
+                    &mut outputs,
+                    std::thread::available_parallelism().map_or(1, |n| n.get()),
+                )
+            } else {
+                self.evaluate_batch(&inputs, &mut outputs, &mut scratch)
+            };
+            #[cfg(not(feature = "std"))]
+            let done = self.evaluate_batch(&inputs, &mut outputs, &mut scratch);
+            done.map_err(|e| match e {
+                // The point's own error, as a point-by-point surface gave it.
+                Error::AtPoint { error, .. } => *error,
+                other => other,
+            })?;
+            values.extend_from_slice(&results[output]);
+        }
         Ok(Surface { xs, ys, values })
     }
 }

@@ -200,3 +200,67 @@ fn an_engine_that_remembers_is_not_split() {
         assert!(a.iter().zip(b).all(|(a, b)| a.to_bits() == b.to_bits()));
     }
 }
+
+/// Every example engine (each format, fuzzylite 6.0's and the exact semantics) on its rows
+/// repeated to 8192 points, the fewest the parallel batch splits over two threads:
+/// the parallel batch splits the stateless ones, and gives the sequential batch's numbers.
+#[test]
+fn parallel_batch_on_every_example_engine() {
+    let Some(dir) = common::workspace_path("testdata/fuzzylite-debian") else {
+        eprintln!("skipped: testdata/fuzzylite-debian is absent");
+        return;
+    };
+    let mut split = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let Some(ext) = path.extension().and_then(|e| e.to_str()) else {
+            continue;
+        };
+        if !["fll", "fis", "fcl"].contains(&ext) {
+            continue;
+        }
+        let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+        let rows = fld::read_file(dir.join(format!("{stem}.fld")))
+            .unwrap()
+            .rows;
+        let Ok(spec) = io::read_file(&path, None) else {
+            continue;
+        };
+        // fuzzylite 6.0's semantics: the rows' own tool (the single-point test above covers
+        // the others).
+        for semantics in [Semantics::Fuzzylite6] {
+            let mut spec = spec.clone();
+            spec.use_semantics(semantics);
+            let Ok(engine) = Engine::new(spec) else {
+                continue;
+            };
+            let (ni, no) = (engine.input_count(), engine.output_count());
+            let n = 8192;
+            let columns: Vec<Vec<f64>> = (0..ni)
+                .map(|i| rows.iter().cycle().take(n).map(|r| r[i]).collect())
+                .collect();
+            let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+            let run = |parallel: bool| {
+                let mut results = vec![vec![0.0; n]; no];
+                let mut outputs: Vec<&mut [f64]> =
+                    results.iter_mut().map(Vec::as_mut_slice).collect();
+                let r = if parallel {
+                    engine.evaluate_batch_parallel(&inputs, &mut outputs, 2)
+                } else {
+                    engine.evaluate_batch(&inputs, &mut outputs, &mut engine.scratch())
+                };
+                (r.map_err(|e| e.to_string()), results)
+            };
+            let (seq, a) = run(false);
+            let (par, b) = run(true);
+            assert_eq!(seq, par, "{stem}.{ext} {semantics:?}");
+            if seq.is_ok() {
+                for (x, y) in a.iter().flatten().zip(b.iter().flatten()) {
+                    assert_eq!(x.to_bits(), y.to_bits(), "{stem}.{ext} {semantics:?}");
+                }
+            }
+            split += usize::from(engine.is_stateless());
+        }
+    }
+    assert!(split >= 20, "{split} stateless engines split");
+}

@@ -23,23 +23,23 @@ fn allocations_during(engine: &fuzzy_core::Engine, points: &[Vec<f64>]) -> usize
     }
     let change = region.change();
     let single = change.allocations + change.reallocations;
-    // The batch path over the same points, as columns made beforehand.
+    // The batch path over the points the engine accepts (a refused one allocates its
+    // message), as columns made beforehand.
+    let accepted: Vec<&Vec<f64>> = points
+        .iter()
+        .filter(|p| engine.evaluate(p, &mut out, &mut scratch).is_ok())
+        .collect();
     let columns: Vec<Vec<f64>> = (0..engine.input_count())
-        .map(|i| points.iter().map(|p| p[i]).collect())
+        .map(|i| accepted.iter().map(|p| p[i]).collect())
         .collect();
     let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
-    let mut results = vec![vec![0.0; points.len()]; engine.output_count()];
+    let mut results = vec![vec![0.0; accepted.len()]; engine.output_count()];
     let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
     let region = Region::new(GLOBAL);
     let done = engine.evaluate_batch(&inputs, &mut outputs, &mut scratch);
     let change = region.change();
-    // An error (a refused point) allocates its message: only a clean batch is counted.
-    let batch = if done.is_ok() {
-        change.allocations + change.reallocations
-    } else {
-        0
-    };
-    single + batch
+    assert!(done.is_ok(), "{done:?}");
+    single + change.allocations + change.reallocations
 }
 
 /// No test harness (`harness = false`): the counter is global, and libtest's own threads (which

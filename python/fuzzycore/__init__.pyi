@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Any, Mapping, Optional, Sequence, Union, overload
+from typing import Any, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -58,7 +58,7 @@ class Engine:
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         """(xs, ys, values of shape (ny, nx)): `output` over inputs `x` and `y`."""
     @overload
-    def evaluate(self, x: Mapping[str, npt.ArrayLike]) -> dict[str, npt.NDArray[np.float64]]: ...
+    def evaluate(self, x: dict[str, npt.ArrayLike]) -> dict[str, npt.NDArray[np.float64]]: ...
     @overload
     def evaluate(
         self, x: Union[npt.ArrayLike, Sequence[Sequence[float]]]
@@ -70,7 +70,7 @@ class Engine:
 class FuzzyPi:
     """fuzzy-pi's fuzzy PI controller over an engine (inputs E, EC; output U)."""
 
-    def __init__(self, engine: Engine, config: Mapping[str, Any]) -> None: ...
+    def __init__(self, engine: Engine, config: dict[str, Any]) -> None: ...
     @staticmethod
     def paper_table3(engine: Engine, ts: float) -> "FuzzyPi": ...
     def step(self, setpoint: float, measurement: float) -> float: ...

@@ -230,6 +230,8 @@ impl PyEngine {
     /// is one point and gives a 1-D array of the outputs. The rows are evaluated in order,
     /// as one evaluation each would (what the engine remembers, lock-previous, carried from
     /// row to row), on every core when the engine remembers nothing, with the GIL released.
+    /// Each call starts afresh: an engine that remembers does not carry its state from one
+    /// call to the next. An array that cannot be read as floats raises numpy's `TypeError`.
     ///
     /// `x` may also be a dict from each input's name to an array of its values (all of one
     /// length); then the result is a dict from each output's name to its array.
@@ -268,6 +270,14 @@ impl PyEngine {
     /// `evaluate` on a dict of input columns: a dict of output columns.
     fn evaluate_dict<'py>(&self, py: Python<'py>, d: &Bound<'py, PyDict>) -> PyResult<Py<PyAny>> {
         let names: Vec<String> = self.input_names();
+        for k in d.keys().iter() {
+            if k.extract::<String>().is_err() {
+                return Err(error(format!(
+                    "the dict's keys must be input names (strings), got {}",
+                    k.repr()?
+                )));
+            }
+        }
         if let Some(extra) = d
             .keys()
             .iter()

@@ -105,9 +105,9 @@ impl Engine {
                 .any(|t| matches!(t.function, MembershipFunction::Function(_)))
     }
 
-    /// [`Engine::evaluate_batch`] on up to `threads` threads, one scratch each, for a
-    /// [stateless](Engine::is_stateless) engine and at least 4096 points per thread; else (an
-    /// engine that remembers, a small batch, one thread) the sequential batch. Either way the
+    /// [`Engine::evaluate_batch`] on up to `threads` threads (at most 256, and one per 4096
+    /// points), one scratch each, for a [stateless](Engine::is_stateless) engine; else (an
+    /// engine that remembers, fewer than 8192 points, one thread) the sequential batch. Either way the
     /// numbers are those of the sequential batch, bit for bit. On an error, the smallest
     /// failing point is named and the outputs at other points are unspecified.
     #[cfg(feature = "std")]
@@ -118,8 +118,10 @@ impl Engine {
         threads: usize,
     ) -> Result<()> {
         const MIN_PER_THREAD: usize = 4096;
+        /// More threads than this are not started, whatever is asked.
+        const MAX_THREADS: usize = 256;
         let n = inputs.first().map_or(0, |c| c.len());
-        let threads = threads.min(n / MIN_PER_THREAD).max(1);
+        let threads = threads.min(n / MIN_PER_THREAD).clamp(1, MAX_THREADS);
         if threads == 1 || !self.is_stateless() {
             return self.evaluate_batch(inputs, outputs, &mut self.scratch());
         }
@@ -132,6 +134,8 @@ impl Engine {
             return self.evaluate_batch(inputs, outputs, &mut self.scratch());
         }
         let chunk = n.div_ceil(threads);
+        // As many chunks as the points fill (the last one may be short, none is empty).
+        let threads = n.div_ceil(chunk);
         // Each output column cut into the chunks' pieces, then regrouped by chunk.
         let mut pieces: alloc::vec::Vec<alloc::vec::Vec<&mut [f64]>> =
             (0..threads).map(|_| alloc::vec::Vec::new()).collect();
