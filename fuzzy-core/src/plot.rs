@@ -191,6 +191,15 @@ pub fn membership_svg(path: &Path, engine: &Engine, variables: &[&str]) -> Plot 
     Ok(())
 }
 
+/// The surface's `(nx, ny)`, at least 2 x 2 to be drawn.
+fn grid_size(s: &Surface) -> core::result::Result<(usize, usize), Box<dyn std::error::Error>> {
+    let (nx, ny) = (s.xs.len(), s.ys.len());
+    if nx < 2 || ny < 2 {
+        return Err("a surface needs at least 2 x 2 points".into());
+    }
+    Ok((nx, ny))
+}
+
 /// A control surface as a heat map (red: the output's upper range, blue: its lower range).
 pub fn surface_svg(
     path: &Path,
@@ -200,10 +209,7 @@ pub fn surface_svg(
     output: usize,
     title: &str,
 ) -> Plot {
-    let (nx, ny) = (s.xs.len(), s.ys.len());
-    if nx < 2 || ny < 2 {
-        return Err("a surface needs at least 2 x 2 points".into());
-    }
+    let (nx, ny) = grid_size(s)?;
     let root = SVGBackend::new(path, (760, 660)).into_drawing_area();
     root.fill(&WHITE)?;
     let (ex, ey) = ([s.xs[0], s.xs[nx - 1]], [s.ys[0], s.ys[ny - 1]]);
@@ -250,10 +256,7 @@ pub fn surface_3d_svg(
     output: usize,
     title: &str,
 ) -> Plot {
-    let (nx, ny) = (s.xs.len(), s.ys.len());
-    if nx < 2 || ny < 2 {
-        return Err("a surface needs at least 2 x 2 points".into());
-    }
+    let (nx, ny) = grid_size(s)?;
     let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 17))?;

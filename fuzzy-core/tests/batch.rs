@@ -58,14 +58,7 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
         eprintln!("skipped: testdata/fuzzylite-debian is absent");
         return;
     };
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| {
-            let p = e.unwrap().path();
-            (p.extension()? == "fll").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
-        })
-        .collect();
-    names.sort();
+    let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 18);
     let mut checked = 0;
     for name in &names {

@@ -67,14 +67,7 @@ fn random_engines_reproduce_fuzzylite() {
     let Some(dir) = common::workspace_path("testdata/random-fll") else {
         return;
     };
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| {
-            let p = e.unwrap().path();
-            (p.extension()? == "fll").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
-        })
-        .collect();
-    names.sort();
+    let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 600);
     let mut agree = 0;
     let mut failures = Vec::new();

@@ -166,24 +166,17 @@ pub fn write(dir: &Path, r: &Report) -> std::io::Result<PathBuf> {
     scenario_table(&mut out, r.run.paper_outcomes, r.run.paper_cfg);
     out.push_str("<h2>The force loop in the frequency domain</h2>\n<table>\n<tr><th>law</th><th>K<sub>P</sub>, K<sub>I</sub>, K<sub>D</sub></th><th>gain margin [dB]</th><th>phase margin [deg]</th><th>sensitivity peak [dB]</th><th>predicted K<sub>P</sub> limit</th></tr>\n");
     let opt = |v: Option<f64>| v.map_or("none measured".to_string(), |v| format!("{v:.1}"));
-    for (name, m) in &r.run.frequency.laws {
+    let configured = r.run.frequency.laws.iter().map(|(n, m)| (n, m, ""));
+    let paper = r
+        .run
+        .frequency
+        .paper_laws
+        .iter()
+        .map(|(n, m)| (n, m, " (paper's literal settings)"));
+    for (name, m, which) in configured.chain(paper) {
         let _ = writeln!(
             out,
-            "<tr><td>{}</td><td>{:.2}, {:.2}, {:.4}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
-            encode_text(name),
-            m.law.kp + m.law.kp_direct,
-            m.law.ki,
-            m.law.kd,
-            opt(m.gain_margin_db),
-            opt(m.phase_margin_deg),
-            m.sensitivity_peak_db,
-            opt(m.predicted_kp_limit)
-        );
-    }
-    for (name, m) in &r.run.frequency.paper_laws {
-        let _ = writeln!(
-            out,
-            "<tr><td>{} (paper's literal settings)</td><td>{:.2}, {:.2}, {:.4}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
+            "<tr><td>{}{which}</td><td>{:.2}, {:.2}, {:.4}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{}</td></tr>",
             encode_text(name),
             m.law.kp + m.law.kp_direct,
             m.law.ki,

@@ -72,3 +72,17 @@ pub fn max_error(engine: &Engine, rows: &[[f64; 3]]) -> (f64, [f64; 3]) {
     }
     worst
 }
+
+/// The stems of the files of `dir` with extension `ext`, sorted.
+#[allow(dead_code)] // not every test binary lists a folder
+pub fn stems(dir: &std::path::Path, ext: &str) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.unwrap().path();
+            (p.extension()? == ext).then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
+        })
+        .collect();
+    names.sort();
+    names
+}
