@@ -133,3 +133,67 @@ rules:
             .is_err()
     );
 }
+
+/// Every rule's firing strength on the paper engine is the minimum of its two terms' Gaussian
+/// degrees (computed here from the terms' parameters), in the rule base's order; with a
+/// weight and a hedge, the engine's own hedge and weight apply.
+#[test]
+fn firing_strengths_are_the_antecedents_degrees() {
+    let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1).unwrap();
+    let terms = ["NB", "NM", "NS", "Z", "PS", "PM", "PB"];
+    let sigma: f64 = 0.8493218002880191;
+    let mu = |x: f64, t: &str| {
+        let k = terms.iter().position(|n| *n == t).unwrap() as f64;
+        let m = -6.0 + 2.0 * k;
+        (-(x - m) * (x - m) / (2.0 * sigma * sigma)).exp()
+    };
+    let mut w = vec![0.0; engine.rule_count()];
+    let mut s = engine.scratch();
+    for (e, ec) in [(-6.0, -6.0), (1.3, -2.7), (5.5, 0.4)] {
+        engine.firing_strengths(&[e, ec], &mut w, &mut s).unwrap();
+        for ((text, _), &wi) in engine.rules().zip(&w) {
+            // "if E is X and EC is Y then U is Z" (the table's expansion: columns first).
+            let words: Vec<&str> = text.split_whitespace().collect();
+            let (te, tec) = (words[3], words[7]);
+            assert_eq!(words[1], "E", "{text}");
+            let want = mu(e, te).min(mu(ec, tec));
+            assert!((wi - want).abs() <= 1e-13, "{text}: {wi} against {want}");
+        }
+    }
+    // A weight and a hedge.
+    let text = r#"
+name: w
+inputs:
+  - name: x
+    range: [0, 1]
+    terms:
+      - { name: a, type: triangle, a: 0, b: 0, c: 1 }
+outputs:
+  - name: y
+    range: [0, 1]
+    terms:
+      - { name: b, type: triangle, a: 0, b: 1, c: 1 }
+rules:
+  text:
+    - if x is very a then y is b with 0.5
+    - if x is not a then y is b
+"#;
+    let engine = fuzzy_core::Engine::from_yaml_str(text).unwrap();
+    let mut w = [0.0; 2];
+    engine
+        .firing_strengths(&[0.25], &mut w, &mut engine.scratch())
+        .unwrap();
+    assert!((w[0] - 0.5 * 0.75 * 0.75).abs() < 1e-15, "{w:?}");
+    assert!((w[1] - 0.25).abs() < 1e-15, "{w:?}");
+    // Wrong lengths and NaN inputs are errors, not panics.
+    assert!(
+        engine
+            .firing_strengths(&[0.25], &mut [0.0; 3], &mut engine.scratch())
+            .is_err()
+    );
+    assert!(
+        engine
+            .firing_strengths(&[f64::NAN], &mut w, &mut engine.scratch())
+            .is_err()
+    );
+}

@@ -45,6 +45,11 @@ class Engine:
     @property
     def terms(self) -> dict[str, list[str]]:
         """Each variable's term names."""
+    @property
+    def rules(self) -> list[str]:
+        """The rules' texts, in order."""
+    def firing_strengths(self, x: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """Each rule's firing strength at each point: shape (n, rules), or (rules,)."""
     def to_string(self, format: str) -> str:
         """The rule base written in `format` (yaml, fll, fis or fcl)."""
     def surface(

@@ -132,6 +132,71 @@ impl PyEngine {
         PyEngine::new(spec, (semantics, defuzzifier, firing_threshold))
     }
 
+    /// The rules' texts, in the rule base's order (text rules, then each table's cells).
+    #[getter]
+    fn rules(&self) -> Vec<String> {
+        self.engine
+            .rules()
+            .map(|(text, _)| text.to_string())
+            .collect()
+    }
+
+    /// The firing strength of every rule (in `rules`' order) at each point of `x` (shape
+    /// `(n, inputs)`, or one point of shape `(inputs,)`): an array of shape `(n, rules)` (or
+    /// `(rules,)`), each the rule's antecedent degree times its weight, before the activation
+    /// method and the firing threshold. Which rules decided an output, and how much.
+    fn firing_strengths<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+    ) -> PyResult<Py<PyAny>> {
+        let view = x.as_array();
+        let (one_point, points) = match view.ndim() {
+            1 => (
+                true,
+                view.insert_axis(Axis(0))
+                    .into_dimensionality()
+                    .map_err(error)?,
+            ),
+            2 => (false, view.into_dimensionality().map_err(error)?),
+            d => {
+                return Err(error(format!(
+                    "the points must be a 1-D or 2-D array, not {d}-D"
+                )));
+            }
+        };
+        let columns = self.columns(points)?;
+        let (n, nr) = (points.nrows(), self.engine.rule_count());
+        let engine = &self.engine;
+        let strengths = py
+            .detach(move || -> Result<Array2<f64>, fuzzy_core::Error> {
+                let mut out = Array2::zeros((n, nr));
+                let mut scratch = engine.scratch();
+                let mut point = vec![0.0; columns.len()];
+                let mut w = vec![0.0; nr];
+                for k in 0..n {
+                    for (p, c) in point.iter_mut().zip(&columns) {
+                        *p = c[k];
+                    }
+                    engine.firing_strengths(&point, &mut w, &mut scratch)?;
+                    for (o, &v) in out.row_mut(k).iter_mut().zip(&w) {
+                        *o = v;
+                    }
+                }
+                Ok(out)
+            })
+            .map_err(error)?;
+        if one_point {
+            return Ok(strengths
+                .row(0)
+                .to_owned()
+                .into_pyarray(py)
+                .into_any()
+                .unbind());
+        }
+        Ok(strengths.into_pyarray(py).into_any().unbind())
+    }
+
     /// The rule base written in `format` (`yaml`, `fll`, `fis` or `fcl`): an error names
     /// what the format cannot express.
     fn to_string(&self, format: &str) -> PyResult<String> {

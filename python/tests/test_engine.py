@@ -159,3 +159,18 @@ def test_fuzzy_pi_steps_resets_and_analyses():
     assert paper.step(0.0, 0.0) == 0.0
     with pytest.raises(fuzzycore.FuzzyError, match="config"):
         fuzzycore.FuzzyPi(e, {"k_e": 0.1})
+
+
+def test_firing_strengths_explain_an_output():
+    e = fuzzycore.Engine.load(PAPER)
+    assert len(e.rules) == 49 and e.rules[0].startswith("if E is NB and EC is NB")
+    w = e.firing_strengths([-6.0, -6.0])
+    assert w.shape == (49,) and w[0] == 1.0
+    x = np.random.default_rng(2).uniform(-6, 6, size=(30, 2))
+    ws = e.firing_strengths(x)
+    assert ws.shape == (30, 49) and (ws >= 0).all() and (ws <= 1).all()
+    # The strongest rule at a point is the table cell of its nearest terms.
+    k = int(np.argmax(e.firing_strengths([2.1, -3.9])))
+    assert e.rules[k].startswith("if E is PS and EC is NM")
+    with pytest.raises(fuzzycore.FuzzyError, match="NaN|not finite|non-finite|finite"):
+        e.firing_strengths([math.nan, 0.0])

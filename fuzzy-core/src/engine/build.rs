@@ -228,6 +228,17 @@ impl Engine {
             codes.push(RuleCode::new(index, &text, &parsed, &names, &offsets)?);
             rules.push((text, parsed));
         }
+        // Every rule in order, for the firing strengths (`Engine::firing_strengths`); `None`
+        // when a rule reads an output, whose strength depends on the rules before it.
+        let explain = if codes.iter().any(RuleCode::reads_outputs) {
+            None
+        } else {
+            let mut all = crate::rule::program::Program::new();
+            for code in codes.iter().cloned() {
+                all.push(code);
+            }
+            Some(all)
+        };
         // Fast paths.
         let (plan, program) = Plan::new(codes, &spec.rules, &inputs, &mut outputs, (n_mu, n_cuts));
         let shape = ScratchShape {
@@ -239,7 +250,9 @@ impl Engine {
                 .filter_map(|o| o.set_reader().and_then(|r| r.grid.as_ref()).map(|g| g.n))
                 .max()
                 .unwrap_or(0),
-            max_stack: program.max_stack,
+            max_stack: program
+                .max_stack
+                .max(explain.as_ref().map_or(0, |e| e.max_stack)),
             n_consequents: program.consequent_count(),
             n_inputs: inputs.len(),
             n_outputs: outputs.len(),
@@ -259,6 +272,7 @@ impl Engine {
             outputs,
             rules,
             program,
+            explain,
             plan,
             shape,
         })

@@ -126,3 +126,57 @@ impl Engine {
         Ok(true)
     }
 }
+
+impl Engine {
+    /// The firing strength of every rule at `inputs`, in the rule base's order (text rules,
+    /// then tables' cells, as [`Engine::rules`] lists them): its antecedent's degree times its
+    /// weight, with the engine's own memberships, hedges and norms. It is the activation
+    /// before the rule base's activation method picks which rules fire (all of them for
+    /// `general`) and before the firing threshold. An engine with a rule that reads an
+    /// output's activation is refused: that rule's strength depends on the rules before it.
+    ///
+    /// ```
+    /// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
+    /// let mut w = vec![0.0; engine.rule_count()];
+    /// engine.firing_strengths(&[-6.0, -6.0], &mut w, &mut engine.scratch())?;
+    /// assert_eq!(w[0], 1.0); // if EC is NB and E is NB: both degrees 1
+    /// # Ok::<(), fuzzy_core::Error>(())
+    /// ```
+    pub fn firing_strengths(
+        &self,
+        inputs: &[f64],
+        strengths: &mut [f64],
+        scratch: &mut Scratch,
+    ) -> Result<()> {
+        if inputs.len() != self.inputs.len() {
+            return Err(Error::Arity {
+                what: "inputs",
+                expected: self.inputs.len(),
+                got: inputs.len(),
+            });
+        }
+        let Some(program) = &self.explain else {
+            return Err(Error::Unsupported(
+                "firing strengths: a rule reads an output's activation, so its strength depends on \
+                 the rules before it"
+                    .into(),
+            ));
+        };
+        if strengths.len() != program.rules.len() {
+            return Err(Error::Arity {
+                what: "rules",
+                expected: program.rules.len(),
+                got: strengths.len(),
+            });
+        }
+        if !self.fits(scratch) {
+            *scratch = self.scratch();
+        }
+        self.fuzzify_degrees(inputs, scratch)?;
+        let norms = (self.conjunction, self.disjunction, self.tolerance);
+        for (w, r) in strengths.iter_mut().zip(&program.rules) {
+            *w = program.activation(r, &scratch.mu, &scratch.cuts, &mut scratch.stack, norms);
+        }
+        Ok(())
+    }
+}

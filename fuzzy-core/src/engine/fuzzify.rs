@@ -185,18 +185,46 @@ impl Engine {
                 }
                 continue;
             }
-            let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
-            if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
-                if self.tolerance > 0.0 {
-                    for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                        *m = mf.fuzzylite_degree(x, self.tolerance);
-                    }
-                } else {
-                    for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                        *m = mf.degree(x);
-                    }
+            self.degrees(i, x, s);
+        }
+        Ok(())
+    }
+
+    /// Writes input `i`'s terms' degrees at `x` into `Scratch::mu`.
+    #[inline]
+    fn degrees(&self, i: usize, x: f64, s: &mut Scratch) {
+        let v = &self.inputs[i];
+        let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
+        if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
+            if self.tolerance > 0.0 {
+                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                    *m = mf.fuzzylite_degree(x, self.tolerance);
+                }
+            } else {
+                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+                    *m = mf.degree(x);
                 }
             }
+        }
+    }
+
+    /// [`Engine::fuzzify`], always into `Scratch::mu` (the degrees themselves, never their
+    /// logs).
+    pub(super) fn fuzzify_degrees(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
+        for (i, (v, &x0)) in self.inputs.iter().zip(inputs).enumerate() {
+            if !x0.is_finite() {
+                return Err(Error::NonFiniteInput {
+                    variable: v.name.clone(),
+                    value: x0,
+                });
+            }
+            let x = if v.clamp {
+                fmin(fmax(x0, v.lo), v.hi)
+            } else {
+                x0
+            };
+            s.xs[i] = x;
+            self.degrees(i, x, s);
         }
         Ok(())
     }

@@ -77,6 +77,8 @@ pub struct Engine {
     rules: Vec<(String, Rule)>,
     /// The rules that run one by one (all but the pair rules).
     program: Program,
+    /// Every rule in order, for the firing strengths (none when a rule reads an output).
+    explain: Option<Program>,
     /// The fast paths.
     plan: Plan,
     conjunction: TNorm,

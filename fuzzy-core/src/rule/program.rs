@@ -165,6 +165,7 @@ fn compile_expr(
 }
 
 /// One rule compiled against the engine's names, not yet placed in a [`Program`].
+#[derive(Clone)]
 pub(crate) struct RuleCode {
     /// The antecedent's program.
     pub ops: Vec<Op>,
