@@ -9,7 +9,7 @@
 
 #![forbid(unsafe_code)]
 
-use numpy::ndarray::{Array1, Array2, ArrayView2, Axis};
+use numpy::ndarray::{Array1, Array2, ArrayView2, ArrayViewD, Axis};
 use numpy::{AllowTypeChange, IntoPyArray, PyArrayLikeDyn};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -151,20 +151,7 @@ impl PyEngine {
         x: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
     ) -> PyResult<Py<PyAny>> {
         let view = x.as_array();
-        let (one_point, points) = match view.ndim() {
-            1 => (
-                true,
-                view.insert_axis(Axis(0))
-                    .into_dimensionality()
-                    .map_err(error)?,
-            ),
-            2 => (false, view.into_dimensionality().map_err(error)?),
-            d => {
-                return Err(error(format!(
-                    "the points must be a 1-D or 2-D array, not {d}-D"
-                )));
-            }
-        };
+        let (one_point, points) = points_of(view)?;
         let columns = self.columns(points)?;
         let (n, nr) = (points.nrows(), self.engine.rule_count());
         let engine = &self.engine;
@@ -307,20 +294,7 @@ impl PyEngine {
         }
         let x: PyArrayLikeDyn<'py, f64, AllowTypeChange> = x.extract()?;
         let view = x.as_array();
-        let (one_point, points) = match view.ndim() {
-            1 => (
-                true,
-                view.insert_axis(Axis(0))
-                    .into_dimensionality()
-                    .map_err(error)?,
-            ),
-            2 => (false, view.into_dimensionality().map_err(error)?),
-            d => {
-                return Err(error(format!(
-                    "the points must be a 1-D or 2-D array, not {d}-D"
-                )));
-            }
-        };
+        let (one_point, points) = points_of(view)?;
         let columns = self.columns(points)?;
         let n = points.nrows();
         let results = self.run(py, columns, n)?;
@@ -458,6 +432,23 @@ impl PyFuzzyPi {
         let report = fuzzy_pi::analysis::analyse(&self.controller, &plant).map_err(error)?;
         let json = serde_json::to_string(&report).map_err(error)?;
         Ok(py.import("json")?.call_method1("loads", (json,))?.unbind())
+    }
+}
+
+/// An array of points: `(true, one row)` for a 1-D array (one point), `(false, rows)` for a
+/// 2-D one.
+fn points_of(view: ArrayViewD<'_, f64>) -> PyResult<(bool, ArrayView2<'_, f64>)> {
+    match view.ndim() {
+        1 => Ok((
+            true,
+            view.insert_axis(Axis(0))
+                .into_dimensionality()
+                .map_err(error)?,
+        )),
+        2 => Ok((false, view.into_dimensionality().map_err(error)?)),
+        d => Err(error(format!(
+            "the points must be a 1-D or 2-D array, not {d}-D"
+        ))),
     }
 }
 

@@ -15,6 +15,19 @@ fn succeeded(out: &std::process::Output) {
     );
 }
 
+/// Runs `command` (`compare` or `sweep`) over `seeds` seeds with `config` into `out`, and
+/// fails the test unless it succeeded.
+fn run_with_seeds(command: &str, seeds: u32, config: &Path, out: &Path) {
+    let output = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
+        .args([command, "--seeds", &seeds.to_string(), "--config"])
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    succeeded(&output);
+}
+
 /// A fresh folder `name` with a configuration of one short move (segments of `segment` s):
 /// `(folder, configuration)`.
 fn short_config(name: &str, segment: f64) -> (PathBuf, PathBuf) {
@@ -294,14 +307,7 @@ fn tune_then_compare_tuned() {
 #[test]
 fn sweep_writes_bands() {
     let (dir, config_path) = short_config("sweep", 0.3);
-    let out = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
-        .args(["sweep", "--seeds", "2", "--config"])
-        .arg(&config_path)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    succeeded(&out);
+    run_with_seeds("sweep", 2, &config_path, &dir.join("out"));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("out/sweeps.json")).unwrap())
             .unwrap();
@@ -356,14 +362,7 @@ fn browser() -> Option<&'static str> {
 #[test]
 fn report_renders_in_a_headless_browser() {
     let (dir, config_path) = short_config("report", 0.3);
-    let out = Command::new(env!("CARGO_BIN_EXE_robot-6pus-upu"))
-        .args(["compare", "--seeds", "2", "--config"])
-        .arg(&config_path)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    succeeded(&out);
+    run_with_seeds("compare", 2, &config_path, &dir.join("out"));
     let report = dir.join("out/report.html");
     let html = std::fs::read_to_string(&report).unwrap();
     // Self-contained: nothing fetched from elsewhere.

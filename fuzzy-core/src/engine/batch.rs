@@ -2,7 +2,7 @@
 //! scratch, the points in order) and, with `std`, [`Engine::evaluate_batch_parallel`], which
 //! splits a batch over threads where the engine remembers nothing between evaluations.
 
-use super::{Engine, Scratch};
+use super::{Engine, Scratch, arity};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
 
@@ -29,20 +29,8 @@ impl Engine {
         outputs: &mut [&mut [f64]],
         scratch: &mut Scratch,
     ) -> Result<()> {
-        if inputs.len() != self.inputs.len() {
-            return Err(Error::Arity {
-                what: "input columns",
-                expected: self.inputs.len(),
-                got: inputs.len(),
-            });
-        }
-        if outputs.len() != self.outputs.len() {
-            return Err(Error::Arity {
-                what: "output columns",
-                expected: self.outputs.len(),
-                got: outputs.len(),
-            });
-        }
+        arity("input columns", self.inputs.len(), inputs.len())?;
+        arity("output columns", self.outputs.len(), outputs.len())?;
         let n = inputs
             .first()
             .map(|c| c.len())

@@ -148,13 +148,7 @@ impl Engine {
         strengths: &mut [f64],
         scratch: &mut Scratch,
     ) -> Result<()> {
-        if inputs.len() != self.inputs.len() {
-            return Err(Error::Arity {
-                what: "inputs",
-                expected: self.inputs.len(),
-                got: inputs.len(),
-            });
-        }
+        super::arity("inputs", self.inputs.len(), inputs.len())?;
         let Some(program) = &self.explain else {
             return Err(Error::Unsupported(
                 "firing strengths: a rule reads an output's activation, so its strength depends on \
@@ -162,13 +156,7 @@ impl Engine {
                     .into(),
             ));
         };
-        if strengths.len() != program.rules.len() {
-            return Err(Error::Arity {
-                what: "rules",
-                expected: program.rules.len(),
-                got: strengths.len(),
-            });
-        }
+        super::arity("rules", program.rules.len(), strengths.len())?;
         if !self.fits(scratch) {
             *scratch = self.scratch();
         }

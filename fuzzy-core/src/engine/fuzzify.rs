@@ -158,6 +158,19 @@ impl Engine {
     /// (`Scratch::mu`), or their logs (`Scratch::lmu`) when the plan keeps the cuts as logs.
     #[inline]
     pub(super) fn fuzzify(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
+        self.fuzzify_into(inputs, s, self.plan.log_cuts)
+    }
+
+    /// [`Engine::fuzzify`], always into `Scratch::mu` (the degrees themselves, never their
+    /// logs).
+    pub(super) fn fuzzify_degrees(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
+        self.fuzzify_into(inputs, s, false)
+    }
+
+    /// Checks and stores the inputs, then writes their degrees, or their logs when `logs` (the
+    /// plan's Gaussian blocks).
+    #[inline]
+    fn fuzzify_into(&self, inputs: &[f64], s: &mut Scratch, logs: bool) -> Result<()> {
         for (i, (v, &x0)) in self.inputs.iter().zip(inputs).enumerate() {
             if !x0.is_finite() {
                 return Err(Error::NonFiniteInput {
@@ -171,7 +184,7 @@ impl Engine {
                 x0
             };
             s.xs[i] = x;
-            if self.plan.log_cuts {
+            if logs {
                 // All Gaussian: the logs of the degrees are exact and cost no exp; the rules
                 // work on them, and only the cuts are exponentiated.
                 if let Some(blocks) = &v.gaussian {
@@ -206,26 +219,5 @@ impl Engine {
                 }
             }
         }
-    }
-
-    /// [`Engine::fuzzify`], always into `Scratch::mu` (the degrees themselves, never their
-    /// logs).
-    pub(super) fn fuzzify_degrees(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
-        for (i, (v, &x0)) in self.inputs.iter().zip(inputs).enumerate() {
-            if !x0.is_finite() {
-                return Err(Error::NonFiniteInput {
-                    variable: v.name.clone(),
-                    value: x0,
-                });
-            }
-            let x = if v.clamp {
-                fmin(fmax(x0, v.lo), v.hi)
-            } else {
-                x0
-            };
-            s.xs[i] = x;
-            self.degrees(i, x, s);
-        }
-        Ok(())
     }
 }

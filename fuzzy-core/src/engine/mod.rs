@@ -97,6 +97,19 @@ pub struct Engine {
     shape: ScratchShape,
 }
 
+/// `Error::Arity` unless `got == expected`: how many `what` a call gave.
+pub(super) fn arity(what: &'static str, expected: usize, got: usize) -> Result<()> {
+    if got == expected {
+        Ok(())
+    } else {
+        Err(Error::Arity {
+            what,
+            expected,
+            got,
+        })
+    }
+}
+
 impl Engine {
     /// The specification the engine was built from (write it back with `io::yaml`).
     pub fn spec(&self) -> &EngineSpec {
@@ -199,20 +212,8 @@ impl Engine {
         outputs: &mut [f64],
         scratch: &mut Scratch,
     ) -> Result<()> {
-        if inputs.len() != self.inputs.len() {
-            return Err(Error::Arity {
-                what: "inputs",
-                expected: self.inputs.len(),
-                got: inputs.len(),
-            });
-        }
-        if outputs.len() != self.outputs.len() {
-            return Err(Error::Arity {
-                what: "outputs",
-                expected: self.outputs.len(),
-                got: outputs.len(),
-            });
-        }
+        arity("inputs", self.inputs.len(), inputs.len())?;
+        arity("outputs", self.outputs.len(), outputs.len())?;
         if !self.fits(scratch) {
             *scratch = self.scratch();
         }
