@@ -57,6 +57,8 @@ mod surface;
 pub use defuzz::{Defuzzifier, Integration, Method};
 
 pub use activation::{Activation, Comparison};
+#[cfg(feature = "std")]
+pub use engine::available_threads;
 pub use engine::{Engine, PieceShape, Scratch, SetPiece};
 pub use error::{Error, ParameterError, Result, SyntaxError};
 pub use expression::Expression;

@@ -126,11 +126,7 @@ impl Engine {
             let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
             #[cfg(feature = "std")]
             let done = if self.is_stateless() {
-                self.evaluate_batch_parallel(
-                    &inputs,
-                    &mut outputs,
-                    std::thread::available_parallelism().map_or(1, |n| n.get()),
-                )
+                self.evaluate_batch_on_all_cores(&inputs, &mut outputs)
             } else {
                 self.evaluate_batch(&inputs, &mut outputs, &mut scratch)
             };

@@ -67,8 +67,7 @@ impl PyEngine {
             let inputs: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
             let mut results = vec![vec![0.0; n]; no];
             let mut outputs: Vec<&mut [f64]> = results.iter_mut().map(Vec::as_mut_slice).collect();
-            let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
-            engine.evaluate_batch_parallel(&inputs, &mut outputs, threads)?;
+            engine.evaluate_batch_on_all_cores(&inputs, &mut outputs)?;
             Ok(results)
         })
         .map_err(error)

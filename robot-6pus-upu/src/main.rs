@@ -173,9 +173,7 @@ fn sweep(
     let (cfg, _) = with_tuned(load_config(config)?, tuned)?;
     let engine = load_rule_base(&cfg.control.fuzzy.rule_base, config.and_then(Path::parent))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
+    let threads = fuzzy_core::available_threads();
     let runs = robot_6pus_upu::sweep::runs(seeds);
     let bar = if std::io::stdout().is_terminal() {
         indicatif::ProgressBar::new(runs as u64)
@@ -276,9 +274,7 @@ fn compare(
         indicatif::ProgressBar::hidden()
     };
     let start = std::time::Instant::now();
-    let threads = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
+    let threads = fuzzy_core::available_threads();
     let outcomes = scenario::run_all(
         &cfg,
         &scenario::Scenario::ALL,

@@ -93,6 +93,17 @@ impl Engine {
                 .any(|t| matches!(t.function, MembershipFunction::Function(_)))
     }
 
+    /// [`Engine::evaluate_batch_parallel`] on as many threads as the machine runs at once
+    /// ([`available_threads`]).
+    #[cfg(feature = "std")]
+    pub fn evaluate_batch_on_all_cores(
+        &self,
+        inputs: &[&[f64]],
+        outputs: &mut [&mut [f64]],
+    ) -> Result<()> {
+        self.evaluate_batch_parallel(inputs, outputs, available_threads())
+    }
+
     /// [`Engine::evaluate_batch`] on up to `threads` threads (at most 256, and one per 4096
     /// points), one scratch each, for a [stateless](Engine::is_stateless) engine; else (an
     /// engine that remembers, fewer than 8192 points, one thread) the sequential batch. Either way the
@@ -165,4 +176,13 @@ impl Engine {
         // Chunks are in point order: the first error is the smallest failing point.
         results.into_iter().collect()
     }
+}
+
+/// How many threads the machine runs at once, as `std::thread::available_parallelism` says (1
+/// when it cannot tell), asked once per process: on Linux that call reads the cgroup files each
+/// time, 54 us here, a quarter of a 1000-point batch of the paper engine.
+#[cfg(feature = "std")]
+pub fn available_threads() -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }

@@ -21,6 +21,8 @@ mod scratch;
 mod tests;
 mod validate;
 
+#[cfg(feature = "std")]
+pub use batch::available_threads;
 pub use explain::{PieceShape, SetPiece};
 pub use scratch::Scratch;
 
