@@ -82,6 +82,30 @@ impl TNorm {
         );
     }
 
+    /// `acc[i] = T(acc[i], xs[i])` within `eps` ([`TNorm::apply_within`]) for every `i`, the
+    /// norm chosen once for the slice: a rule's conjunction folded over a block of points.
+    #[inline]
+    pub fn accumulate_slice(self, acc: &mut [f64], xs: &[f64], eps: f64) {
+        each_norm!(
+            self,
+            Self,
+            [
+                Minimum,
+                Product,
+                BoundedDifference,
+                DrasticProduct,
+                EinsteinProduct,
+                HamacherProduct,
+                NilpotentMinimum
+            ],
+            |n| {
+                for (a, &b) in acc.iter_mut().zip(xs) {
+                    *a = n.apply_within(*a, b, eps);
+                }
+            }
+        );
+    }
+
     /// `T(a, b)` with fuzzylite's comparisons: two numbers closer than `eps` are equal
     /// (`Op::isEq`, `isGt`; fuzzylite's `macheps` is 1e-6). With `eps = 0`, [`TNorm::apply`].
     #[inline]

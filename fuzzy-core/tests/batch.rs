@@ -257,3 +257,73 @@ fn parallel_batch_on_every_example_engine() {
     }
     assert!(split >= 20, "{split} stateless engines split");
 }
+
+/// The random engines of testdata/random-fll (every shape, norm, hedge, activation method and
+/// defuzzifier fuzzylite has; lock-previous, formulas), each under fuzzylite 7's, 6.0's or the
+/// exact semantics in turn, on their rows twice over (so that blocks of points start mid-file and what
+/// an engine remembers crosses them): batch and `evaluate` agree bit for bit, and enough of them
+/// run by blocks for that to test the block path.
+#[test]
+fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
+    let Some(dir) = common::workspace_path("testdata/random-fll") else {
+        eprintln!("skipped: testdata/random-fll is absent");
+        return;
+    };
+    let names = common::stems(&dir, "fll");
+    assert_eq!(names.len(), 600);
+    let (mut checked, mut by_blocks, mut checked_or_refused) = (0, 0, 0);
+    for name in &names {
+        let text = std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| l.split_whitespace().map(|w| w.parse().unwrap()).collect())
+            .collect();
+        let rows: Vec<Vec<f64>> = rows.iter().cycle().take(2 * rows.len()).cloned().collect();
+        let Ok(spec) = io::fll::read_file(dir.join(format!("{name}.fll"))) else {
+            continue;
+        };
+        // Each engine under one semantics, in turn (all three for every engine: 19 s).
+        let semantics = [
+            Semantics::Fuzzylite,
+            Semantics::Fuzzylite6,
+            Semantics::Exact,
+        ][checked_or_refused % 3];
+        checked_or_refused += 1;
+        {
+            let mut spec = spec.clone();
+            spec.use_semantics(semantics);
+            let Ok(engine) = Engine::new(spec) else {
+                continue;
+            };
+            same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name} {semantics:?}: {e}"));
+            checked += 1;
+            by_blocks += usize::from(engine.batch_runs_by_blocks());
+        }
+    }
+    eprintln!("{checked} engines checked, {by_blocks} of them by blocks");
+    assert!(checked >= 500, "{checked} engines checked");
+    assert!(by_blocks >= 300, "only {by_blocks} engines run by blocks");
+}
+
+/// A block holding a non-finite input is evaluated point by point: the batch names the point,
+/// and the points before it, in its block and the blocks before, are written.
+#[test]
+fn a_bad_point_inside_a_block_is_named() {
+    let Some(dir) = common::workspace_path("testdata/fuzzylite-debian") else {
+        eprintln!("skipped: testdata/fuzzylite-debian is absent");
+        return;
+    };
+    for name in ["takagi-sugeno_SimpleDimmer", "mamdani_AllTerms"] {
+        let engine =
+            Engine::new(io::read_file(dir.join(format!("{name}.fll")), None).unwrap()).unwrap();
+        assert!(engine.batch_runs_by_blocks(), "{name}");
+        let mut rows = fld::read_file(dir.join(format!("{name}.fld")))
+            .unwrap()
+            .rows;
+        rows.truncate(200);
+        rows[77][0] = f64::NAN;
+        rows[150][0] = f64::INFINITY;
+        same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}

@@ -2,6 +2,7 @@
 //! scratch, the points in order) and, with `std`, [`Engine::evaluate_batch_parallel`], which
 //! splits a batch over threads where the engine remembers nothing between evaluations.
 
+use super::columns::BLOCK;
 use super::{Engine, Scratch, arity};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
@@ -56,29 +57,73 @@ impl Engine {
         // nothing is allocated).
         let mut point = core::mem::take(&mut scratch.point);
         let mut values = core::mem::take(&mut scratch.point_out);
-        let mut result = Ok(());
-        for k in 0..n {
-            for (x, c) in point.iter_mut().zip(inputs) {
-                *x = c[k];
+        let result = if self.plan.by_blocks {
+            let mut result = Ok(());
+            for start in (0..n).step_by(BLOCK) {
+                let m = BLOCK.min(n - start);
+                result =
+                    match self.evaluate_block(inputs, outputs, (start, m), &mut values, scratch) {
+                        Ok(true) => Ok(()),
+                        // A non-finite input: point by point, to name it.
+                        Ok(false) => self.evaluate_points(
+                            (inputs, outputs),
+                            start..start + m,
+                            (&mut point, &mut values),
+                            scratch,
+                        ),
+                        Err(e) => Err(e),
+                    };
+                if result.is_err() {
+                    break;
+                }
             }
-            let step = self.fuzzify(&point, scratch).and_then(|()| {
-                self.activate(scratch);
-                self.defuzzify(&mut values, scratch)
-            });
-            if let Err(e) = step {
-                result = Err(Error::AtPoint {
-                    point: k,
-                    error: alloc::boxed::Box::new(e),
-                });
-                break;
-            }
-            for (c, &y) in outputs.iter_mut().zip(&values) {
-                c[k] = y;
-            }
-        }
+            result
+        } else {
+            self.evaluate_points((inputs, outputs), 0..n, (&mut point, &mut values), scratch)
+        };
         scratch.point = point;
         scratch.point_out = values;
         result
+    }
+
+    /// The batch's points `range`, one [`Engine::evaluate`] step after another each, `point`
+    /// and `values` the point's inputs and outputs.
+    fn evaluate_points(
+        &self,
+        (inputs, outputs): (&[&[f64]], &mut [&mut [f64]]),
+        range: core::ops::Range<usize>,
+        (point, values): (&mut [f64], &mut [f64]),
+        scratch: &mut Scratch,
+    ) -> Result<()> {
+        for k in range {
+            for (x, c) in point.iter_mut().zip(inputs) {
+                *x = c[k];
+            }
+            let step = self.fuzzify(point, scratch).and_then(|()| {
+                self.activate(scratch);
+                self.defuzzify(values, scratch)
+            });
+            if let Err(e) = step {
+                return Err(Error::AtPoint {
+                    point: k,
+                    error: alloc::boxed::Box::new(e),
+                });
+            }
+            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
+                c[k] = y;
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether [`Engine::evaluate_batch`] runs this engine a block of points at a time (each
+    /// step over a whole block before the next: the inputs, the degrees, the rules, then each
+    /// point's outputs), which pays the checks and dispatch of each step once per block: a rule
+    /// base of plain rules (conjunction chains, consequents without hedges, `general`
+    /// activation) whose input terms are not formulas, unless the all-Gaussian path keeps its
+    /// degrees as logs. Either way the numbers are the same, bit for bit.
+    pub fn batch_runs_by_blocks(&self) -> bool {
+        self.plan.by_blocks
     }
 
     /// Whether every evaluation's numbers are independent of the evaluations before it: no

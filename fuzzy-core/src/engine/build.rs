@@ -258,7 +258,7 @@ impl Engine {
             n_outputs: outputs.len(),
             n_rules: program.rules.len(),
         };
-        Ok(Engine {
+        let mut engine = Engine {
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
             fuzzylite: spec.semantics.is_fuzzylite(),
@@ -275,6 +275,8 @@ impl Engine {
             explain,
             plan,
             shape,
-        })
+        };
+        engine.plan.by_blocks = engine.runs_by_blocks();
+        Ok(engine)
     }
 }

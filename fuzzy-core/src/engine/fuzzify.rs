@@ -17,7 +17,7 @@ pub(super) struct Input {
     pub name: Arc<str>,
     pub lo: f64,
     pub hi: f64,
-    clamp: bool,
+    pub clamp: bool,
     /// Where its terms' degrees start in `Scratch::mu`.
     pub offset: usize,
     pub terms: Vec<MembershipFunction>,
@@ -201,6 +201,33 @@ impl Engine {
             self.degrees(i, x, s);
         }
         Ok(())
+    }
+
+    /// Input `i`'s terms' degrees at every point of a block, `xs` its (checked, clamped)
+    /// values: term `t`'s into `mu[t * block..][..xs.len()]`, each what [`Engine::fuzzify`]
+    /// writes for that point, bit for bit (a Gaussian partition point by point through its
+    /// recurrence, any other input a term at a time; `s.mu` is overwritten).
+    pub(super) fn degree_columns(
+        &self,
+        i: usize,
+        xs: &[f64],
+        mu: &mut [f64],
+        block: usize,
+        s: &mut Scratch,
+    ) {
+        let v = &self.inputs[i];
+        if v.partition.is_some() {
+            for (p, &x) in xs.iter().enumerate() {
+                self.degrees(i, x, s);
+                for (t, &m) in s.mu[v.offset..v.offset + v.terms.len()].iter().enumerate() {
+                    mu[t * block + p] = m;
+                }
+            }
+            return;
+        }
+        for (t, mf) in v.terms.iter().enumerate() {
+            mf.degrees_into(xs, &mut mu[t * block..(t + 1) * block], self.tolerance);
+        }
     }
 
     /// Writes input `i`'s terms' degrees at `x` into `Scratch::mu`.

@@ -11,6 +11,7 @@
 mod activate;
 mod batch;
 mod build;
+mod columns;
 mod defuzzify;
 mod explain;
 mod fuzzify;

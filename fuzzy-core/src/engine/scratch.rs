@@ -2,6 +2,7 @@
 //! nothing; it also keeps what fuzzylite engines remember between evaluations.
 
 use super::Engine;
+use super::columns::Columns;
 use super::defuzzify::SAMPLES;
 use super::fuzzify::GAUSS_BLOCK;
 use crate::aggregate::envelope::{Envelope, Piece};
@@ -54,6 +55,8 @@ pub struct Scratch {
     /// One point of a batch, and its outputs ([`Engine::evaluate_batch`]).
     pub(super) point: Vec<f64>,
     pub(super) point_out: Vec<f64>,
+    /// A block of points' columns, when the batch runs by blocks (`Plan::by_blocks`).
+    pub(super) cols: Columns,
 }
 
 impl Engine {
@@ -90,6 +93,11 @@ impl Engine {
             rule_heap: vec![0; n_rules],
             point: vec![0.0; n_inputs],
             point_out: vec![0.0; n_outputs],
+            cols: if self.plan.by_blocks {
+                Columns::new((n_inputs, n_mu, n_cuts), n_consequents, max_stack)
+            } else {
+                Columns::default()
+            },
         }
     }
 

@@ -104,6 +104,32 @@ macro_rules! shapes {
                 }
             }
 
+            /// The degrees of every `x` of `xs` into `out` (as many as both hold): each one
+            /// [`MembershipFunction::fuzzylite_degree`]'s when `eps > 0`, else
+            /// [`MembershipFunction::degree`]'s, bit for bit, with the shape chosen once for
+            /// the whole column (so that the loop is the shape's own, and can vectorise).
+            #[inline]
+            pub(crate) fn degrees_into(&self, xs: &[f64], out: &mut [f64], eps: f64) {
+                match self {
+                    $(Self::$variant(s) => {
+                        if eps > 0.0 {
+                            let constant = matches!(self, Self::Constant(_));
+                            for (o, &x) in out.iter_mut().zip(xs) {
+                                *o = if x.is_nan() && !constant {
+                                    f64::NAN
+                                } else {
+                                    s.fuzzylite_degree(x, eps)
+                                };
+                            }
+                        } else {
+                            for (o, &x) in out.iter_mut().zip(xs) {
+                                *o = s.degree(x);
+                            }
+                        }
+                    })*
+                }
+            }
+
             /// The shape as a monotonic curve Tsukamoto inverts, at height `h`.
             pub(crate) fn inverse(&self, h: f64) -> Option<Inverse> {
                 match self {

@@ -260,6 +260,15 @@ impl RuleCode {
     }
 }
 
+/// A rule's antecedent as a [`Program`] holds it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum RuleBody<'a> {
+    /// The conjunction of these memberships (at least one), folded left to right.
+    Conjunction(&'a [u32]),
+    /// A program for the stack interpreter.
+    Program(&'a [Op]),
+}
+
 #[derive(Clone, Copy, Debug)]
 enum Body {
     /// A conjunction of plain propositions: `loads[start..start + len]`.
@@ -380,6 +389,24 @@ impl Program {
                 (and, or, eps),
             ),
         }) * r.weight
+    }
+
+    /// A rule's antecedent, as [`Program::activation`] runs it, and its weight.
+    pub fn body(&self, r: &ProgramRule) -> (RuleBody<'_>, f64) {
+        let body = match r.body {
+            Body::Conjunction { start, len } => {
+                RuleBody::Conjunction(&self.loads[start as usize..(start + len) as usize])
+            }
+            Body::Program { start, len } => {
+                RuleBody::Program(&self.ops[start as usize..(start + len) as usize])
+            }
+        };
+        (body, r.weight)
+    }
+
+    /// Every rule's consequents `(output, term)`, rule after rule.
+    pub fn all_consequents(&self) -> &[(u32, u32)] {
+        &self.consequents
     }
 
     /// A rule's consequents `(output, term)` with their hedges.

@@ -1,0 +1,328 @@
+//! The batch a block of points at a time: each step of an evaluation runs over a whole block
+//! (a column per input value, term degree, cut and consequent) before the next step, so that
+//! the checks and the dispatch of every step are paid once per block instead of once per
+//! point, and the loops over the points are plain enough to vectorise.
+//!
+//! The numbers are [`Engine::evaluate`]'s, bit for bit: every point goes through the same
+//! operations in the same order (the degrees by the same shape functions, each rule's fold and
+//! each consequent's update in the rule base's order), only interleaved with other points. The
+//! outputs are then read point by point by the same defuzzification, from the point's cuts and
+//! activated terms gathered out of the columns.
+//!
+//! A rule base runs by blocks when its activation method is `general` (the others look at
+//! every rule of a point before firing any), its degrees are not kept as logs (the
+//! all-Gaussian path, faster point by point) and no input term is a formula (which reads the
+//! last outputs, so must wait for the point before): see
+//! [`Engine::runs_by_blocks`]. Any other engine, and any block that holds a non-finite input
+//! (whose error must name its point), runs point by point.
+
+use super::output::Reader;
+use super::{Engine, Scratch};
+use crate::error::{Error, Result};
+use crate::math::{fmax, fmin};
+use crate::membership::MembershipFunction;
+use crate::norm::TNorm;
+use crate::rule::program::{Op, RuleBody};
+use alloc::vec;
+use alloc::vec::Vec;
+
+/// Points per block: a column is 256 bytes, so a block of a few hundred terms stays in L1/L2.
+pub(super) const BLOCK: usize = 32;
+
+/// A block's columns, `[index * BLOCK + point]`.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Columns {
+    /// Each input's value as evaluated (checked, clamped).
+    xs: Vec<f64>,
+    /// Each input term's degree.
+    mu: Vec<f64>,
+    /// Each output term's cut.
+    cuts: Vec<f64>,
+    /// Each consequent's activation as it enters the list of activated terms, NaN where it
+    /// does not.
+    acts: Vec<f64>,
+    /// The rule being folded.
+    rule: Vec<f64>,
+    /// The activation a rule's consequent hands on to the next (fuzzylite's hedges).
+    carried: Vec<f64>,
+    /// The stack interpreter's columns.
+    stack: Vec<f64>,
+}
+
+impl Columns {
+    /// Columns for `n_inputs` inputs, `n_mu` input terms, `n_cuts` output terms and
+    /// `n_consequents` consequents.
+    pub fn new(
+        (n_inputs, n_mu, n_cuts): (usize, usize, usize),
+        n_consequents: usize,
+        max_stack: usize,
+    ) -> Columns {
+        Columns {
+            xs: vec![0.0; n_inputs * BLOCK],
+            mu: vec![0.0; n_mu * BLOCK],
+            cuts: vec![0.0; n_cuts * BLOCK],
+            acts: vec![f64::NAN; n_consequents * BLOCK],
+            rule: vec![0.0; BLOCK],
+            carried: vec![0.0; BLOCK],
+            stack: vec![0.0; (max_stack + 1) * BLOCK],
+        }
+    }
+}
+
+impl Engine {
+    /// Whether the batch runs this engine a block at a time (see the module's overview).
+    pub(super) fn runs_by_blocks(&self) -> bool {
+        !self.plan.log_cuts
+            && self.activation.is_general()
+            && !self
+                .inputs
+                .iter()
+                .flat_map(|v| &v.terms)
+                .any(|t| matches!(t, MembershipFunction::Function(_)))
+    }
+
+    /// Evaluates points `start..start + m` (`m <= BLOCK`) of a batch a block at a time, into
+    /// `outputs` (`values` the point's outputs as the scratch holds them). `Ok(false)`, with
+    /// nothing evaluated, when an input of the block is not finite: the caller then evaluates
+    /// the block point by point, which names the point.
+    pub(super) fn evaluate_block(
+        &self,
+        inputs: &[&[f64]],
+        outputs: &mut [&mut [f64]],
+        (start, m): (usize, usize),
+        values: &mut [f64],
+        s: &mut Scratch,
+    ) -> Result<bool> {
+        let range = start..start + m;
+        if inputs
+            .iter()
+            .any(|c| c[range.clone()].iter().any(|x| !x.is_finite()))
+        {
+            return Ok(false);
+        }
+        let mut cols = core::mem::take(&mut s.cols);
+        self.fuzzify_block(inputs, range, &mut cols, s);
+        self.activate_block(&mut cols, m);
+        let result = self.read_block(outputs, (start, m), values, &cols, s);
+        s.cols = cols;
+        result.map(|()| true)
+    }
+
+    /// The inputs (clamped where the input says so) and every term's degree, for the block.
+    fn fuzzify_block(
+        &self,
+        inputs: &[&[f64]],
+        range: core::ops::Range<usize>,
+        cols: &mut Columns,
+        s: &mut Scratch,
+    ) {
+        let m = range.len();
+        for (i, (v, c)) in self.inputs.iter().zip(inputs).enumerate() {
+            let xs = &mut cols.xs[i * BLOCK..i * BLOCK + m];
+            if v.clamp {
+                for (x, &x0) in xs.iter_mut().zip(&c[range.clone()]) {
+                    *x = fmin(fmax(x0, v.lo), v.hi);
+                }
+            } else {
+                xs.copy_from_slice(&c[range.clone()]);
+            }
+            let mu = &mut cols.mu[v.offset * BLOCK..(v.offset + v.terms.len()) * BLOCK];
+            self.degree_columns(i, &cols.xs[i * BLOCK..i * BLOCK + m], mu, BLOCK, s);
+        }
+    }
+
+    /// Every cut and activated term of the block, as `Engine::activate` computes them for
+    /// each point: the pair rules first, then the program's rules in order (so that a rule
+    /// reading an output's activation reads, at each point, what the rules before it left).
+    fn activate_block(&self, cols: &mut Columns, m: usize) {
+        let Columns {
+            mu,
+            cuts,
+            acts,
+            rule,
+            carried,
+            stack,
+            ..
+        } = cols;
+        let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        if !self.plan.sets_every_cut {
+            cuts.fill(0.0);
+        }
+        for g in &self.plan.pair_groups {
+            let best = &mut rule[..m];
+            best.fill(0.0);
+            for r in &self.plan.pair_rules[g.start as usize..g.end as usize] {
+                let (a, b) = (&mu[col(r.a as usize)], &mu[col(r.b as usize)]);
+                for ((best, &a), &b) in best.iter_mut().zip(a).zip(b) {
+                    let v = fmin(a, b);
+                    if v >= g.threshold {
+                        *best = fmax(*best, v);
+                    }
+                }
+            }
+            cuts[col(g.cut as usize)].copy_from_slice(best);
+        }
+        let mut k = 0;
+        for r in &self.program.rules {
+            // `Program::activation`: the antecedent, times the weight.
+            let (body, weight) = self.program.body(r);
+            let a = &mut rule[..m];
+            match body {
+                RuleBody::Conjunction(loads) => {
+                    a.copy_from_slice(&mu[col(loads[0] as usize)]);
+                    for &l in &loads[1..] {
+                        let b = &mu[col(l as usize)];
+                        match self.conjunction {
+                            TNorm::Minimum => {
+                                for (a, &b) in a.iter_mut().zip(b) {
+                                    *a = fmin(*a, b);
+                                }
+                            }
+                            t => t.accumulate_slice(a, b, self.tolerance),
+                        }
+                    }
+                }
+                RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
+            }
+            for a in a.iter_mut() {
+                *a *= weight;
+            }
+            // `Engine::trigger`: each consequent's hedges on the rule's activation (fuzzylite
+            // hands the hedged one on to the next), then its cut and the list.
+            carried[..m].copy_from_slice(a);
+            for (&(o, t), hedges) in self.program.consequents(r) {
+                let out = &self.outputs[o as usize];
+                let is_set = matches!(out.reader, Reader::Set(_)) || self.fuzzylite6;
+                let cut = &mut cuts[col(out.cut_offset + t as usize)];
+                let pushed = &mut acts[col(k)];
+                k += 1;
+                for (((&a, carried), c), pushed) in a
+                    .iter()
+                    .zip(carried.iter_mut())
+                    .zip(cut.iter_mut())
+                    .zip(pushed.iter_mut())
+                {
+                    *pushed = f64::NAN;
+                    if !(a > 0.0) || (self.fuzzylite && a < self.firing_threshold) {
+                        continue;
+                    }
+                    let start = if self.fuzzylite { *carried } else { a };
+                    let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
+                    *carried = a;
+                    if !(a > 0.0) || (a < out.threshold && !self.fuzzylite) {
+                        continue;
+                    }
+                    if out.per_term {
+                        *c = fmax(*c, a);
+                    } else {
+                        *c = out.aggregation.apply_within(*c, a, self.tolerance);
+                        if is_set {
+                            *pushed = a;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The stack interpreter (`rule::program`'s `run`) on columns: `ops` over the block's
+    /// degrees and cuts so far, the top of the stack into `out`. The stack's depth at each
+    /// step is the program's, whatever the numbers, so every point takes the same steps.
+    fn run_columns(
+        &self,
+        ops: &[Op],
+        (mu, cuts): (&[f64], &[f64]),
+        stack: &mut [f64],
+        out: &mut [f64],
+    ) {
+        let m = out.len();
+        let (and, or, eps) = (self.conjunction, self.disjunction, self.tolerance);
+        let mut depth = 0;
+        for op in ops {
+            match *op {
+                Op::Load(i) | Op::LoadCut(i) => {
+                    let from = if matches!(op, Op::Load(_)) { mu } else { cuts };
+                    let i = i as usize * BLOCK;
+                    stack[depth * BLOCK..depth * BLOCK + m].copy_from_slice(&from[i..i + m]);
+                    depth += 1;
+                }
+                Op::Zero => {
+                    stack[depth * BLOCK..depth * BLOCK + m].fill(0.0);
+                    depth += 1;
+                }
+                Op::Hedge(h) => {
+                    if let Some(d) = depth.checked_sub(1) {
+                        for v in &mut stack[d * BLOCK..d * BLOCK + m] {
+                            *v = h.apply(*v);
+                        }
+                    }
+                }
+                Op::Not => {
+                    if let Some(d) = depth.checked_sub(1) {
+                        for v in &mut stack[d * BLOCK..d * BLOCK + m] {
+                            *v = 1.0 - *v;
+                        }
+                    }
+                }
+                Op::And | Op::Or => {
+                    // `b` popped (0 from an empty stack), folded into the new top if any.
+                    let Some(d) = depth.checked_sub(1) else {
+                        continue;
+                    };
+                    depth = d;
+                    let Some(top) = d.checked_sub(1) else {
+                        continue;
+                    };
+                    let (lower, upper) = stack.split_at_mut(d * BLOCK);
+                    let (a, b) = (&mut lower[top * BLOCK..top * BLOCK + m], &upper[..m]);
+                    if matches!(op, Op::And) {
+                        and.accumulate_slice(a, b, eps);
+                    } else {
+                        or.accumulate_slice(a, b, eps);
+                    }
+                }
+            }
+        }
+        match depth.checked_sub(1) {
+            Some(d) => out.copy_from_slice(&stack[d * BLOCK..d * BLOCK + m]),
+            None => out.fill(0.0),
+        }
+    }
+
+    /// Each point's outputs, read by `Engine::defuzzify` from its inputs, cuts and activated
+    /// terms gathered out of the columns.
+    fn read_block(
+        &self,
+        outputs: &mut [&mut [f64]],
+        (start, m): (usize, usize),
+        values: &mut [f64],
+        cols: &Columns,
+        s: &mut Scratch,
+    ) -> Result<()> {
+        let consequents = self.program.all_consequents();
+        for p in 0..m {
+            for (i, x) in s.xs.iter_mut().enumerate() {
+                *x = cols.xs[i * BLOCK + p];
+            }
+            for (c, v) in s.cuts.iter_mut().enumerate() {
+                *v = cols.cuts[c * BLOCK + p];
+            }
+            s.acts.clear();
+            for (k, &(o, t)) in consequents.iter().enumerate() {
+                let a = cols.acts[k * BLOCK + p];
+                // One place per consequent (`Engine::scratch`): the guard keeps it so.
+                if !a.is_nan() && s.acts.len() < s.acts.capacity() {
+                    s.acts.push((o, t, a));
+                }
+            }
+            self.defuzzify(values, s).map_err(|e| Error::AtPoint {
+                point: start + p,
+                error: alloc::boxed::Box::new(e),
+            })?;
+            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
+                c[start + p] = y;
+            }
+        }
+        Ok(())
+    }
+}
