@@ -1,12 +1,15 @@
 """fuzzycore against pyfuzzylite (vectorised and per point), scikit-fuzzy and simpful on the
-paper engine, in one run on one machine, with the largest difference in the numbers.
+paper engine, and against pyfuzzylite on every example engine of fuzzylite, in one run on one
+machine, with the largest difference in the numbers.
 
     pip install . pyfuzzylite scikit-fuzzy networkx simpful
-    python python/bench.py [--points 1000]
+    python python/bench.py [--points 1000] [--large 100000]
 
 Each tool evaluates the paper's rule base (fuzzy-core/testdata/paper-engine/paper.fll: seven
 Gaussian terms per variable, Table 1's 49 rules, min/max, centroid) as its own file or API
-defines it. Times are the fastest of several runs, per point.
+defines it; then each of Debian's 18 fuzzylite examples (testdata/fuzzylite-debian/*.fll) on its
+own dataset's rows. Times are the fastest of several runs, per point. fuzzycore evaluates up to
+4095 points on one thread and splits larger batches over every core (`--large` points).
 """
 
 import argparse
@@ -132,9 +135,59 @@ def simpful_engine():
     return per_point
 
 
+def fld_rows(path):
+    """The rows of a fuzzylite dataset (.fld): a line of names, then space-separated numbers."""
+    lines = [line.split() for line in open(path) if line.strip()]
+    return np.array([[float(v) for v in row] for row in lines[1:]])
+
+
+def largest_difference(a, b):
+    """max |a - b| where both are numbers; equal values (infinities too) and NaN on both sides
+    count as 0, NaN on one side only as infinity."""
+    d = np.abs(a - b)
+    d[(a == b) | (np.isnan(a) & np.isnan(b))] = 0.0
+    d[np.isnan(d)] = np.inf
+    return float(d.max()) if d.size else 0.0
+
+
+def examples():
+    """pyfuzzylite 8 (vectorised) against fuzzycore on each fuzzylite example, rows of its .fld."""
+    import fuzzylite as fl
+
+    rows = []
+    for path in sorted((ROOT / "testdata" / "fuzzylite-debian").glob("*.fll")):
+        e = fl.FllImporter().from_file(str(path))
+        ni = len(e.input_variables)
+        x = fld_rows(path.with_suffix(".fld"))[:, :ni]
+
+        def theirs():
+            for i, v in enumerate(e.input_variables):
+                v.value = x[:, i]
+            e.process()
+            return np.column_stack([np.asarray(o.value, dtype=float).reshape(-1) for o in e.output_variables])
+
+        # pyfuzzylite 8 fires every rule (no 1e-6 threshold); the rest is fuzzylite 7's.
+        ours = fuzzycore.Engine.load(path, semantics="fuzzylite", firing_threshold=0.0)
+        t_theirs = best(theirs, 5) / len(x)
+        t_ours = best(lambda: ours.evaluate(x), 20) / len(x)
+        # The numbers from a fresh engine: with lock-previous, pyfuzzylite's vectorised
+        # evaluation takes the previous call's values (fuzzycore, the previous row's in a call).
+        e = fl.FllImporter().from_file(str(path))
+        mine, their = ours.evaluate(x), theirs()
+        both = ~np.isnan(mine) & ~np.isnan(their)
+        # Where no rule fires, fuzzylite 7 reads an empty set's maxima as its grid's (mid-range
+        # for the mean of maxima); pyfuzzylite 8 gives NaN.
+        empty = int(np.sum(np.isnan(their) & ~np.isnan(mine)))
+        note = f"{empty} values NaN in pyfuzzylite 8 only (empty sets)" if empty else ""
+        d = largest_difference(np.where(both, mine, 0.0), np.where(both, their, 0.0)) if empty else largest_difference(mine, their)
+        rows.append((path.stem, len(x), t_theirs, t_ours, d, note))
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--points", type=int, default=1000)
+    ap.add_argument("--large", type=int, default=100_000, help="points of the paper engine's large batch (0: none)")
     args = ap.parse_args()
     x = np.random.default_rng(1).uniform(-6, 6, size=(args.points, 2))
     rows = []
@@ -150,6 +203,14 @@ def main():
         diff = np.nanmax(np.abs(mine - theirs))
         rows.append((f"paper engine, {cells} cells", "pyfuzzylite vectorised", t_vec, t_ours, diff))
         rows.append((f"paper engine, {cells} cells", "pyfuzzylite per point", t_pp, t_ours, np.nanmax(np.abs(mine[:n] - per_point(n)))))
+    if args.large:
+        xl = np.random.default_rng(2).uniform(-6, 6, size=(args.large, 2))
+        e, run = ours(xl, 100)
+        t_ours = best(run, 5) / len(xl)
+        vec, _ = pyfuzzylite(xl, 100)
+        t_vec = best(vec, 2) / len(xl)
+        diff = np.nanmax(np.abs(run()[:, 0] - vec()))
+        rows.append((f"paper engine, 100 cells, {args.large} points (fuzzycore on every core)", "pyfuzzylite vectorised", t_vec, t_ours, diff))
     for universe in (101, 1001):
         sk = scikit_fuzzy(universe)
         n = 20
@@ -175,6 +236,15 @@ def main():
     print("|---|---|---|---|---|---|")
     for case, tool, t_other, t_us, diff in rows:
         print(f"| {case} | {tool} | {fmt(t_other)} | {fmt(t_us)} | {t_other / t_us:,.0f}x | {diff:.1e} |")
+    print()
+    print("fuzzylite's examples, each on its own dataset's rows (one thread): pyfuzzylite 8 vectorised against fuzzycore")
+    print("| engine | points | pyfuzzylite 8 | fuzzycore | ratio | largest difference | |")
+    print("|---|---|---|---|---|---|---|")
+    ratios = []
+    for name, n, t_theirs, t_us, d, note in examples():
+        ratios.append(t_theirs / t_us)
+        print(f"| {name} | {n} | {fmt(t_theirs)} | {fmt(t_us)} | {t_theirs / t_us:,.0f}x | {d:.1e} | {note} |")
+    print(f"ratios from {min(ratios):,.0f}x to {max(ratios):,.0f}x, median {np.median(ratios):,.0f}x")
 
 
 if __name__ == "__main__":

@@ -57,6 +57,7 @@ fn fuzzylite_examples(c: &mut Criterion) {
     ] {
         let spec = fuzzy_core::io::fll::read_file(dir.join(format!("{name}.fll"))).expect("fll");
         let engine = Engine::new(spec).expect("engine");
+        assert!(engine.batch_runs_by_blocks(), "{name} runs by blocks");
         let data = fuzzy_core::io::fld::read_file(dir.join(format!("{name}.fld"))).expect("fld");
         let ni = engine.input_count();
         let points: Vec<Vec<f64>> = data.rows.iter().map(|r| r[..ni].to_vec()).collect();
@@ -76,7 +77,8 @@ fn fuzzylite_examples(c: &mut Criterion) {
 }
 
 /// The batch path (`Engine::evaluate_batch`) over 1024 points at once, per point: the paper
-/// engine at 100 cells and exact, and two of fuzzylite's examples.
+/// engine at 100 cells and exact (point by point: its degrees are logs), and four of
+/// fuzzylite's examples (by blocks).
 fn batch(c: &mut Criterion) {
     let base = Engine::from_yaml_str(PAPER).expect("paper engine");
     let points = benches::points(1024, -6.0, 6.0);
@@ -101,9 +103,15 @@ fn batch(c: &mut Criterion) {
     }
     let dir =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../testdata/fuzzylite-examples");
-    for name in ["mamdani_SimpleDimmer", "takagi-sugeno_approximation"] {
+    for name in [
+        "mamdani_SimpleDimmer",
+        "mamdani_Laundry",
+        "takagi-sugeno_approximation",
+        "takagi-sugeno_SimpleDimmer",
+    ] {
         let spec = fuzzy_core::io::fll::read_file(dir.join(format!("{name}.fll"))).expect("fll");
         let engine = Engine::new(spec).expect("engine");
+        assert!(engine.batch_runs_by_blocks(), "{name} runs by blocks");
         let data = fuzzy_core::io::fld::read_file(dir.join(format!("{name}.fld"))).expect("fld");
         let ni = engine.input_count();
         let cols: Vec<Vec<f64>> = (0..ni)

@@ -133,6 +133,8 @@ rules:
         "mom-samples:51",
     ] {
         let e = engine.with_defuzzifier(spec.parse().unwrap()).unwrap();
+        // The batch runs it by blocks of points (`Engine::batch_runs_by_blocks`).
+        assert!(e.batch_runs_by_blocks());
         assert_eq!(allocations_during(&e, &points), 0, "{spec} allocated");
     }
 }

@@ -13,7 +13,10 @@ use alloc::vec::Vec;
 /// What a Takagi-Sugeno consequent term is worth.
 #[derive(Clone, Debug)]
 pub(crate) enum TermValue {
-    /// The term's degree at the activation (a constant's value).
+    /// A constant's value (its degree anywhere, so what `Degree` would give, read without a
+    /// call).
+    Constant(f64),
+    /// The term's degree at the activation.
     Degree,
     /// `coefficients . inputs + constant`.
     Linear {
@@ -250,6 +253,7 @@ pub(crate) fn term_value(
                 slots,
             }
         }
+        MembershipFunction::Constant(c) => TermValue::Constant(c.value),
         f if !f.is_consequent() => TermValue::Degree,
         other => {
             return Err(param(
@@ -315,6 +319,7 @@ fn one_value(
     tolerance: f64,
 ) -> f64 {
     match value {
+        TermValue::Constant(c) => *c,
         TermValue::Degree if tolerance > 0.0 => term.fuzzylite_degree(w, tolerance),
         TermValue::Degree => term.degree(w),
         TermValue::Linear {

@@ -10,16 +10,16 @@
 //! activated terms gathered out of the columns.
 //!
 //! A rule base runs by blocks when its activation method is `general` (the others look at
-//! every rule of a point before firing any), its degrees are not kept as logs (the
-//! all-Gaussian path, faster point by point) and no input term is a formula (which reads the
-//! last outputs, so must wait for the point before): see
-//! [`Engine::runs_by_blocks`]. Any other engine, and any block that holds a non-finite input
-//! (whose error must name its point), runs point by point.
+//! every rule of a point before firing any) and no input term is a formula (which reads the
+//! last outputs, so must wait for the point before): see [`Engine::runs_by_blocks`]. The
+//! all-Gaussian path (`Plan::log_cuts`) runs by blocks on the logs of the degrees. Any other
+//! engine, and any block that holds a non-finite input (whose error must name its point), runs
+//! point by point.
 
 use super::output::Reader;
 use super::{Engine, Scratch};
 use crate::error::{Error, Result};
-use crate::math::{fmax, fmin};
+use crate::math::{exp, fmax, fmin};
 use crate::membership::MembershipFunction;
 use crate::norm::TNorm;
 use crate::rule::program::{Op, RuleBody};
@@ -36,13 +36,18 @@ pub(super) struct Columns {
     xs: Vec<f64>,
     /// Each input term's degree.
     mu: Vec<f64>,
+    /// Each input term's degree's log (the all-Gaussian path).
+    lmu: Vec<f64>,
     /// Each output term's cut.
     cuts: Vec<f64>,
+    /// Each output term's cut's log (the all-Gaussian path).
+    lcuts: Vec<f64>,
     /// Each consequent's activation as it enters the list of activated terms, NaN where it
     /// does not.
     acts: Vec<f64>,
-    /// The rule being folded.
+    /// The rule being folded (and a pair group's second running maximum).
     rule: Vec<f64>,
+    rule2: Vec<f64>,
     /// The activation a rule's consequent hands on to the next (fuzzylite's hedges).
     carried: Vec<f64>,
     /// The stack interpreter's columns.
@@ -60,9 +65,12 @@ impl Columns {
         Columns {
             xs: vec![0.0; n_inputs * BLOCK],
             mu: vec![0.0; n_mu * BLOCK],
+            lmu: vec![0.0; n_mu * BLOCK],
             cuts: vec![0.0; n_cuts * BLOCK],
+            lcuts: vec![0.0; n_cuts * BLOCK],
             acts: vec![f64::NAN; n_consequents * BLOCK],
             rule: vec![0.0; BLOCK],
+            rule2: vec![0.0; BLOCK],
             carried: vec![0.0; BLOCK],
             stack: vec![0.0; (max_stack + 1) * BLOCK],
         }
@@ -72,8 +80,7 @@ impl Columns {
 impl Engine {
     /// Whether the batch runs this engine a block at a time (see the module's overview).
     pub(super) fn runs_by_blocks(&self) -> bool {
-        !self.plan.log_cuts
-            && self.activation.is_general()
+        self.activation.is_general()
             && !self
                 .inputs
                 .iter()
@@ -126,8 +133,13 @@ impl Engine {
             } else {
                 xs.copy_from_slice(&c[range.clone()]);
             }
-            let mu = &mut cols.mu[v.offset * BLOCK..(v.offset + v.terms.len()) * BLOCK];
-            self.degree_columns(i, &cols.xs[i * BLOCK..i * BLOCK + m], mu, BLOCK, s);
+            let terms = v.offset * BLOCK..(v.offset + v.terms.len()) * BLOCK;
+            let xs = &cols.xs[i * BLOCK..i * BLOCK + m];
+            if self.plan.log_cuts {
+                self.log_columns(i, xs, &mut cols.lmu[terms], BLOCK);
+            } else {
+                self.degree_columns(i, xs, &mut cols.mu[terms], BLOCK, s);
+            }
         }
     }
 
@@ -137,14 +149,21 @@ impl Engine {
     fn activate_block(&self, cols: &mut Columns, m: usize) {
         let Columns {
             mu,
+            lmu,
             cuts,
+            lcuts,
             acts,
             rule,
+            rule2,
             carried,
             stack,
             ..
         } = cols;
         let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        if self.plan.log_cuts {
+            // Only pair rules (`Plan::log_cuts`).
+            return self.activate_logs_block(lmu, (cuts, lcuts), (rule, rule2), m);
+        }
         if !self.plan.sets_every_cut {
             cuts.fill(0.0);
         }
@@ -220,6 +239,70 @@ impl Engine {
                             *pushed = a;
                         }
                     }
+                }
+            }
+        }
+    }
+
+    /// The all-Gaussian pair rules on the logs of the degrees, as `Engine::activate` runs them
+    /// for each point: per group, two running maxima over its `[a0, b0, a1, b1]` entries, then
+    /// their maximum, in that order (`fmax` keeps one of two equal zeros by order); then the
+    /// cut and its log, lazily or not, against the threshold.
+    fn activate_logs_block(
+        &self,
+        lmu: &[f64],
+        (cuts, lcuts): (&mut [f64], &mut [f64]),
+        (l0, l1): (&mut [f64], &mut [f64]),
+        m: usize,
+    ) {
+        let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        if !self.plan.sets_every_cut {
+            cuts.fill(0.0);
+            lcuts.fill(f64::NEG_INFINITY);
+        }
+        let mut rest = &self.plan.pair_index[..];
+        for g in &self.plan.pair_groups {
+            let Some((pairs, tail)) = rest.split_at_checked(g.twos as usize) else {
+                break;
+            };
+            rest = tail;
+            let (l0, l1) = (&mut l0[..m], &mut l1[..m]);
+            l0.fill(f64::NEG_INFINITY);
+            l1.fill(f64::NEG_INFINITY);
+            for &[a0, b0, a1, b1] in pairs {
+                let (a0, b0) = (&lmu[col(a0 as usize)], &lmu[col(b0 as usize)]);
+                let (a1, b1) = (&lmu[col(a1 as usize)], &lmu[col(b1 as usize)]);
+                for (l, (&a, &b)) in l0.iter_mut().zip(a0.iter().zip(b0)) {
+                    *l = fmax(*l, fmin(a, b));
+                }
+                for (l, (&a, &b)) in l1.iter_mut().zip(a1.iter().zip(b1)) {
+                    *l = fmax(*l, fmin(a, b));
+                }
+            }
+            let cut = g.cut as usize;
+            let (cut_col, lcut_col) = (&mut cuts[col(cut)], &mut lcuts[col(cut)]);
+            for (((c, lc), &l0), &l1) in cut_col
+                .iter_mut()
+                .zip(lcut_col.iter_mut())
+                .zip(&*l0)
+                .zip(&*l1)
+            {
+                let lbest = fmax(l0, l1);
+                if g.lazy {
+                    let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
+                        lbest > g.ln_threshold
+                    } else {
+                        exp(lbest) >= g.threshold
+                    };
+                    *lc = if fires { lbest } else { f64::NEG_INFINITY };
+                    *c = f64::NAN;
+                } else {
+                    let best = exp(lbest);
+                    (*c, *lc) = if best >= g.threshold {
+                        (best, lbest)
+                    } else {
+                        (0.0, f64::NEG_INFINITY)
+                    };
                 }
             }
         }
@@ -306,6 +389,11 @@ impl Engine {
             }
             for (c, v) in s.cuts.iter_mut().enumerate() {
                 *v = cols.cuts[c * BLOCK + p];
+            }
+            if self.plan.log_cuts {
+                for (c, v) in s.lcuts.iter_mut().enumerate() {
+                    *v = cols.lcuts[c * BLOCK + p];
+                }
             }
             s.acts.clear();
             for (k, &(o, t)) in consequents.iter().enumerate() {

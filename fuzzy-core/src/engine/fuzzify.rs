@@ -230,6 +230,24 @@ impl Engine {
         }
     }
 
+    /// The logs of input `i`'s (Gaussian) terms' degrees at every point of a block, as
+    /// [`Engine::fuzzify`] writes them into `Scratch::lmu` for each point (`GaussBlock::logs`,
+    /// term by term): term `t`'s into `lmu[t * block..][..xs.len()]`.
+    pub(super) fn log_columns(&self, i: usize, xs: &[f64], lmu: &mut [f64], block: usize) {
+        let v = &self.inputs[i];
+        let Some(blocks) = &v.gaussian else {
+            return;
+        };
+        for t in 0..v.terms.len() {
+            let b = &blocks[t / GAUSS_BLOCK];
+            let (mean, inv_sigma) = (b.means[t % GAUSS_BLOCK], b.inv_sigmas[t % GAUSS_BLOCK]);
+            for (l, &x) in lmu[t * block..(t + 1) * block].iter_mut().zip(xs) {
+                let t = (x - mean) * inv_sigma;
+                *l = -0.5 * t * t;
+            }
+        }
+    }
+
     /// Writes input `i`'s terms' degrees at `x` into `Scratch::mu`.
     #[inline]
     fn degrees(&self, i: usize, x: f64, s: &mut Scratch) {
