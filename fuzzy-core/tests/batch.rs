@@ -33,7 +33,9 @@ fn same_bits(engine: &Engine, rows: &[Vec<f64>]) -> Result<(), String> {
     let first_error = single.iter().position(Result::is_err);
     match (batch, first_error) {
         (Ok(()), None) => {}
-        (Err(fuzzy_core::Error::AtPoint { point, .. }), Some(k)) if point == k => {}
+        // The same point, refused for the same reason.
+        (Err(fuzzy_core::Error::AtPoint { point, error }), Some(k))
+            if point == k && single[k].as_ref().err() == Some(&error.to_string()) => {}
         (b, k) => return Err(format!("batch {b:?}, first refused point {k:?}")),
     }
     for (k, s) in single
@@ -323,7 +325,54 @@ fn a_bad_point_inside_a_block_is_named() {
             .rows;
         rows.truncate(200);
         rows[77][0] = f64::NAN;
+        same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name}: {e}"));
+        rows[77][0] = 0.5;
         rows[150][0] = f64::INFINITY;
         same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}
+
+/// A scratch made by another engine of the same sizes, one that runs point by point, is
+/// resized for an engine that runs by blocks (and the other way round): the same numbers, no
+/// panic.
+#[test]
+fn a_scratch_from_an_engine_that_runs_point_by_point() {
+    let yaml = |activation: &str| {
+        format!(
+            r#"
+name: siblings
+inputs:
+  - name: a
+    range: [0, 1]
+    terms:
+      - {{ name: lo, type: triangle, a: -1, b: 0, c: 1 }}
+      - {{ name: hi, type: triangle, a: 0, b: 1, c: 2 }}
+outputs:
+  - name: y
+    range: [0, 1]
+    terms:
+      - {{ name: lo, type: triangle, a: -1, b: 0, c: 1 }}
+      - {{ name: hi, type: triangle, a: 0, b: 1, c: 2 }}
+rules:
+  activation: {activation}
+  text:
+    - if a is lo or a is hi then y is lo
+    - if a is hi then y is hi
+"#
+        )
+    };
+    let general = Engine::from_yaml_str(&yaml("general")).unwrap();
+    let highest = Engine::from_yaml_str(&yaml("highest 2")).unwrap();
+    assert!(general.batch_runs_by_blocks() && !highest.batch_runs_by_blocks());
+    let xs: Vec<f64> = (0..100).map(|k| k as f64 / 99.0).collect();
+    for (engine, other) in [(&general, &highest), (&highest, &general)] {
+        let (mut own, mut foreign) = (vec![0.0; xs.len()], vec![0.0; xs.len()]);
+        engine
+            .evaluate_batch(&[&xs], &mut [&mut own], &mut engine.scratch())
+            .unwrap();
+        engine
+            .evaluate_batch(&[&xs], &mut [&mut foreign], &mut other.scratch())
+            .unwrap();
+        assert_eq!(own, foreign);
     }
 }

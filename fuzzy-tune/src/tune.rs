@@ -427,16 +427,41 @@ fn central_differences(model: &(impl Model + ?Sized), z: &[f64], data: &Samples)
         .collect()
 }
 
-/// The RMSE of `engine`'s first output over `data` (NaN where a point is refused).
+/// The RMSE of `engine`'s outputs over `data` (NaN where a point is refused), the rows
+/// evaluated in order through the batch path (`Engine::evaluate_batch`, the numbers of one
+/// evaluation per row, bit for bit), 1024 at a time.
 pub fn rmse(engine: &Engine, data: &Samples) -> f64 {
+    const CHUNK: usize = 1024;
+    let (ni, no) = (engine.input_count(), engine.output_count());
+    if data.inputs.len() != ni {
+        return f64::NAN;
+    }
     let mut scratch = engine.scratch();
-    let mut out = vec![0.0; engine.output_count()];
+    let (mut xs, mut ys) = (vec![vec![0.0; CHUNK]; ni], vec![vec![0.0; CHUNK]; no]);
+    let rows: Vec<(&[f64], &[f64])> = data.rows().collect();
     let mut sse = 0.0;
-    for (x, t) in data.rows() {
-        if engine.evaluate(x, &mut out, &mut scratch).is_err() {
+    for chunk in rows.chunks(CHUNK) {
+        let m = chunk.len();
+        for (k, (x, _)) in chunk.iter().enumerate() {
+            for (column, &v) in xs.iter_mut().zip(x.iter()) {
+                column[k] = v;
+            }
+        }
+        let inputs: Vec<&[f64]> = xs.iter().map(|c| &c[..m]).collect();
+        let mut outputs: Vec<&mut [f64]> = ys.iter_mut().map(|c| &mut c[..m]).collect();
+        if engine
+            .evaluate_batch(&inputs, &mut outputs, &mut scratch)
+            .is_err()
+        {
             return f64::NAN;
         }
-        sse += out.iter().zip(t).map(|(y, t)| (y - t).powi(2)).sum::<f64>();
+        for (k, (_, t)) in chunk.iter().enumerate() {
+            sse += ys
+                .iter()
+                .zip(t.iter())
+                .map(|(y, t)| (y[k] - t).powi(2))
+                .sum::<f64>();
+        }
     }
     (sse / (data.len() * data.outputs.len().max(1)) as f64).sqrt()
 }

@@ -119,8 +119,7 @@ impl Engine {
     /// Whether [`Engine::evaluate_batch`] runs this engine a block of points at a time (each
     /// step over a whole block before the next: the inputs, the degrees, the rules, then each
     /// point's outputs), which pays the checks and dispatch of each step once per block: every
-    /// rule base with `general` activation whose input terms are not formulas. Either way the
-    /// numbers are the same, bit for bit.
+    /// rule base with `general` activation. Either way the numbers are the same, bit for bit.
     pub fn batch_runs_by_blocks(&self) -> bool {
         self.plan.by_blocks
     }

@@ -257,8 +257,9 @@ impl Engine {
             n_inputs: inputs.len(),
             n_outputs: outputs.len(),
             n_rules: program.rules.len(),
+            by_blocks: plan.by_blocks,
         };
-        let mut engine = Engine {
+        let engine = Engine {
             activation: spec.rules.activation,
             firing_threshold: spec.rules.firing_threshold,
             fuzzylite: spec.semantics.is_fuzzylite(),
@@ -276,7 +277,6 @@ impl Engine {
             plan,
             shape,
         };
-        engine.plan.by_blocks = engine.runs_by_blocks();
         Ok(engine)
     }
 }

@@ -10,9 +10,9 @@
 //! activated terms gathered out of the columns.
 //!
 //! A rule base runs by blocks when its activation method is `general` (the others look at
-//! every rule of a point before firing any) and no input term is a formula (which reads the
-//! last outputs, so must wait for the point before): see [`Engine::runs_by_blocks`]. The
-//! all-Gaussian path (`Plan::log_cuts`) runs by blocks on the logs of the degrees. Any other
+//! every rule of a point before firing any; `Plan::by_blocks`), the all-Gaussian path
+//! (`Plan::log_cuts`) on the logs of the degrees. (No input term is a formula, which would read
+//! the last outputs before the point before is read: the engine refuses those.) Any other
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
 //! point by point.
 
@@ -20,7 +20,6 @@ use super::output::Reader;
 use super::{Engine, Scratch};
 use crate::error::{Error, Result};
 use crate::math::{exp, fmax, fmin};
-use crate::membership::MembershipFunction;
 use crate::norm::TNorm;
 use crate::rule::program::{Op, RuleBody};
 use alloc::vec;
@@ -78,16 +77,6 @@ impl Columns {
 }
 
 impl Engine {
-    /// Whether the batch runs this engine a block at a time (see the module's overview).
-    pub(super) fn runs_by_blocks(&self) -> bool {
-        self.activation.is_general()
-            && !self
-                .inputs
-                .iter()
-                .flat_map(|v| &v.terms)
-                .any(|t| matches!(t, MembershipFunction::Function(_)))
-    }
-
     /// Evaluates points `start..start + m` (`m <= BLOCK`) of a batch a block at a time, into
     /// `outputs` (`values` the point's outputs as the scratch holds them). `Ok(false)`, with
     /// nothing evaluated, when an input of the block is not finite: the caller then evaluates

@@ -59,8 +59,8 @@ pub(super) struct Plan {
     /// Every rule is a pair rule and every output term has one: activation writes every cut
     /// (and, with `log_cuts`, its log), so nothing needs clearing first.
     pub sets_every_cut: bool,
-    /// The batch runs a block of points at a time (`Engine::runs_by_blocks`); set once the
-    /// engine is built.
+    /// The batch runs a block of points at a time (`engine::columns`): with `general`
+    /// activation (the other methods look at all of a point's rules before firing any).
     pub by_blocks: bool,
 }
 
@@ -164,7 +164,7 @@ impl Plan {
                 pair_index,
                 log_cuts,
                 sets_every_cut,
-                by_blocks: false,
+                by_blocks: rules.activation.is_general(),
             },
             program,
         )

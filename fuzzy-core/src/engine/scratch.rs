@@ -22,6 +22,8 @@ pub(super) struct ScratchShape {
     pub n_inputs: usize,
     pub n_outputs: usize,
     pub n_rules: usize,
+    /// Whether it holds a block's columns (`Plan::by_blocks`).
+    pub by_blocks: bool,
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
@@ -72,6 +74,7 @@ impl Engine {
             n_inputs,
             n_outputs,
             n_rules,
+            by_blocks,
         } = self.shape;
         Scratch {
             shape: self.shape,
@@ -93,7 +96,7 @@ impl Engine {
             rule_heap: vec![0; n_rules],
             point: vec![0.0; n_inputs],
             point_out: vec![0.0; n_outputs],
-            cols: if self.plan.by_blocks {
+            cols: if by_blocks {
                 Columns::new((n_inputs, n_mu, n_cuts), n_consequents, max_stack)
             } else {
                 Columns::default()
