@@ -108,6 +108,8 @@ pub fn run(args: &Args) -> Result {
         "points": points.rows.len(),
         "runs": args.runs,
         "batch": args.batch,
+        // Whether the batch runs a block of points at a time (`Engine::batch_runs_by_blocks`).
+        "by_blocks": args.batch && engine.batch_runs_by_blocks(),
         "threads": args.threads,
         "ns_per_eval_min": per_run[0],
         "ns_per_eval_max": per_run[per_run.len() - 1],

@@ -20,6 +20,47 @@ macro_rules! each_norm {
     };
 }
 
+/// `each_norm!` over every t-norm (a missing one is a compile error: the match is exhaustive).
+macro_rules! each_tnorm {
+    ($value:expr, |$n:ident| $body:block) => {
+        each_norm!(
+            $value,
+            TNorm,
+            [
+                Minimum,
+                Product,
+                BoundedDifference,
+                DrasticProduct,
+                EinsteinProduct,
+                HamacherProduct,
+                NilpotentMinimum
+            ],
+            |$n| $body
+        )
+    };
+}
+
+/// `each_norm!` over every s-norm.
+macro_rules! each_snorm {
+    ($value:expr, |$n:ident| $body:block) => {
+        each_norm!(
+            $value,
+            SNorm,
+            [
+                Maximum,
+                ProbabilisticSum,
+                BoundedSum,
+                DrasticSum,
+                EinsteinSum,
+                HamacherSum,
+                NilpotentMaximum,
+                Sum
+            ],
+            |$n| $body
+        )
+    };
+}
+
 /// A t-norm: commutative, associative, monotone, with 1 as identity.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -62,48 +103,22 @@ impl TNorm {
     /// `out[j] = self(a, xs[j])` ([`Self::apply_within`] at every `j`, bit for bit), with the
     /// norm chosen once for the whole slice so that the loop can be vectorised.
     pub fn apply_slice(self, a: f64, xs: &[f64], out: &mut [f64], eps: f64) {
-        each_norm!(
-            self,
-            Self,
-            [
-                Minimum,
-                Product,
-                BoundedDifference,
-                DrasticProduct,
-                EinsteinProduct,
-                HamacherProduct,
-                NilpotentMinimum
-            ],
-            |n| {
-                for (o, &b) in out.iter_mut().zip(xs) {
-                    *o = n.apply_within(a, b, eps);
-                }
+        each_tnorm!(self, |n| {
+            for (o, &b) in out.iter_mut().zip(xs) {
+                *o = n.apply_within(a, b, eps);
             }
-        );
+        });
     }
 
     /// `acc[i] = T(acc[i], xs[i])` within `eps` ([`TNorm::apply_within`]) for every `i`, the
     /// norm chosen once for the slice: a rule's conjunction folded over a block of points.
     #[inline]
     pub fn accumulate_slice(self, acc: &mut [f64], xs: &[f64], eps: f64) {
-        each_norm!(
-            self,
-            Self,
-            [
-                Minimum,
-                Product,
-                BoundedDifference,
-                DrasticProduct,
-                EinsteinProduct,
-                HamacherProduct,
-                NilpotentMinimum
-            ],
-            |n| {
-                for (a, &b) in acc.iter_mut().zip(xs) {
-                    *a = n.apply_within(*a, b, eps);
-                }
+        each_tnorm!(self, |n| {
+            for (a, &b) in acc.iter_mut().zip(xs) {
+                *a = n.apply_within(*a, b, eps);
             }
-        );
+        });
     }
 
     /// `T(a, b)` with fuzzylite's comparisons: two numbers closer than `eps` are equal
@@ -194,25 +209,11 @@ impl SNorm {
     /// `acc[j] = self(acc[j], xs[j])` ([`Self::apply_within`] at every `j`, bit for bit), with
     /// the norm chosen once for the whole slice so that the loop can be vectorised.
     pub fn accumulate_slice(self, acc: &mut [f64], xs: &[f64], eps: f64) {
-        each_norm!(
-            self,
-            Self,
-            [
-                Maximum,
-                ProbabilisticSum,
-                BoundedSum,
-                DrasticSum,
-                EinsteinSum,
-                HamacherSum,
-                NilpotentMaximum,
-                Sum
-            ],
-            |n| {
-                for (v, &b) in acc.iter_mut().zip(xs) {
-                    *v = n.apply_within(*v, b, eps);
-                }
+        each_snorm!(self, |n| {
+            for (v, &b) in acc.iter_mut().zip(xs) {
+                *v = n.apply_within(*v, b, eps);
             }
-        );
+        });
     }
 
     /// `S(a, b)` with fuzzylite's comparisons (see [`TNorm::apply_within`]).

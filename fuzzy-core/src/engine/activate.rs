@@ -7,7 +7,7 @@ use super::fuzzify::GAUSS_BLOCK;
 use super::output::Reader;
 use super::{Engine, Scratch};
 use crate::activation::Rules;
-use crate::math::{exp, fmax, fmin};
+use crate::math::{fmax, fmin};
 use crate::rule::program::ProgramRule;
 
 impl Engine {
@@ -39,25 +39,8 @@ impl Engine {
                     l0 = fmax(l0, fmin(lmu[a0 as usize], lmu[b0 as usize]));
                     l1 = fmax(l1, fmin(lmu[a1 as usize], lmu[b1 as usize]));
                 }
-                let lbest = fmax(l0, l1);
                 let cut = g.cut as usize;
-                if g.lazy {
-                    // Compared in the log domain, except within rounding of the threshold.
-                    let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
-                        lbest > g.ln_threshold
-                    } else {
-                        exp(lbest) >= g.threshold
-                    };
-                    lcuts[cut] = if fires { lbest } else { f64::NEG_INFINITY };
-                    cuts[cut] = f64::NAN;
-                } else {
-                    let best = exp(lbest);
-                    (cuts[cut], lcuts[cut]) = if best >= g.threshold {
-                        (best, lbest)
-                    } else {
-                        (0.0, f64::NEG_INFINITY)
-                    };
-                }
+                (cuts[cut], lcuts[cut]) = g.cut_and_log(fmax(l0, l1));
             }
         } else {
             for g in &plan.pair_groups {
@@ -94,37 +77,65 @@ impl Engine {
     /// than max, into the list of activated terms).
     #[inline]
     fn trigger(&self, r: &ProgramRule, a: f64, s: &mut Scratch) {
-        if !(a > 0.0) || (self.fuzzylite && a < self.firing_threshold) {
+        if !self.rule_fires(a) {
             return;
         }
-        // Consequent hedges change the activation the term receives (as fuzzylite); fuzzylite
-        // hands the hedged activation on to the next conclusion (`Consequent::modify`).
         let mut carried = a;
         for (&(o, t), hedges) in self.program.consequents(r) {
             let out = &self.outputs[o as usize];
-            let start = if self.fuzzylite { carried } else { a };
-            let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
-            carried = a;
-            // fuzzylite checks the rule's activation only: a hedged one below its threshold
-            // still enters the set.
-            if !(a > 0.0) || (a < out.threshold && !self.fuzzylite) {
+            let Some(a) = self.consequent_activation(a, &mut carried, hedges, out) else {
                 continue;
-            }
-            let c = &mut s.cuts[out.cut_offset + t as usize];
-            if out.per_term {
-                *c = fmax(*c, a);
-            } else {
-                *c = out.aggregation.apply_within(*c, a, self.tolerance);
-                // The scratch holds one place per consequent (`Engine::scratch`), so the guard
-                // only keeps the push from allocating.
-                // fuzzylite 6.0 weighs every rule's activation of a term apart: it needs the list.
-                let is_set = matches!(out.reader, Reader::Set(_)) || self.fuzzylite6;
-                debug_assert!(!is_set || s.acts.len() < s.acts.capacity());
-                if is_set && s.acts.len() < s.acts.capacity() {
-                    s.acts.push((o, t, a));
-                }
+            };
+            let listed = self.fire_into(out, &mut s.cuts[out.cut_offset + t as usize], a);
+            // The scratch holds one place per consequent (`Engine::scratch`), so the guard
+            // only keeps the push from allocating.
+            debug_assert!(!listed || s.acts.len() < s.acts.capacity());
+            if listed && s.acts.len() < s.acts.capacity() {
+                s.acts.push((o, t, a));
             }
         }
+    }
+
+    /// Whether a rule of activation `a` fires at all (fuzzylite: from its firing threshold on).
+    #[inline(always)]
+    pub(super) fn rule_fires(&self, a: f64) -> bool {
+        a > 0.0 && !(self.fuzzylite && a < self.firing_threshold)
+    }
+
+    /// The activation a consequent with `hedges` into `out` receives from a rule of activation
+    /// `a`, `None` when it does not enter: consequent hedges change the activation the term
+    /// receives (as fuzzylite), and fuzzylite hands the hedged activation on to the next
+    /// conclusion (`Consequent::modify`), through `carried` (the rule's activation at first).
+    #[inline(always)]
+    pub(super) fn consequent_activation(
+        &self,
+        a: f64,
+        carried: &mut f64,
+        hedges: &[crate::hedge::Hedge],
+        out: &super::output::Output,
+    ) -> Option<f64> {
+        let start = if self.fuzzylite { *carried } else { a };
+        let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
+        *carried = a;
+        // fuzzylite checks the rule's activation only: a hedged one below its threshold still
+        // enters the set.
+        if !(a > 0.0) || (a < out.threshold && !self.fuzzylite) {
+            return None;
+        }
+        Some(a)
+    }
+
+    /// Raises `out`'s term cut `c` by activation `a` (its max, or its aggregation); `true` when
+    /// the activation also goes into the list of activated terms (a set read from every
+    /// activation apart, and fuzzylite 6.0's weighted outputs, which weigh each rule apart).
+    #[inline(always)]
+    pub(super) fn fire_into(&self, out: &super::output::Output, c: &mut f64, a: f64) -> bool {
+        if out.per_term {
+            *c = fmax(*c, a);
+            return false;
+        }
+        *c = out.aggregation.apply_within(*c, a, self.tolerance);
+        matches!(out.reader, Reader::Set(_)) || self.fuzzylite6
     }
 }
 

@@ -16,10 +16,9 @@
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
 //! point by point.
 
-use super::output::Reader;
 use super::{Engine, Scratch};
 use crate::error::{Error, Result};
-use crate::math::{exp, fmax, fmin};
+use crate::math::{fmax, fmin};
 use crate::norm::TNorm;
 use crate::rule::program::{Op, RuleBody};
 use alloc::vec;
@@ -200,33 +199,24 @@ impl Engine {
             carried[..m].copy_from_slice(a);
             for (&(o, t), hedges) in self.program.consequents(r) {
                 let out = &self.outputs[o as usize];
-                let is_set = matches!(out.reader, Reader::Set(_)) || self.fuzzylite6;
                 let cut = &mut cuts[col(out.cut_offset + t as usize)];
-                let pushed = &mut acts[col(k)];
+                let listed = &mut acts[col(k)];
                 k += 1;
-                for (((&a, carried), c), pushed) in a
+                for (((&a, carried), c), listed) in a
                     .iter()
                     .zip(carried.iter_mut())
                     .zip(cut.iter_mut())
-                    .zip(pushed.iter_mut())
+                    .zip(listed.iter_mut())
                 {
-                    *pushed = f64::NAN;
-                    if !(a > 0.0) || (self.fuzzylite && a < self.firing_threshold) {
+                    *listed = f64::NAN;
+                    if !self.rule_fires(a) {
                         continue;
                     }
-                    let start = if self.fuzzylite { *carried } else { a };
-                    let a = hedges.iter().rev().fold(start, |v, h| h.apply(v));
-                    *carried = a;
-                    if !(a > 0.0) || (a < out.threshold && !self.fuzzylite) {
+                    let Some(a) = self.consequent_activation(a, carried, hedges, out) else {
                         continue;
-                    }
-                    if out.per_term {
-                        *c = fmax(*c, a);
-                    } else {
-                        *c = out.aggregation.apply_within(*c, a, self.tolerance);
-                        if is_set {
-                            *pushed = a;
-                        }
+                    };
+                    if self.fire_into(out, c, a) {
+                        *listed = a;
                     }
                 }
             }
@@ -276,23 +266,7 @@ impl Engine {
                 .zip(&*l0)
                 .zip(&*l1)
             {
-                let lbest = fmax(l0, l1);
-                if g.lazy {
-                    let fires = if (lbest - g.ln_threshold).abs() > 1e-9 {
-                        lbest > g.ln_threshold
-                    } else {
-                        exp(lbest) >= g.threshold
-                    };
-                    *lc = if fires { lbest } else { f64::NEG_INFINITY };
-                    *c = f64::NAN;
-                } else {
-                    let best = exp(lbest);
-                    (*c, *lc) = if best >= g.threshold {
-                        (best, lbest)
-                    } else {
-                        (0.0, f64::NEG_INFINITY)
-                    };
-                }
+                (*c, *lc) = g.cut_and_log(fmax(l0, l1));
             }
         }
     }

@@ -13,7 +13,7 @@
 use super::fuzzify::Input;
 use super::output::{Output, Reader, SetReader};
 use crate::defuzz::{Integration, SetReading};
-use crate::math::ln;
+use crate::math::{exp, ln};
 use crate::norm::TNorm;
 use crate::rule::program::{Op, Program, RuleCode};
 use crate::spec::RuleBaseSpec;
@@ -41,6 +41,31 @@ pub(super) struct PairGroup {
     pub ln_threshold: f64,
     /// The output's `lazy_cuts`.
     pub lazy: bool,
+}
+
+impl PairGroup {
+    /// The cut and its log from `lbest`, the largest log of the group's rules' activations
+    /// (all-Gaussian pair rules): lazily (the log alone, the cut NaN until a piece needs it)
+    /// or not, against the threshold, compared in the log domain except within rounding of
+    /// it. (A rule below the threshold never decides the max unless every rule is below it.)
+    #[inline(always)]
+    pub fn cut_and_log(&self, lbest: f64) -> (f64, f64) {
+        if self.lazy {
+            let fires = if (lbest - self.ln_threshold).abs() > 1e-9 {
+                lbest > self.ln_threshold
+            } else {
+                exp(lbest) >= self.threshold
+            };
+            (f64::NAN, if fires { lbest } else { f64::NEG_INFINITY })
+        } else {
+            let best = exp(lbest);
+            if best >= self.threshold {
+                (best, lbest)
+            } else {
+                (0.0, f64::NEG_INFINITY)
+            }
+        }
+    }
 }
 
 /// The fast paths of an engine.
