@@ -40,10 +40,12 @@ TABLE = [
 SIGMA = 0.8493218002880191
 
 
-def best(f, repeat):
-    """The fastest of `repeat` calls of `f`, in seconds."""
+def best(f, repeat, least=0.3):
+    """The fastest of at least `repeat` calls of `f` taking at least `least` seconds in all, in
+    seconds (a short measurement alone would catch the processor still waking up)."""
     times = []
-    for _ in range(repeat):
+    start = time.perf_counter()
+    while len(times) < repeat or time.perf_counter() - start < least:
         t = time.perf_counter()
         f()
         times.append(time.perf_counter() - t)

@@ -6,17 +6,22 @@
 # sides), the ratio, and the largest difference between the two tools' outputs over every point
 # (the same numbers, or not). fuzzy-core runs with fuzzylite 6.0's semantics (`--semantics
 # fuzzylite6`), single (`evaluate`) and batch (`evaluate_batch`).
-#   apt-get install -y g++ libfuzzylite-dev     # once
-#   benches/fuzzylite/compare.sh [--runs R] [--random N]
+# With --instructions, it counts instead the instructions per evaluation of both sides under
+# valgrind's callgrind (the difference between 3 runs and 1 over every point: what the machine's
+# other load cannot move), fuzzy-core's batch against fuzzylite.
+#   apt-get install -y g++ libfuzzylite-dev     # once (and valgrind for --instructions)
+#   benches/fuzzylite/compare.sh [--runs R] [--random N] [--instructions]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 runs=20
 random=0
+instructions=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs=${2:?--runs needs a number}; shift 2 ;;
     --random) random=${2:?--random needs a number}; shift 2 ;;
-    *) echo "usage: $0 [--runs R] [--random N]" >&2; exit 2 ;;
+    --instructions) instructions=1; shift ;;
+    *) echo "usage: $0 [--runs R] [--random N] [--instructions]" >&2; exit 2 ;;
   esac
 done
 if [ ! -e /usr/include/fl/Headers.h ]; then
@@ -31,11 +36,38 @@ fuzzy=target/release/fuzzy
 machine=$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1)
 echo "Machine: ${machine:-unknown}, $(nproc) CPUs; fuzzylite $(dpkg-query -W -f='${Version}' libfuzzylite6.0 2>/dev/null || echo 6.0) (Debian); $(rustc --version); $(date -u +%Y-%m-%d)"
 echo
-echo "| engine | fuzzylite 6.0 | fuzzy-core | ratio | fuzzy-core batch | ratio | largest difference |"
-echo "|---|---|---|---|---|---|---|"
 engines=(testdata/fuzzylite-debian/*.fll)
 randoms=(testdata/random-fll/e*.fll)
 engines+=("${randoms[@]:0:$random}")
+if [ "$instructions" = 1 ]; then
+  command -v valgrind >/dev/null || { echo "$0: --instructions needs valgrind" >&2; exit 1; }
+  # Instructions a command runs (callgrind's total).
+  count() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null |
+    sed -n 's/.*I *refs: *//p' | tr -d ,; }
+  echo "| engine | fuzzylite 6.0 | fuzzy-core batch | ratio |"
+  echo "|---|---|---|---|"
+  for fll in "${engines[@]}"; do
+    stem=${fll%.fll}
+    if [ -e "$stem.fld" ]; then points=$stem.fld; else points=$stem.csv; fi
+    name=$(basename "$stem")
+    n=$(($(grep -c . "$points") - 1))
+    per_eval() { # the command with --runs-like last argument 1 and 3
+      local one three; one=$("$@" 1) && three=$("$@" 3) && echo $(((three - one) / (2 * n)))
+    }
+    fl() { count "$out/bench_engine" "$fll" "$points" "$1" /dev/null; }
+    us() { count "$fuzzy" bench "$fll" --semantics fuzzylite6 --input "$points" --batch --runs "$1"; }
+    a=$(per_eval fl) || a=
+    b=$(per_eval us) || b=
+    if [ -n "$a" ] && [ -n "$b" ] && [ "$b" -gt 0 ]; then
+      echo "| $name | $a | $b | $(python3 -c "print(f'{$a / $b:.1f}x')") |"
+    else
+      echo "| $name | ${a:-refused} | ${b:-refused} | |"
+    fi
+  done
+  exit 0
+fi
+echo "| engine | fuzzylite 6.0 | fuzzy-core | ratio | fuzzy-core batch | ratio | largest difference |"
+echo "|---|---|---|---|---|---|---|"
 for fll in "${engines[@]}"; do
   stem=${fll%.fll}
   if [ -e "$stem.fld" ]; then points=$stem.fld; else points=$stem.csv; fi
