@@ -2,7 +2,7 @@
 paper engine, and against pyfuzzylite on every example engine of fuzzylite, in one run on one
 machine, with the largest difference in the numbers.
 
-    pip install . pyfuzzylite scikit-fuzzy networkx simpful
+    pip install . pyfuzzylite scikit-fuzzy networkx simpful packaging
     python python/bench.py [--points 1000] [--large 100000]
 
 Each tool evaluates the paper's rule base (fuzzy-core/testdata/paper-engine/paper.fll: seven

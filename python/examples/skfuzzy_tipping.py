@@ -1,6 +1,6 @@
 """Migration guide: scikit-fuzzy's tipping problem, evaluated by scikit-fuzzy and by fuzzycore.
 
-    pip install . scikit-fuzzy networkx
+    pip install . scikit-fuzzy networkx packaging   # scikit-fuzzy 0.5 imports packaging undeclared
     python python/examples/skfuzzy_tipping.py
 
 scikit-fuzzy's own example (its documentation's "The Tipping Problem"): quality and service on

@@ -22,7 +22,9 @@ class Engine:
     ) -> "Engine":
         """Reads a rule base from a file (.yaml/.yml, .fll, .fis, .fcl, or `format`), evaluated
         as `semantics` says (exact, fuzzylite, fuzzylite6, matlab, octave; default the file's
-        tool's), every output's defuzzifier replaced by `defuzzifier` if given."""
+        tool's), every output's defuzzifier replaced by `defuzzifier` if given. Raises
+        `FileNotFoundError` for a missing file and `FuzzyError` (naming the file, line and
+        column) for one fuzzy-core refuses."""
     @staticmethod
     def from_string(
         text: str,

@@ -26,12 +26,25 @@ fn error(e: impl std::fmt::Display) -> PyErr {
     FuzzyError::new_err(e.to_string())
 }
 
+/// An evaluation's error, a refused point named by its row of `x` as Python counts (from 0).
+fn row_error(e: fuzzy_core::Error) -> PyErr {
+    match e {
+        fuzzy_core::Error::AtPoint {
+            point,
+            error: inner,
+        } => error(format!("row {point} of x (counting from 0): {inner}")),
+        other => error(other),
+    }
+}
+
 /// A fuzzy inference engine (Mamdani, Takagi-Sugeno, Tsukamoto), validated once and then
 /// evaluated on numpy arrays.
 ///
-/// >>> import fuzzycore
-/// >>> e = fuzzycore.Engine.load("fuzzy-core/rule-bases/paper_table1.yaml")
-/// >>> e.evaluate([[-6.0, -6.0]])   # array of shape (1, 1): U at E = EC = -6
+/// Example (from the repository's root)::
+///
+///     import fuzzycore
+///     e = fuzzycore.Engine.load("fuzzy-core/rule-bases/paper_table1.yaml")
+///     e.evaluate([[-6.0, -6.0]])   # array of shape (1, 1): U at E = EC = -6
 #[pyclass(name = "Engine", module = "fuzzycore", frozen)]
 struct PyEngine {
     engine: fuzzy_core::Engine,
@@ -39,15 +52,20 @@ struct PyEngine {
 
 impl PyEngine {
     /// The engine of `spec`, evaluated as `semantics` says (the file's own when `None`), every
-    /// output's defuzzifier then replaced by `defuzzifier` if given.
+    /// output's defuzzifier then replaced by `defuzzifier` if given. What the rule base itself
+    /// is refused for is prefixed with `file`, where it came from one.
     fn new(
         mut spec: fuzzy_core::EngineSpec,
         (semantics, defuzzifier, firing_threshold): Options<'_>,
+        file: Option<&std::path::Path>,
     ) -> PyResult<PyEngine> {
         if let Some(name) = semantics {
             spec.use_semantics(name.parse::<fuzzy_core::Semantics>().map_err(error)?);
         }
-        let mut engine = fuzzy_core::Engine::new(spec).map_err(error)?;
+        let mut engine = fuzzy_core::Engine::new(spec).map_err(|e| match file {
+            Some(path) => error(format!("{}: {e}", path.display())),
+            None => error(e),
+        })?;
         if let Some(d) = defuzzifier {
             let d: fuzzy_core::Defuzzifier = d.parse().map_err(error)?;
             engine = engine.with_defuzzifier(d).map_err(error)?;
@@ -70,7 +88,58 @@ impl PyEngine {
             engine.evaluate_batch_on_all_cores(&inputs, &mut outputs)?;
             Ok(results)
         })
-        .map_err(error)
+        .map_err(row_error)
+    }
+
+    /// `evaluate` on a dict of input columns: a dict of output columns.
+    fn evaluate_dict<'py>(&self, py: Python<'py>, d: &Bound<'py, PyDict>) -> PyResult<Py<PyAny>> {
+        let names: Vec<String> = self.input_names();
+        for k in d.keys().iter() {
+            if k.extract::<String>().is_err() {
+                return Err(error(format!(
+                    "the dict's keys must be input names (strings), got {}",
+                    k.repr()?
+                )));
+            }
+        }
+        if let Some(extra) = d
+            .keys()
+            .iter()
+            .filter_map(|k| k.extract::<String>().ok())
+            .find(|k| !names.contains(k))
+        {
+            return Err(error(format!(
+                "`{extra}` is not an input of `{}` (inputs: {})",
+                self.engine.name(),
+                names.join(", ")
+            )));
+        }
+        let mut columns = Vec::with_capacity(names.len());
+        for name in &names {
+            let Some(v) = d.get_item(name)? else {
+                return Err(error(format!("no values for the input `{name}`")));
+            };
+            let a: numpy::PyArrayLike1<'py, f64, AllowTypeChange> = v.extract().map_err(|e| {
+                error(format!(
+                    "input `{name}`: expected a 1-D array of its values ({e})"
+                ))
+            })?;
+            columns.push(a.as_array().to_vec());
+        }
+        let n = columns.first().map_or(0, Vec::len);
+        if let Some((name, c)) = names.iter().zip(&columns).find(|(_, c)| c.len() != n) {
+            return Err(error(format!(
+                "the input `{name}` has {} values, `{}` has {n}",
+                c.len(),
+                names[0]
+            )));
+        }
+        let results = self.run(py, columns, n)?;
+        let out = PyDict::new(py);
+        for (name, c) in self.output_names().into_iter().zip(results) {
+            out.set_item(name, Array1::from(c).into_pyarray(py))?;
+        }
+        Ok(out.into_any().unbind())
     }
 
     /// The points of `x` (shape `(n, inputs)`) as one column per input.
@@ -78,8 +147,9 @@ impl PyEngine {
         let ni = self.engine.input_count();
         if x.ncols() != ni {
             return Err(error(format!(
-                "the points have {} columns, but the engine `{}` has {ni} inputs ({})",
+                "the points have {} column{}, but the engine `{}` has {ni} inputs ({})",
                 x.ncols(),
+                if x.ncols() == 1 { "" } else { "s" },
                 self.engine.name(),
                 self.engine.input_names().collect::<Vec<_>>().join(", ")
             )));
@@ -112,8 +182,23 @@ impl PyEngine {
         firing_threshold: Option<f64>,
     ) -> PyResult<PyEngine> {
         let format = format.map(parse_format).transpose()?;
-        let spec = fuzzy_core::io::read_file(&path, format).map_err(error)?;
-        PyEngine::new(spec, (semantics, defuzzifier, firing_threshold))
+        if !path.exists() {
+            return Err(pyo3::exceptions::PyFileNotFoundError::new_err(format!(
+                "{}: no such file",
+                path.display()
+            )));
+        }
+        // The file's errors name it (a reading error already does).
+        let named = |e: fuzzy_core::Error| match e {
+            fuzzy_core::Error::File { .. } => error(e),
+            other => error(format!("{}: {other}", path.display())),
+        };
+        let spec = fuzzy_core::io::read_file(&path, format).map_err(named)?;
+        PyEngine::new(
+            spec,
+            (semantics, defuzzifier, firing_threshold),
+            Some(&path),
+        )
     }
 
     /// Reads a rule base from a string in `format` (`yaml`, `fll`, `fis` or `fcl`);
@@ -128,7 +213,7 @@ impl PyEngine {
         firing_threshold: Option<f64>,
     ) -> PyResult<PyEngine> {
         let spec = parse_format(format)?.parse(text).map_err(error)?;
-        PyEngine::new(spec, (semantics, defuzzifier, firing_threshold))
+        PyEngine::new(spec, (semantics, defuzzifier, firing_threshold), None)
     }
 
     /// The rules' texts, in the rule base's order (text rules, then each table's cells).
@@ -164,14 +249,19 @@ impl PyEngine {
                     for (p, c) in point.iter_mut().zip(&columns) {
                         *p = c[k];
                     }
-                    engine.firing_strengths(&point, &mut w, &mut scratch)?;
+                    engine
+                        .firing_strengths(&point, &mut w, &mut scratch)
+                        .map_err(|e| fuzzy_core::Error::AtPoint {
+                            point: k,
+                            error: Box::new(e),
+                        })?;
                     for (o, &v) in out.row_mut(k).iter_mut().zip(&w) {
                         *o = v;
                     }
                 }
                 Ok(out)
             })
-            .map_err(error)?;
+            .map_err(row_error)?;
         if one_point {
             return Ok(strengths
                 .row(0)
@@ -282,7 +372,9 @@ impl PyEngine {
     /// as one evaluation each would (what the engine remembers, lock-previous, carried from
     /// row to row), on every core when the engine remembers nothing, with the GIL released.
     /// Each call starts afresh: an engine that remembers does not carry its state from one
-    /// call to the next. An array that cannot be read as floats raises numpy's `TypeError`.
+    /// call to the next. A row the engine refuses (a NaN input, no rule fired and no default)
+    /// raises `FuzzyError` naming the row (counting from 0) and why, for the whole call; what
+    /// numpy cannot convert to floats raises numpy's own error.
     ///
     /// `x` may also be a dict from each input's name to an array of its values (all of one
     /// length); then the result is a dict from each output's name to its array.
@@ -303,53 +395,6 @@ impl PyEngine {
         }
         let out = Array2::from_shape_fn((n, results.len()), |(k, o)| results[o][k]);
         Ok(out.into_pyarray(py).into_any().unbind())
-    }
-
-    /// `evaluate` on a dict of input columns: a dict of output columns.
-    fn evaluate_dict<'py>(&self, py: Python<'py>, d: &Bound<'py, PyDict>) -> PyResult<Py<PyAny>> {
-        let names: Vec<String> = self.input_names();
-        for k in d.keys().iter() {
-            if k.extract::<String>().is_err() {
-                return Err(error(format!(
-                    "the dict's keys must be input names (strings), got {}",
-                    k.repr()?
-                )));
-            }
-        }
-        if let Some(extra) = d
-            .keys()
-            .iter()
-            .filter_map(|k| k.extract::<String>().ok())
-            .find(|k| !names.contains(k))
-        {
-            return Err(error(format!(
-                "`{extra}` is not an input of `{}` (inputs: {})",
-                self.engine.name(),
-                names.join(", ")
-            )));
-        }
-        let mut columns = Vec::with_capacity(names.len());
-        for name in &names {
-            let Some(v) = d.get_item(name)? else {
-                return Err(error(format!("no values for the input `{name}`")));
-            };
-            let a: numpy::PyArrayLike1<'py, f64, AllowTypeChange> = v.extract()?;
-            columns.push(a.as_array().to_vec());
-        }
-        let n = columns.first().map_or(0, Vec::len);
-        if let Some((name, c)) = names.iter().zip(&columns).find(|(_, c)| c.len() != n) {
-            return Err(error(format!(
-                "the input `{name}` has {} values, `{}` has {n}",
-                c.len(),
-                names[0]
-            )));
-        }
-        let results = self.run(py, columns, n)?;
-        let out = PyDict::new(py);
-        for (name, c) in self.output_names().into_iter().zip(results) {
-            out.set_item(name, Array1::from(c).into_pyarray(py))?;
-        }
-        Ok(out.into_any().unbind())
     }
 
     fn __repr__(&self) -> String {

@@ -70,9 +70,14 @@ def test_fuzzylites_examples_give_fuzzylites_numbers(fmt):
     assert agree == len(files), f"{agree} of {len(files)}"
 
 
-def test_errors_say_what_and_where():
-    with pytest.raises(fuzzycore.FuzzyError, match="missing.fll"):
+def test_errors_say_what_and_where(tmp_path):
+    with pytest.raises(FileNotFoundError, match="missing.fll"):
         fuzzycore.Engine.load(ROOT / "missing.fll")
+    # A file's own errors name it, with the line and column.
+    bad = tmp_path / "bad_term.fll"
+    bad.write_text("Engine: e\nInputVariable: x\n  range: 0 1\n  term: A Triangel 0 0.5 1\n")
+    with pytest.raises(fuzzycore.FuzzyError, match=r"bad_term\.fll: line 4, column 9: term `A`"):
+        fuzzycore.Engine.load(bad)
     with pytest.raises(fuzzycore.FuzzyError, match=r"line 4, column 16"):
         fuzzycore.Engine.from_string("name: a\ninputs:\n  - name: x\n    range: [0, 1e400]\n")
     with pytest.raises(fuzzycore.FuzzyError, match="not a rule-base format"):
@@ -80,7 +85,8 @@ def test_errors_say_what_and_where():
     e = fuzzycore.Engine.load(PAPER)
     with pytest.raises(fuzzycore.FuzzyError, match="2 inputs"):
         e.evaluate([[1.0, 2.0, 3.0]])
-    with pytest.raises(fuzzycore.FuzzyError, match="point 2 of the batch"):
+    # The refused row as Python counts it.
+    with pytest.raises(fuzzycore.FuzzyError, match=r"row 1 of x \(counting from 0\): input `E` is NaN"):
         e.evaluate([[0.0, 0.0], [math.nan, 0.0]])
     with pytest.raises(fuzzycore.FuzzyError, match="1-D or 2-D"):
         e.evaluate(np.zeros((2, 2, 2)))
@@ -139,6 +145,8 @@ def test_dict_inputs_give_dict_outputs():
         e.evaluate({"E": [0.0]})
     with pytest.raises(fuzzycore.FuzzyError, match="has 2 values"):
         e.evaluate({"E": [0.0], "EC": [0.0, 1.0]})
+    with pytest.raises(fuzzycore.FuzzyError, match="input `E`: expected a 1-D array"):
+        e.evaluate({"E": 0.0, "EC": 0.0})
 
 
 def test_fuzzy_pi_steps_resets_and_analyses():
@@ -172,5 +180,5 @@ def test_firing_strengths_explain_an_output():
     # The strongest rule at a point is the table cell of its nearest terms.
     k = int(np.argmax(e.firing_strengths([2.1, -3.9])))
     assert e.rules[k].startswith("if E is PS and EC is NM")
-    with pytest.raises(fuzzycore.FuzzyError, match="NaN|not finite|non-finite|finite"):
+    with pytest.raises(fuzzycore.FuzzyError, match="row 0 of x .*NaN"):
         e.firing_strengths([math.nan, 0.0])

@@ -252,7 +252,7 @@ impl FromStr for Defuzzifier {
             return Err(SyntaxError::new(
                 0,
                 format!(
-                    "unknown defuzzifier `{lower}` in `{s}`: expected {}",
+                    "unknown defuzzifier `{lower}` in `{s}`: expected {} (the set readings with an integration: `-midpoint:N` fuzzylite's, `-trapezoid:N` Octave's, `-samples:N` MATLAB's, e.g. `centroid-midpoint:100`)",
                     alternatives(&known)
                 ),
             ));
