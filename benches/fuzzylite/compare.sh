@@ -39,6 +39,12 @@ echo
 engines=(testdata/fuzzylite-debian/*.fll)
 randoms=(testdata/random-fll/e*.fll)
 engines+=("${randoms[@]:0:$random}")
+# An engine's name and its points (its .fld, else its .csv), into `name` and `points`.
+locate() {
+  local stem=${1%.fll}
+  if [ -e "$stem.fld" ]; then points=$stem.fld; else points=$stem.csv; fi
+  name=$(basename "$stem")
+}
 if [ "$instructions" = 1 ]; then
   command -v valgrind >/dev/null || { echo "$0: --instructions needs valgrind" >&2; exit 1; }
   # Instructions a command runs (callgrind's total).
@@ -47,9 +53,7 @@ if [ "$instructions" = 1 ]; then
   echo "| engine | fuzzylite 6.0 | fuzzy-core batch | ratio |"
   echo "|---|---|---|---|"
   for fll in "${engines[@]}"; do
-    stem=${fll%.fll}
-    if [ -e "$stem.fld" ]; then points=$stem.fld; else points=$stem.csv; fi
-    name=$(basename "$stem")
+    locate "$fll"
     n=$(($(grep -c . "$points") - 1))
     per_eval() { # the command with --runs-like last argument 1 and 3
       local one three; one=$("$@" 1) && three=$("$@" 3) && echo $(((three - one) / (2 * n)))
@@ -69,9 +73,7 @@ fi
 echo "| engine | fuzzylite 6.0 | fuzzy-core | ratio | fuzzy-core batch | ratio | largest difference |"
 echo "|---|---|---|---|---|---|---|"
 for fll in "${engines[@]}"; do
-  stem=${fll%.fll}
-  if [ -e "$stem.fld" ]; then points=$stem.fld; else points=$stem.csv; fi
-  name=$(basename "$stem")
+  locate "$fll"
   theirs=$("$out/bench_engine" "$fll" "$points" "$runs" "$out/$name.theirs.csv" 2>/dev/null) || {
     echo "| $name | fuzzylite refused it | | | | | |"; continue; }
   single=$("$fuzzy" bench "$fll" --semantics fuzzylite6 --input "$points" --runs "$runs" 2>/dev/null) || {
