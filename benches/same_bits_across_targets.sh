@@ -14,13 +14,21 @@ a=target/release/fuzzy
 b=$native/release/fuzzy
 total=0
 differ=0
-same() { # engine, points, options...: both builds' outputs compared
-  local f=$1 pts=$2; shift 2
+refused=0
+work=$native/same_bits
+mkdir -p "$work"
+same() { # engine, points, options...: both builds' outputs and exit codes compared
+  local f=$1 pts=$2 ra=0 rb=0; shift 2
   total=$((total + 1))
-  if ! cmp -s <("$a" eval "$f" --input "$pts" --output-format csv "$@" 2>&1) \
-              <("$b" eval "$f" --input "$pts" --output-format csv "$@" 2>&1); then
+  "$a" eval "$f" --input "$pts" --output-format csv "$@" > "$work/a" 2>&1 || ra=$?
+  "$b" eval "$f" --input "$pts" --output-format csv "$@" > "$work/b" 2>&1 || rb=$?
+  if [ "$ra" != "$rb" ] || ! cmp -s "$work/a" "$work/b"; then
     differ=$((differ + 1)); echo "differs: $f $*"
+  elif [ "$ra" != 0 ]; then
+    # Refused by both at the same point with the same message (e.g. no rule fired, no default).
+    refused=$((refused + 1))
   fi
+  last=$ra
 }
 for f in testdata/fuzzylite-debian/*.fll testdata/fuzzylite-debian/*.fis testdata/fuzzylite-debian/*.fcl; do
   for s in fuzzylite6 fuzzylite exact; do same "$f" "${f%.*}.fld" --semantics "$s"; done
@@ -36,6 +44,9 @@ print('E,EC')
 for _ in range(1000): print(f'{random.uniform(-6, 6)!r},{random.uniform(-6, 6)!r}')" > "$points"
 for d in centroid centroid-midpoint:100 centroid-trapezoid:101 bisector; do
   same fuzzy-core/testdata/paper-engine/paper.fll "$points" --defuzzifier "$d"
+  [ "$last" = 0 ] || { echo "the paper engine was refused ($d)"; exit 1; }
 done
-echo "$differ of $total evaluations differ between the default target and target-cpu=native"
-[ "$differ" = 0 ]
+echo "$differ of $total evaluations differ between the default target and target-cpu=native" \
+  "($refused of them stop at a refused point in both, with the same message and the rows before it)"
+# A broken command (a flag renamed, a file missing) would be refused everywhere alike.
+[ "$differ" = 0 ] && [ $((refused * 10)) -lt "$total" ]

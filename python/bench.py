@@ -8,8 +8,9 @@ machine, with the largest difference in the numbers.
 Each tool evaluates the paper's rule base (fuzzy-core/testdata/paper-engine/paper.fll: seven
 Gaussian terms per variable, Table 1's 49 rules, min/max, centroid) as its own file or API
 defines it; then each of Debian's 18 fuzzylite examples (testdata/fuzzylite-debian/*.fll) on its
-own dataset's rows. Times are the fastest of several runs, per point. fuzzycore evaluates up to
-4095 points on one thread and splits larger batches over every core (`--large` points).
+own dataset's rows. Times are the fastest of several runs, per point. fuzzycore evaluates fewer
+than 8192 points on one thread and splits larger batches over every core, at least 4096 points
+a thread (`--large` points).
 """
 
 import argparse
@@ -176,12 +177,13 @@ def examples():
         # evaluation takes the previous call's values (fuzzycore, the previous row's in a call).
         e = fl.FllImporter().from_file(str(path))
         mine, their = ours.evaluate(x), theirs()
-        both = ~np.isnan(mine) & ~np.isnan(their)
+        # Only where pyfuzzylite alone gives NaN is a value left out (named below).
+        theirs_only = np.isnan(their) & ~np.isnan(mine)
         # Where no rule fires, fuzzylite 7 reads an empty set's maxima as its grid's (mid-range
         # for the mean of maxima); pyfuzzylite 8 gives NaN.
-        empty = int(np.sum(np.isnan(their) & ~np.isnan(mine)))
+        empty = int(np.sum(theirs_only))
         note = f"{empty} values NaN in pyfuzzylite 8 only (empty sets)" if empty else ""
-        d = largest_difference(np.where(both, mine, 0.0), np.where(both, their, 0.0)) if empty else largest_difference(mine, their)
+        d = largest_difference(np.where(theirs_only, 0.0, mine), np.where(theirs_only, 0.0, their))
         rows.append((path.stem, len(x), t_theirs, t_ours, d, note))
     return rows
 

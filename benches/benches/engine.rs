@@ -77,8 +77,7 @@ fn fuzzylite_examples(c: &mut Criterion) {
 }
 
 /// The batch path (`Engine::evaluate_batch`) over 1024 points at once, per point: the paper
-/// engine at 100 cells and exact (point by point: its degrees are logs), and four of
-/// fuzzylite's examples (by blocks).
+/// engine at 100 cells and exact, and four of fuzzylite's examples (all by blocks of points).
 fn batch(c: &mut Criterion) {
     let base = Engine::from_yaml_str(PAPER).expect("paper engine");
     let points = benches::points(1024, -6.0, 6.0);

@@ -182,11 +182,13 @@ impl PyEngine {
         firing_threshold: Option<f64>,
     ) -> PyResult<PyEngine> {
         let format = format.map(parse_format).transpose()?;
-        if !path.exists() {
-            return Err(pyo3::exceptions::PyFileNotFoundError::new_err(format!(
-                "{}: no such file",
-                path.display()
-            )));
+        if let Err(e) = std::fs::metadata(&path) {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                return Err(pyo3::exceptions::PyFileNotFoundError::new_err(format!(
+                    "{}: no such file",
+                    path.display()
+                )));
+            }
         }
         // The file's errors name it (a reading error already does).
         let named = |e: fuzzy_core::Error| match e {
@@ -249,11 +251,18 @@ impl PyEngine {
                     for (p, c) in point.iter_mut().zip(&columns) {
                         *p = c[k];
                     }
+                    // A point's own error names its row; the engine's (a rule reading an
+                    // output) is the whole call's.
                     engine
                         .firing_strengths(&point, &mut w, &mut scratch)
-                        .map_err(|e| fuzzy_core::Error::AtPoint {
-                            point: k,
-                            error: Box::new(e),
+                        .map_err(|e| match e {
+                            e @ fuzzy_core::Error::NonFiniteInput { .. } => {
+                                fuzzy_core::Error::AtPoint {
+                                    point: k,
+                                    error: Box::new(e),
+                                }
+                            }
+                            other => other,
                         })?;
                     for (o, &v) in out.row_mut(k).iter_mut().zip(&w) {
                         *o = v;
