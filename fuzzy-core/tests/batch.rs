@@ -62,7 +62,7 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
     };
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 18);
-    let mut checked = 0;
+    let (mut checked, mut weighed) = (0, 0);
     for name in &names {
         let rows = fld::read_file(dir.join(format!("{name}.fld")))
             .unwrap()
@@ -84,10 +84,14 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
                 same_bits(&engine, &rows)
                     .unwrap_or_else(|e| panic!("{name}.{format} {semantics:?}: {e}"));
                 checked += 1;
+                weighed += usize::from(engine.batch_weighs_by_columns());
             }
         }
     }
+    eprintln!("{checked} engines checked, {weighed} of them weighed by columns");
     assert!(checked >= 100, "{checked} engines checked");
+    // The Takagi-Sugeno and Tsukamoto engines but the approximation (a formula term).
+    assert!(weighed >= 40, "only {weighed} engines weighed by columns");
 }
 
 #[test]
@@ -273,7 +277,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
     };
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 600);
-    let (mut checked, mut by_blocks, mut checked_or_refused) = (0, 0, 0);
+    let (mut checked, mut by_blocks, mut checked_or_refused, mut weighed) = (0, 0, 0, 0);
     for name in &names {
         let text = std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap();
         let rows: Vec<Vec<f64>> = text
@@ -301,9 +305,13 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
             same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name} {semantics:?}: {e}"));
             checked += 1;
             by_blocks += usize::from(engine.batch_runs_by_blocks());
+            weighed += usize::from(engine.batch_weighs_by_columns());
         }
     }
-    eprintln!("{checked} engines checked, {by_blocks} of them by blocks");
+    eprintln!(
+        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns"
+    );
+    assert!(weighed >= 20, "only {weighed} engines weighed by columns");
     assert!(checked >= 500, "{checked} engines checked");
     assert!(by_blocks >= 300, "only {by_blocks} engines run by blocks");
 }

@@ -300,13 +300,7 @@ fn weigh(weighting: Weighting, pairs: impl Iterator<Item = (f64, f64)>) -> Optio
         sw += w;
         swz += w * z;
     }
-    if !any {
-        return None;
-    }
-    Some(match weighting {
-        Weighting::Sum => swz,
-        Weighting::Average => swz / sw,
-    })
+    weighted_from_sums(weighting, any, sw, swz)
 }
 
 /// A term's value at activation `w`, all but the Tsukamoto inverse.
@@ -320,19 +314,11 @@ fn one_value(
 ) -> f64 {
     match value {
         TermValue::Constant(c) => *c,
-        TermValue::Degree if tolerance > 0.0 => term.fuzzylite_degree(w, tolerance),
-        TermValue::Degree => term.degree(w),
+        TermValue::Degree => degree_value(term, w, tolerance),
         TermValue::Linear {
             coefficients,
             constant,
-        } => {
-            coefficients
-                .iter()
-                .zip(inputs)
-                .map(|(c, x)| c * x)
-                .sum::<f64>()
-                + constant
-        }
+        } => linear_value(coefficients, *constant, inputs.iter().copied()),
         TermValue::Function { expression, slots } => expression.eval(&|i| match slots[i] {
             Slot::Input(j) => inputs[j as usize],
             Slot::Output(j) => outputs[j as usize],
@@ -341,6 +327,74 @@ fn one_value(
         }),
         TermValue::Inverse(inverse) => inverse.at(w),
     }
+}
+
+/// A term's degree at activation `w` (fuzzylite's comparisons with a `tolerance`).
+#[inline]
+pub(crate) fn degree_value(term: &MembershipFunction, w: f64, tolerance: f64) -> f64 {
+    if tolerance > 0.0 {
+        term.fuzzylite_degree(w, tolerance)
+    } else {
+        term.degree(w)
+    }
+}
+
+/// `coefficients . inputs + constant`, summed in the inputs' order.
+#[inline]
+pub(crate) fn linear_value(
+    coefficients: &[f64],
+    constant: f64,
+    inputs: impl Iterator<Item = f64>,
+) -> f64 {
+    coefficients
+        .iter()
+        .zip(inputs)
+        .map(|(c, x)| c * x)
+        .sum::<f64>()
+        + constant
+}
+
+/// A term's value as a block of points reads it (`engine::weighted_columns`): every
+/// [`TermValue`] but a formula, which may read the outputs of the point being read.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum ColumnValue<'a> {
+    Constant(f64),
+    Linear(&'a [f64], f64),
+    Degree,
+    Inverse(Inverse),
+}
+
+impl<'a> ColumnValue<'a> {
+    /// The value as a block reads it, `None` for a formula.
+    pub(crate) fn of(value: &'a TermValue) -> Option<ColumnValue<'a>> {
+        match value {
+            TermValue::Constant(c) => Some(ColumnValue::Constant(*c)),
+            TermValue::Linear {
+                coefficients,
+                constant,
+            } => Some(ColumnValue::Linear(coefficients, *constant)),
+            TermValue::Degree => Some(ColumnValue::Degree),
+            TermValue::Inverse(inverse) => Some(ColumnValue::Inverse(*inverse)),
+            TermValue::Function { .. } => None,
+        }
+    }
+}
+
+/// `sum(w z) / sum(w)` (or `sum(w z)`) from the sums, `None` when no term fired.
+#[inline]
+pub(crate) fn weighted_from_sums(
+    weighting: Weighting,
+    any: bool,
+    sw: f64,
+    swz: f64,
+) -> Option<f64> {
+    if !any {
+        return None;
+    }
+    Some(match weighting {
+        Weighting::Sum => swz,
+        Weighting::Average => swz / sw,
+    })
 }
 
 /// `sum(w z) / sum(w)` (or `sum(w z)`) over the fired terms (`cuts[k] > 0`), `None` when none

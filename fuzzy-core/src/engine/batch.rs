@@ -124,6 +124,14 @@ impl Engine {
         self.plan.by_blocks
     }
 
+    /// Whether [`Engine::evaluate_batch`], running this engine by blocks, also reads its
+    /// outputs by blocks: every enabled output weighted (Takagi-Sugeno or Tsukamoto) over terms
+    /// that are not formulas, its sums taken over a whole block's columns. Either way the
+    /// numbers are the same, bit for bit.
+    pub fn batch_weighs_by_columns(&self) -> bool {
+        self.plan.weighs_by_columns
+    }
+
     /// Whether every evaluation's numbers are independent of the evaluations before it: no
     /// output with lock-previous, and no formula term (which may name an output's last value).
     /// Then a batch may be split anywhere and give the same numbers.

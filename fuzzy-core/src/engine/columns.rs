@@ -16,7 +16,7 @@
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
 //! point by point.
 
-use super::{Engine, Scratch};
+use super::{Engine, Scratch, weighted_columns};
 use crate::error::{Error, Result};
 use crate::math::{fmax, fmin};
 use crate::norm::TNorm;
@@ -31,32 +31,36 @@ pub(super) const BLOCK: usize = 32;
 #[derive(Clone, Debug, Default)]
 pub(super) struct Columns {
     /// Each input's value as evaluated (checked, clamped).
-    xs: Vec<f64>,
+    pub(super) xs: Vec<f64>,
     /// Each input term's degree.
-    mu: Vec<f64>,
+    pub(super) mu: Vec<f64>,
     /// Each input term's degree's log (the all-Gaussian path).
-    lmu: Vec<f64>,
+    pub(super) lmu: Vec<f64>,
     /// Each output term's cut.
-    cuts: Vec<f64>,
+    pub(super) cuts: Vec<f64>,
     /// Each output term's cut's log (the all-Gaussian path).
-    lcuts: Vec<f64>,
+    pub(super) lcuts: Vec<f64>,
     /// Each consequent's activation as it enters the list of activated terms, NaN where it
     /// does not.
-    acts: Vec<f64>,
+    pub(super) acts: Vec<f64>,
     /// The rule being folded (and a pair group's second running maximum).
-    rule: Vec<f64>,
-    rule2: Vec<f64>,
+    pub(super) rule: Vec<f64>,
+    pub(super) rule2: Vec<f64>,
     /// The activation a rule's consequent hands on to the next (fuzzylite's hedges).
-    carried: Vec<f64>,
+    pub(super) carried: Vec<f64>,
     /// The stack interpreter's columns.
-    stack: Vec<f64>,
+    pub(super) stack: Vec<f64>,
+    /// Each weighted output's reading, and whether an activation of it was added
+    /// (`engine::weighted_columns`).
+    pub(super) readings: Vec<Option<f64>>,
+    pub(super) listed: Vec<bool>,
 }
 
 impl Columns {
-    /// Columns for `n_inputs` inputs, `n_mu` input terms, `n_cuts` output terms and
-    /// `n_consequents` consequents.
+    /// Columns for `n_inputs` inputs, `n_mu` input terms, `n_cuts` output terms,
+    /// `n_outputs` outputs and `n_consequents` consequents.
     pub fn new(
-        (n_inputs, n_mu, n_cuts): (usize, usize, usize),
+        (n_inputs, n_mu, n_cuts, n_outputs): (usize, usize, usize, usize),
         n_consequents: usize,
         max_stack: usize,
     ) -> Columns {
@@ -71,6 +75,8 @@ impl Columns {
             rule2: vec![0.0; BLOCK],
             carried: vec![0.0; BLOCK],
             stack: vec![0.0; (max_stack + 1) * BLOCK],
+            readings: vec![None; n_outputs * BLOCK],
+            listed: vec![false; n_outputs * BLOCK],
         }
     }
 }
@@ -98,7 +104,7 @@ impl Engine {
         let mut cols = core::mem::take(&mut s.cols);
         self.fuzzify_block(inputs, range, &mut cols, s);
         self.activate_block(&mut cols, m);
-        let result = self.read_block(outputs, (start, m), values, &cols, s);
+        let result = self.read_block(outputs, (start, m), values, &mut cols, s);
         s.cols = cols;
         result.map(|()| true)
     }
@@ -335,16 +341,36 @@ impl Engine {
         }
     }
 
-    /// Each point's outputs, read by `Engine::defuzzify` from its inputs, cuts and activated
-    /// terms gathered out of the columns.
+    /// Each point's outputs: weighted by columns where the outputs allow it
+    /// (`Plan::weighs_by_columns`), else read by `Engine::defuzzify` from the point's inputs,
+    /// cuts and activated terms gathered out of the columns.
     fn read_block(
         &self,
         outputs: &mut [&mut [f64]],
         (start, m): (usize, usize),
         values: &mut [f64],
-        cols: &Columns,
+        cols: &mut Columns,
         s: &mut Scratch,
     ) -> Result<()> {
+        if self.plan.weighs_by_columns && self.weigh_block(cols, m) {
+            for p in 0..m {
+                let at = |o: usize| o * BLOCK + p;
+                self.defuzzify_from(
+                    values,
+                    s,
+                    |o, _| weighted_columns::fired(&self.outputs[o], o, p, cols),
+                    |o, _| cols.readings[at(o)],
+                )
+                .map_err(|e| Error::AtPoint {
+                    point: start + p,
+                    error: alloc::boxed::Box::new(e),
+                })?;
+                for (c, &y) in outputs.iter_mut().zip(values.iter()) {
+                    c[start + p] = y;
+                }
+            }
+            return Ok(());
+        }
         let consequents = self.program.all_consequents();
         for p in 0..m {
             for (i, x) in s.xs.iter_mut().enumerate() {

@@ -24,6 +24,21 @@ impl Engine {
     /// lock-previous).
     #[inline]
     pub(super) fn defuzzify(&self, outputs: &mut [f64], s: &mut Scratch) -> Result<()> {
+        self.defuzzify_from(outputs, s, |o, s| self.fired(o, s), |o, s| self.read(o, s))
+    }
+
+    /// `defuzzify` with each output's reading from `read` (`None` when no rule fired or the
+    /// set has no value) and, under fuzzylite 6.0, whether a rule fired into it from `fired`:
+    /// the options (default, lock-previous, lock-range) and what the scratch remembers are the
+    /// same whatever reads the numbers (one point's scratch, or a block's columns).
+    #[inline(always)]
+    pub(super) fn defuzzify_from(
+        &self,
+        outputs: &mut [f64],
+        s: &mut Scratch,
+        fired: impl Fn(usize, &Scratch) -> bool,
+        mut read: impl FnMut(usize, &mut Scratch) -> Option<f64>,
+    ) -> Result<()> {
         for (o, y) in outputs.iter_mut().enumerate() {
             let out = &self.outputs[o];
             if !out.enabled {
@@ -32,14 +47,20 @@ impl Engine {
                 continue;
             }
             if self.fuzzylite6 {
-                *y = self.fuzzylite6_value(o, s);
+                let reading = if fired(o, s) {
+                    Some(read(o, s).unwrap_or(f64::NAN))
+                } else {
+                    None
+                };
+                *y = self.fuzzylite6_value(o, reading, s);
                 continue;
             }
+            let reading = read(o, s);
             if self.fuzzylite {
-                *y = self.fuzzylite_value(o, s);
+                *y = self.fuzzylite_value(o, reading, s);
                 continue;
             }
-            let mut v = match self.read(o, s) {
+            let mut v = match reading {
                 Some(v) => v,
                 None => {
                     let prev = s.previous[o];
@@ -69,13 +90,14 @@ impl Engine {
         Ok(())
     }
 
-    /// Output `o`'s value as fuzzylite 7's `OutputVariable::defuzzify` makes it: the
-    /// defuzzifier's number (NaN for an empty set; the maxima of an empty set read off a flat
-    /// zero); if NaN, the previous value with lock-previous, which is the value *before* the
-    /// last one, as fuzzylite 7 keeps it; if still NaN, the default; bounded with lock-range.
-    fn fuzzylite_value(&self, o: usize, s: &mut Scratch) -> f64 {
+    /// Output `o`'s value as fuzzylite 7's `OutputVariable::defuzzify` makes it from its
+    /// `reading`: the defuzzifier's number (NaN for an empty set; the maxima of an empty set
+    /// read off a flat zero); if NaN, the previous value with lock-previous, which is the value
+    /// *before* the last one, as fuzzylite 7 keeps it; if still NaN, the default; bounded with
+    /// lock-range.
+    fn fuzzylite_value(&self, o: usize, reading: Option<f64>, s: &mut Scratch) -> f64 {
         let out = &self.outputs[o];
-        let mut v = match self.read(o, s) {
+        let mut v = match reading {
             Some(v) => v,
             None => self.empty_maxima(o).unwrap_or(f64::NAN),
         };
@@ -93,20 +115,19 @@ impl Engine {
         v
     }
 
-    /// Output `o`'s value as fuzzylite 6.0's `OutputVariable::defuzzify` makes it: if no rule
-    /// fired into it, the previous finite value with lock-previous, else the default; else the
-    /// defuzzifier's number, NaN kept; bounded with lock-range.
-    fn fuzzylite6_value(&self, o: usize, s: &mut Scratch) -> f64 {
+    /// Output `o`'s value as fuzzylite 6.0's `OutputVariable::defuzzify` makes it from its
+    /// `reading` (`None` when no rule fired into it, the defuzzifier's number or NaN when one
+    /// did): if none fired, the previous finite value with lock-previous, else the default;
+    /// else the defuzzifier's number, NaN kept; bounded with lock-range.
+    fn fuzzylite6_value(&self, o: usize, reading: Option<f64>, s: &mut Scratch) -> f64 {
         let out = &self.outputs[o];
         if s.values[o].is_finite() {
             s.previous[o] = s.values[o];
         }
-        let mut v = if self.fired(o, s) {
-            self.read(o, s).unwrap_or(f64::NAN)
-        } else if out.lock_previous && !s.previous[o].is_nan() {
-            s.previous[o]
-        } else {
-            out.default.unwrap_or(f64::NAN)
+        let mut v = match reading {
+            Some(v) => v,
+            None if out.lock_previous && !s.previous[o].is_nan() => s.previous[o],
+            None => out.default.unwrap_or(f64::NAN),
         };
         if out.lock_range && !v.is_nan() {
             v = fmin(fmax(v, out.lo), out.hi);
@@ -148,6 +169,17 @@ impl Engine {
         })
     }
 
+    /// A weighted output's reading as `read` gives it: outside fuzzylite's semantics an
+    /// infinite sum reads as no value (to the default, or an error).
+    #[inline]
+    pub(super) fn weighted_reading(&self, v: Option<f64>) -> Option<f64> {
+        if self.fuzzylite6 {
+            v
+        } else {
+            v.filter(|v| self.fuzzylite || !v.is_infinite())
+        }
+    }
+
     /// Output `o`'s value, `None` when no rule fired or the set has no value (an empty set).
     fn read(&self, o: usize, s: &mut Scratch) -> Option<f64> {
         let out = &self.outputs[o];
@@ -168,7 +200,7 @@ impl Engine {
                 );
             }
             Reader::Weighted { weighting, values } => {
-                return weighted::value(
+                let v = weighted::value(
                     *weighting,
                     &out.terms,
                     values,
@@ -176,8 +208,8 @@ impl Engine {
                     &s.xs,
                     &s.values,
                     self.tolerance,
-                )
-                .filter(|v| self.fuzzylite || !v.is_infinite());
+                );
+                return self.weighted_reading(v);
             }
             Reader::Set(r) => r,
         };

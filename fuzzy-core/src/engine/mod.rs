@@ -21,6 +21,7 @@ mod scratch;
 #[cfg(test)]
 mod tests;
 mod validate;
+mod weighted_columns;
 
 #[cfg(feature = "std")]
 pub use batch::available_threads;

@@ -87,6 +87,9 @@ pub(super) struct Plan {
     /// The batch runs a block of points at a time (`engine::columns`): with `general`
     /// activation (the other methods look at all of a point's rules before firing any).
     pub by_blocks: bool,
+    /// By blocks, every output is weighted over terms a block can read
+    /// (`engine::weighted_columns`): the block's outputs are read from its columns.
+    pub weighs_by_columns: bool,
 }
 
 impl SetReader {
@@ -190,6 +193,8 @@ impl Plan {
                 log_cuts,
                 sets_every_cut,
                 by_blocks: rules.activation.is_general(),
+                weighs_by_columns: rules.activation.is_general()
+                    && super::weighted_columns::weighs_by_columns(outputs),
             },
             program,
         )

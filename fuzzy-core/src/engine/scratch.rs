@@ -97,7 +97,11 @@ impl Engine {
             point: vec![0.0; n_inputs],
             point_out: vec![0.0; n_outputs],
             cols: if by_blocks {
-                Columns::new((n_inputs, n_mu, n_cuts), n_consequents, max_stack)
+                Columns::new(
+                    (n_inputs, n_mu, n_cuts, n_outputs),
+                    n_consequents,
+                    max_stack,
+                )
             } else {
                 Columns::default()
             },

@@ -1,0 +1,154 @@
+//! Takagi-Sugeno and Tsukamoto outputs read a block of points at a time: each output's sums
+//! `sum(w)` and `sum(w z)` over the block's columns of activations, term by term, then each
+//! point's options (default, lock-previous, lock-range) by the same `defuzzify_from` as a
+//! single evaluation, without gathering the point out of the columns.
+//!
+//! The numbers are `weighted::value`'s and `weighted::value_per_rule`'s, bit for bit: each
+//! point adds the same terms' `w` and `w z` in the same order (the output's terms in order, or
+//! under fuzzylite 6.0 every rule's activation in the rule base's order), each `z` by the same
+//! function. A formula term may read the outputs of the point being read, so an engine with one
+//! is read point by point (`Plan::weighs_by_columns`).
+
+use super::Engine;
+use super::columns::{BLOCK, Columns};
+use super::output::{Output, Reader};
+use crate::defuzz::weighted::{ColumnValue, degree_value, linear_value, weighted_from_sums};
+use crate::membership::MembershipFunction;
+
+/// Whether every enabled output is weighted over terms a block can read (no formula).
+pub(super) fn weighs_by_columns(outputs: &[Output]) -> bool {
+    outputs
+        .iter()
+        .filter(|o| o.enabled)
+        .all(|o| match &o.reader {
+            Reader::Weighted { values, .. } => values.iter().all(|v| ColumnValue::of(v).is_some()),
+            Reader::Set(_) => false,
+        })
+}
+
+/// Whether a rule fired into output `o` at point `p` of the block (`Engine::fired`, which
+/// fuzzylite 6.0's options read): an activation of it listed, or a cut raised.
+pub(super) fn fired(out: &Output, o: usize, p: usize, cols: &Columns) -> bool {
+    (!out.per_term && cols.listed[o * BLOCK + p])
+        || (0..out.terms.len()).any(|t| cols.cuts[(out.cut_offset + t) * BLOCK + p] > 0.0)
+}
+
+/// One output's running sums over a block.
+struct Sums<'a> {
+    sw: &'a mut [f64],
+    swz: &'a mut [f64],
+    any: &'a mut [bool],
+}
+
+impl Engine {
+    /// Every enabled output's reading (`Columns::readings`) and whether an activation of it
+    /// was added (`Columns::listed`), for the block's `m` points. `false` if an output cannot
+    /// be read by columns (then the block is read point by point).
+    pub(super) fn weigh_block(&self, cols: &mut Columns, m: usize) -> bool {
+        let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        let consequents = self.program.all_consequents();
+        let Columns {
+            xs,
+            cuts,
+            acts,
+            rule,
+            rule2,
+            listed,
+            readings,
+            ..
+        } = cols;
+        for (o, out) in self.outputs.iter().enumerate() {
+            if !out.enabled {
+                continue;
+            }
+            let Reader::Weighted { weighting, values } = &out.reader else {
+                return false;
+            };
+            let mut sums = Sums {
+                sw: &mut rule[..m],
+                swz: &mut rule2[..m],
+                any: &mut listed[col(o)],
+            };
+            sums.sw.fill(0.0);
+            sums.swz.fill(0.0);
+            sums.any.fill(false);
+            let range = (out.lo, out.hi);
+            if self.fuzzylite6 {
+                // `weighted::value_per_rule`: every activation listed, in the rule base's order.
+                for (k, &(p, t)) in consequents.iter().enumerate() {
+                    if p as usize != o {
+                        continue;
+                    }
+                    let t = t as usize;
+                    let (Some(v), Some(term)) = (values.get(t), out.terms.get(t)) else {
+                        return false;
+                    };
+                    let Some(v) = ColumnValue::of(v) else {
+                        return false;
+                    };
+                    let listed = |w: f64| !w.is_nan();
+                    self.add_term(v, term, range, (&acts[col(k)], listed), xs, &mut sums);
+                }
+            } else {
+                // `weighted::value`: the output's terms with a positive cut, in order.
+                for (t, term) in out.terms.iter().enumerate() {
+                    let Some(v) = values.get(t).and_then(ColumnValue::of) else {
+                        return false;
+                    };
+                    let ws = &cuts[col(out.cut_offset + t)];
+                    self.add_term(v, term, range, (ws, |w: f64| w > 0.0), xs, &mut sums);
+                }
+            }
+            for (r, ((&a, &sw), &swz)) in readings[col(o)]
+                .iter_mut()
+                .zip(sums.any.iter().zip(sums.sw.iter()).zip(sums.swz.iter()))
+            {
+                *r = self.weighted_reading(weighted_from_sums(*weighting, a, sw, swz));
+            }
+        }
+        true
+    }
+
+    /// Adds one term's `w` and `w z` to the sums at every point where `fires(w)`.
+    #[inline(always)]
+    fn add_term(
+        &self,
+        v: ColumnValue,
+        term: &MembershipFunction,
+        range: (f64, f64),
+        (ws, fires): (&[f64], impl Fn(f64) -> bool),
+        xs: &[f64],
+        sums: &mut Sums,
+    ) {
+        let tolerance = self.tolerance;
+        let n = self.inputs.len();
+        match v {
+            ColumnValue::Constant(c) => add(ws, fires, sums, |_, _| c),
+            ColumnValue::Linear(coefficients, constant) => add(ws, fires, sums, |p, _| {
+                linear_value(coefficients, constant, (0..n).map(|i| xs[i * BLOCK + p]))
+            }),
+            ColumnValue::Degree => add(ws, fires, sums, |_, w| degree_value(term, w, tolerance)),
+            ColumnValue::Inverse(inverse) if self.fuzzylite6 => add(ws, fires, sums, |_, w| {
+                inverse.at_fuzzylite6(w, range, term, tolerance)
+            }),
+            ColumnValue::Inverse(inverse) => add(ws, fires, sums, |_, w| inverse.at(w)),
+        }
+    }
+}
+
+/// `sw += w; swz += w z(p, w)` at every point `p` where `fires(w)`, as `weighted::weigh` adds.
+#[inline(always)]
+fn add(ws: &[f64], fires: impl Fn(f64) -> bool, sums: &mut Sums, z: impl Fn(usize, f64) -> f64) {
+    for (p, ((&w, sw), (swz, any))) in ws
+        .iter()
+        .zip(sums.sw.iter_mut())
+        .zip(sums.swz.iter_mut().zip(sums.any.iter_mut()))
+        .enumerate()
+    {
+        if fires(w) {
+            *any = true;
+            *sw += w;
+            *swz += w * z(p, w);
+        }
+    }
+}
