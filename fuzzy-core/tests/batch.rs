@@ -90,8 +90,8 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
     }
     eprintln!("{checked} engines checked, {weighed} of them weighed by columns");
     assert!(checked >= 100, "{checked} engines checked");
-    // The Takagi-Sugeno and Tsukamoto engines but the approximation (a formula term).
-    assert!(weighed >= 40, "only {weighed} engines weighed by columns");
+    // The Takagi-Sugeno and Tsukamoto engines (8, in 3 formats and 3 semantics).
+    assert!(weighed >= 60, "only {weighed} engines weighed by columns");
 }
 
 #[test]

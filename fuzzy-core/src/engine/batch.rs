@@ -125,9 +125,10 @@ impl Engine {
     }
 
     /// Whether [`Engine::evaluate_batch`], running this engine by blocks, also reads its
-    /// outputs by blocks: every enabled output weighted (Takagi-Sugeno or Tsukamoto) over terms
-    /// that are not formulas, its sums taken over a whole block's columns. Either way the
-    /// numbers are the same, bit for bit.
+    /// outputs from the block's columns: every enabled output weighted (Takagi-Sugeno or
+    /// Tsukamoto), its sums taken over the whole block term by term (an output with a formula
+    /// term, point by point from the columns). Either way the numbers are the same, bit for
+    /// bit.
     pub fn batch_weighs_by_columns(&self) -> bool {
         self.plan.weighs_by_columns
     }

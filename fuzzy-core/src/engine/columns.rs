@@ -16,7 +16,7 @@
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
 //! point by point.
 
-use super::{Engine, Scratch, weighted_columns};
+use super::{Engine, Scratch};
 use crate::error::{Error, Result};
 use crate::math::{fmax, fmin};
 use crate::norm::TNorm;
@@ -54,6 +54,8 @@ pub(super) struct Columns {
     /// (`engine::weighted_columns`).
     pub(super) readings: Vec<Option<f64>>,
     pub(super) listed: Vec<bool>,
+    /// Each output that is read at each point of the block instead (a formula term).
+    pub(super) per_point: Vec<bool>,
 }
 
 impl Columns {
@@ -77,6 +79,7 @@ impl Columns {
             stack: vec![0.0; (max_stack + 1) * BLOCK],
             readings: vec![None; n_outputs * BLOCK],
             listed: vec![false; n_outputs * BLOCK],
+            per_point: vec![false; n_outputs],
         }
     }
 }
@@ -353,23 +356,11 @@ impl Engine {
         s: &mut Scratch,
     ) -> Result<()> {
         if self.plan.weighs_by_columns && self.weigh_block(cols, m) {
-            for p in 0..m {
-                let at = |o: usize| o * BLOCK + p;
-                self.defuzzify_from(
-                    values,
-                    s,
-                    |o, _| weighted_columns::fired(&self.outputs[o], o, p, cols),
-                    |o, _| cols.readings[at(o)],
-                )
-                .map_err(|e| Error::AtPoint {
-                    point: start + p,
-                    error: alloc::boxed::Box::new(e),
-                })?;
-                for (c, &y) in outputs.iter_mut().zip(values.iter()) {
-                    c[start + p] = y;
-                }
-            }
-            return Ok(());
+            return if cols.per_point.iter().any(|&f| f) {
+                self.read_weighed_block::<true>(outputs, (start, m), values, cols, s)
+            } else {
+                self.read_weighed_block::<false>(outputs, (start, m), values, cols, s)
+            };
         }
         let consequents = self.program.all_consequents();
         for p in 0..m {

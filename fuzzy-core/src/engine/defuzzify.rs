@@ -11,7 +11,8 @@ use crate::aggregate::envelope::{Envelope, MomentSum, Piece, PieceSink};
 use crate::aggregate::equal_width::{LOG_TINY, Levels};
 use crate::aggregate::grid::GridSum;
 use crate::aggregate::{Activated, AggregatedSet};
-use crate::defuzz::{Integration, Maxima, SetReading, maxima, weighted};
+use crate::defuzz::weighted::TermValue;
+use crate::defuzz::{Integration, Maxima, SetReading, Weighting, maxima, weighted};
 use crate::error::{Error, Result};
 use crate::math::{fmax, fmin};
 use alloc::vec::Vec;
@@ -180,36 +181,57 @@ impl Engine {
         }
     }
 
+    /// A weighted output's reading: under fuzzylite 6.0 from every activation listed,
+    /// `(term, w)`, apart; else from its terms' `cuts`. `inputs` and `outputs` are the values a
+    /// formula reads.
+    #[inline]
+    pub(super) fn weighted_value(
+        &self,
+        out: &Output,
+        (weighting, values): (Weighting, &[TermValue]),
+        activations: impl Iterator<Item = (u32, f64)>,
+        cuts: &[f64],
+        (inputs, outputs): (&[f64], &[f64]),
+    ) -> Option<f64> {
+        if self.fuzzylite6 {
+            weighted::value_per_rule(
+                weighting,
+                &out.terms,
+                values,
+                activations,
+                (inputs, outputs),
+                (out.lo, out.hi),
+                self.tolerance,
+            )
+        } else {
+            self.weighted_reading(weighted::value(
+                weighting,
+                &out.terms,
+                values,
+                cuts,
+                inputs,
+                outputs,
+                self.tolerance,
+            ))
+        }
+    }
+
     /// Output `o`'s value, `None` when no rule fired or the set has no value (an empty set).
     fn read(&self, o: usize, s: &mut Scratch) -> Option<f64> {
         let out = &self.outputs[o];
         let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
         let r = match &out.reader {
-            Reader::Weighted { weighting, values } if self.fuzzylite6 => {
-                return weighted::value_per_rule(
-                    *weighting,
-                    &out.terms,
-                    values,
+            Reader::Weighted { weighting, values } => {
+                return self.weighted_value(
+                    out,
+                    (*weighting, values),
                     s.acts
                         .iter()
                         .filter(|a| a.0 as usize == o)
                         .map(|a| (a.1, a.2)),
-                    (&s.xs, &s.values),
-                    (out.lo, out.hi),
-                    self.tolerance,
-                );
-            }
-            Reader::Weighted { weighting, values } => {
-                let v = weighted::value(
-                    *weighting,
-                    &out.terms,
-                    values,
                     &s.cuts[cut_range],
-                    &s.xs,
-                    &s.values,
-                    self.tolerance,
+                    (&s.xs, &s.values),
                 );
-                return self.weighted_reading(v);
             }
             Reader::Set(r) => r,
         };

@@ -87,8 +87,8 @@ pub(super) struct Plan {
     /// The batch runs a block of points at a time (`engine::columns`): with `general`
     /// activation (the other methods look at all of a point's rules before firing any).
     pub by_blocks: bool,
-    /// By blocks, every output is weighted over terms a block can read
-    /// (`engine::weighted_columns`): the block's outputs are read from its columns.
+    /// By blocks, every enabled output is weighted (`engine::weighted_columns`): the block's
+    /// outputs are read from its columns.
     pub weighs_by_columns: bool,
 }
 

@@ -6,22 +6,25 @@
 //! The numbers are `weighted::value`'s and `weighted::value_per_rule`'s, bit for bit: each
 //! point adds the same terms' `w` and `w z` in the same order (the output's terms in order, or
 //! under fuzzylite 6.0 every rule's activation in the rule base's order), each `z` by the same
-//! function. A formula term may read the outputs of the point being read, so an engine with one
-//! is read point by point (`Plan::weighs_by_columns`).
+//! function. An output with a formula term, which may read the outputs of the point being
+//! read, is read at each point in turn instead, from its activations in the columns
+//! (`Engine::weighted_at`).
 
-use super::Engine;
 use super::columns::{BLOCK, Columns};
 use super::output::{Output, Reader};
+use super::{Engine, Scratch};
 use crate::defuzz::weighted::{ColumnValue, degree_value, linear_value, weighted_from_sums};
+use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
 
-/// Whether every enabled output is weighted over terms a block can read (no formula).
+/// Whether every enabled output is weighted (the block's outputs can be read from its
+/// columns).
 pub(super) fn weighs_by_columns(outputs: &[Output]) -> bool {
     outputs
         .iter()
         .filter(|o| o.enabled)
         .all(|o| match &o.reader {
-            Reader::Weighted { values, .. } => values.iter().all(|v| ColumnValue::of(v).is_some()),
+            Reader::Weighted { .. } => true,
             Reader::Set(_) => false,
         })
 }
@@ -42,8 +45,9 @@ struct Sums<'a> {
 
 impl Engine {
     /// Every enabled output's reading (`Columns::readings`) and whether an activation of it
-    /// was added (`Columns::listed`), for the block's `m` points. `false` if an output cannot
-    /// be read by columns (then the block is read point by point).
+    /// was added (`Columns::listed`), for the block's `m` points; an output with a formula
+    /// term is marked to be read at each point (`Columns::per_point`). `false` if an output
+    /// is not weighted (then the block is read point by point).
     pub(super) fn weigh_block(&self, cols: &mut Columns, m: usize) -> bool {
         let col = |k: usize| k * BLOCK..k * BLOCK + m;
         let consequents = self.program.all_consequents();
@@ -55,6 +59,7 @@ impl Engine {
             rule2,
             listed,
             readings,
+            per_point,
             ..
         } = cols;
         for (o, out) in self.outputs.iter().enumerate() {
@@ -64,6 +69,27 @@ impl Engine {
             let Reader::Weighted { weighting, values } = &out.reader else {
                 return false;
             };
+            let formula = values.iter().any(|v| ColumnValue::of(v).is_none());
+            if let Some(f) = per_point.get_mut(o) {
+                *f = formula;
+            }
+            if formula {
+                // Only whether an activation of it is listed (`fired`), under fuzzylite 6.0.
+                let listed = &mut listed[col(o)];
+                listed.fill(false);
+                if self.fuzzylite6 {
+                    for (k, _) in consequents
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, c)| c.0 as usize == o)
+                    {
+                        for (f, a) in listed.iter_mut().zip(&acts[col(k)]) {
+                            *f |= !a.is_nan();
+                        }
+                    }
+                }
+                continue;
+            }
             let mut sums = Sums {
                 sw: &mut rule[..m],
                 swz: &mut rule2[..m],
@@ -107,6 +133,85 @@ impl Engine {
             }
         }
         true
+    }
+
+    /// Each point's outputs from the readings `weigh_block` left, by the same
+    /// `defuzzify_from` as a single evaluation; with `PER_POINT`, the outputs with a formula
+    /// term read at the point (`weighted_at`, the point's inputs gathered first).
+    #[inline(always)]
+    pub(super) fn read_weighed_block<const PER_POINT: bool>(
+        &self,
+        outputs: &mut [&mut [f64]],
+        (start, m): (usize, usize),
+        values: &mut [f64],
+        cols: &Columns,
+        s: &mut Scratch,
+    ) -> Result<()> {
+        for p in 0..m {
+            if PER_POINT {
+                for (i, x) in s.xs.iter_mut().enumerate() {
+                    *x = cols.xs[i * BLOCK + p];
+                }
+            }
+            self.defuzzify_from(
+                values,
+                s,
+                |o, _| fired(&self.outputs[o], o, p, cols),
+                |o, s| {
+                    if PER_POINT && cols.per_point[o] {
+                        self.weighted_at(o, p, cols, s)
+                    } else {
+                        cols.readings[o * BLOCK + p]
+                    }
+                },
+            )
+            .map_err(|e| Error::AtPoint {
+                point: start + p,
+                error: alloc::boxed::Box::new(e),
+            })?;
+            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
+                c[start + p] = y;
+            }
+        }
+        Ok(())
+    }
+
+    /// Output `o`'s reading at point `p` of the block, read from its activations (fuzzylite
+    /// 6.0) or cuts in the columns, as `Engine::read` reads them from a point's scratch; the
+    /// point's inputs are `s.xs`, and the outputs a formula reads `s.values`. (Not inlined:
+    /// the reading of the other outputs stays small.)
+    #[inline(never)]
+    pub(super) fn weighted_at(
+        &self,
+        o: usize,
+        p: usize,
+        cols: &Columns,
+        s: &mut Scratch,
+    ) -> Option<f64> {
+        let out = &self.outputs[o];
+        // `weigh_block` refuses a block with an output that is not weighted.
+        let Reader::Weighted { weighting, values } = &out.reader else {
+            return None;
+        };
+        let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
+        for (c, v) in s.cuts[cut_range.clone()].iter_mut().zip(cut_range.clone()) {
+            *c = cols.cuts[v * BLOCK + p];
+        }
+        let activations = self
+            .program
+            .all_consequents()
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.0 as usize == o)
+            .map(|(k, c)| (c.1, cols.acts[k * BLOCK + p]))
+            .filter(|(_, a)| !a.is_nan());
+        self.weighted_value(
+            out,
+            (*weighting, values),
+            activations,
+            &s.cuts[cut_range],
+            (&s.xs, &s.values),
+        )
     }
 
     /// Adds one term's `w` and `w z` to the sums at every point where `fires(w)`.
