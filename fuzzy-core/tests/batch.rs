@@ -384,3 +384,56 @@ rules:
         assert_eq!(own, foreign);
     }
 }
+
+#[test]
+fn batch_is_evaluate_bit_for_bit_on_every_weighted_output_option() {
+    let rows: Vec<Vec<f64>> = (0..150)
+        .map(|k| vec![(k % 100) as f64 / 99.0, (0.5 + 0.618_034 * k as f64) % 1.0])
+        .collect();
+    let mut built = 0;
+    for semantics in Semantics::ALL {
+        // MATLAB and Octave have no formula terms.
+        let text = match semantics {
+            Semantics::Matlab | Semantics::Octave => common::ALL_WEIGHTED.replace(
+                r#"type: function, expression: "sum + late * 0.5 + a""#,
+                "type: constant, value: 2",
+            ),
+            Semantics::Exact | Semantics::Fuzzylite | Semantics::Fuzzylite6 => {
+                common::ALL_WEIGHTED.to_string()
+            }
+        };
+        let mut spec = fuzzy_core::io::yaml::parse(&text).unwrap();
+        spec.use_semantics(semantics);
+        let engine = match Engine::new(spec.clone()) {
+            Ok(e) => e,
+            Err(e) => {
+                eprintln!("{semantics:?} refuses it: {e}");
+                continue;
+            }
+        };
+        built += 1;
+        assert!(engine.batch_weighs_by_columns(), "{semantics:?}");
+        same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{semantics:?}: {e}"));
+        // Lock-previous took effect: without it, `sum` reads its default where no rule fires.
+        let mut forgetful = spec.clone();
+        forgetful.outputs[1].lock_previous = false;
+        let forgetful = Engine::new(forgetful).unwrap();
+        let (with, without) = (sum_column(&engine, &rows), sum_column(&forgetful, &rows));
+        assert!(
+            with != without,
+            "{semantics:?}: lock-previous changed nothing"
+        );
+    }
+    assert_eq!(built, 5, "every semantics builds the engine");
+}
+
+/// Output 1 (`sum`) at every row, one evaluation at a time.
+fn sum_column(engine: &Engine, rows: &[Vec<f64>]) -> Vec<u64> {
+    let (mut s, mut out) = (engine.scratch(), vec![0.0; engine.output_count()]);
+    rows.iter()
+        .map(|r| {
+            engine.evaluate(r, &mut out, &mut s).unwrap();
+            out[1].to_bits()
+        })
+        .collect()
+}

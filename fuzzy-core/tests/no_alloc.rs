@@ -47,6 +47,7 @@ fn allocations_during(engine: &fuzzy_core::Engine, points: &[Vec<f64>]) -> usize
 fn main() {
     paper_engine_in_every_mode();
     other_shapes_and_operators();
+    weighted_outputs();
     println!("evaluation_allocates_nothing ... ok");
 }
 
@@ -137,4 +138,19 @@ rules:
         assert!(e.batch_runs_by_blocks());
         assert_eq!(allocations_during(&e, &points), 0, "{spec} allocated");
     }
+}
+
+/// Takagi-Sugeno outputs read from the batch's columns (`Engine::batch_weighs_by_columns`):
+/// constants, linear terms, a formula, degrees, lock-previous and lock-range, disabled outputs.
+fn weighted_outputs() {
+    let engine = fuzzy_core::Engine::from_yaml_str(common::ALL_WEIGHTED).unwrap();
+    assert!(engine.batch_weighs_by_columns());
+    let points: Vec<Vec<f64>> = (0..200)
+        .map(|i| vec![i as f64 / 199.0, (0.5 + 0.618 * i as f64) % 1.0])
+        .collect();
+    assert_eq!(
+        allocations_during(&engine, &points),
+        0,
+        "weighted outputs allocated"
+    );
 }

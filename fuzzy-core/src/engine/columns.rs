@@ -7,7 +7,8 @@
 //! operations in the same order (the degrees by the same shape functions, each rule's fold and
 //! each consequent's update in the rule base's order), only interleaved with other points. The
 //! outputs are then read point by point by the same defuzzification, from the point's cuts and
-//! activated terms gathered out of the columns.
+//! activated terms gathered out of the columns; or, when every output is weighted, from sums
+//! taken over the columns (`engine::weighted_columns`).
 //!
 //! A rule base runs by blocks when its activation method is `general` (the others look at
 //! every rule of a point before firing any; `Plan::by_blocks`), the all-Gaussian path
@@ -50,7 +51,9 @@ pub(super) struct Columns {
     pub(super) carried: Vec<f64>,
     /// The stack interpreter's columns.
     pub(super) stack: Vec<f64>,
-    /// Each weighted output's reading, and whether an activation of it was added
+    /// Each weighted output's reading (not written for an output read at each point), and
+    /// whether a rule fired into it as fuzzylite 6.0 counts it (an activation listed; under
+    /// the other semantics a cut raised, which is all `weighted_columns::fired` then asks)
     /// (`engine::weighted_columns`).
     pub(super) readings: Vec<Option<f64>>,
     pub(super) listed: Vec<bool>,

@@ -44,8 +44,8 @@ struct Sums<'a> {
 }
 
 impl Engine {
-    /// Every enabled output's reading (`Columns::readings`) and whether an activation of it
-    /// was added (`Columns::listed`), for the block's `m` points; an output with a formula
+    /// Every enabled output's reading (`Columns::readings`) and whether a rule fired into it
+    /// (`Columns::listed`), for the block's `m` points; an output with a formula
     /// term is marked to be read at each point (`Columns::per_point`). `false` if an output
     /// is not weighted (then the block is read point by point).
     pub(super) fn weigh_block(&self, cols: &mut Columns, m: usize) -> bool {
@@ -101,8 +101,8 @@ impl Engine {
             let range = (out.lo, out.hi);
             if self.fuzzylite6 {
                 // `weighted::value_per_rule`: every activation listed, in the rule base's order.
-                for (k, &(p, t)) in consequents.iter().enumerate() {
-                    if p as usize != o {
+                for (k, &(to, t)) in consequents.iter().enumerate() {
+                    if to as usize != o {
                         continue;
                     }
                     let t = t as usize;
@@ -112,8 +112,8 @@ impl Engine {
                     let Some(v) = ColumnValue::of(v) else {
                         return false;
                     };
-                    let listed = |w: f64| !w.is_nan();
-                    self.add_term(v, term, range, (&acts[col(k)], listed), xs, &mut sums);
+                    let in_list = |w: f64| !w.is_nan();
+                    self.add_term(v, term, range, (&acts[col(k)], in_list), xs, &mut sums);
                 }
             } else {
                 // `weighted::value`: the output's terms with a positive cut, in order.
@@ -191,6 +191,7 @@ impl Engine {
         let out = &self.outputs[o];
         // `weigh_block` refuses a block with an output that is not weighted.
         let Reader::Weighted { weighting, values } = &out.reader else {
+            debug_assert!(false, "output {o} is read by columns but is not weighted");
             return None;
         };
         let cut_range = out.cut_offset..out.cut_offset + out.terms.len();

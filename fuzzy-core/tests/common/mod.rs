@@ -86,3 +86,69 @@ pub fn stems(dir: &std::path::Path, ext: &str) -> Vec<String> {
     names.sort();
     names
 }
+
+/// A rule base whose outputs are all weighted, with what the example and random engines do not
+/// have: a Takagi-Sugeno output of triangles (each weighted by its degree at the activation), a
+/// weighted sum with lock-previous and lock-range, a formula reading an output before it and one
+/// after it, disabled outputs (weighted and centroid), and inputs where no rule fires.
+pub const ALL_WEIGHTED: &str = r#"
+name: all_weighted
+inputs:
+  - name: a
+    range: [0, 1]
+    terms:
+      - { name: lo, type: trapezoid, a: -1, b: 0, c: 0.1, d: 0.4 }
+      - { name: hi, type: trapezoid, a: 0.6, b: 0.9, c: 1, d: 2 }
+  - name: b
+    range: [0, 1]
+    terms:
+      - { name: small, type: trapezoid, a: -1, b: 0, c: 0.2, d: 0.7 }
+      - { name: big, type: trapezoid, a: 0.3, b: 0.8, c: 1, d: 2 }
+outputs:
+  - name: deg
+    range: [0, 1]
+    defuzzifier: weighted_average
+    inference: takagi_sugeno
+    default: 0.25
+    terms:
+      - { name: d1, type: triangle, a: 0, b: 0.5, c: 1 }
+      - { name: d2, type: triangle, a: 0.2, b: 0.3, c: 0.9 }
+  - name: sum
+    range: [0, 1.5]
+    defuzzifier: weighted_sum
+    default: 0
+    lock_previous: true
+    lock_range: true
+    terms:
+      - { name: c, type: constant, value: 0.9 }
+      - { name: l, type: linear, coefficients: [2, 1, 0.1] }
+  - name: formula
+    range: [0, 10]
+    defuzzifier: weighted_average
+    default: .nan
+    terms:
+      - { name: f, type: function, expression: "sum + late * 0.5 + a" }
+      - { name: k, type: constant, value: 3 }
+  - name: late
+    range: [0, 10]
+    defuzzifier: weighted_average
+    default: 1
+    terms:
+      - { name: m, type: linear, coefficients: [1, -1, 2] }
+  - name: off
+    range: [0, 1]
+    defuzzifier: weighted_average
+    enabled: false
+    terms:
+      - { name: o, type: constant, value: 0.5 }
+  - name: centroid_off
+    range: [0, 1]
+    enabled: false
+    terms:
+      - { name: t, type: triangle, a: 0, b: 0.5, c: 1 }
+rules:
+  text:
+    - if a is lo then deg is d1 and sum is c and formula is f
+    - if a is hi and b is big then deg is d2 and sum is l and late is m
+    - if b is small then formula is k and off is o and centroid_off is t
+"#;
