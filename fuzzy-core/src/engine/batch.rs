@@ -103,15 +103,7 @@ impl Engine {
                 self.activate(scratch);
                 self.defuzzify(values, scratch)
             });
-            if let Err(e) = step {
-                return Err(Error::AtPoint {
-                    point: k,
-                    error: alloc::boxed::Box::new(e),
-                });
-            }
-            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
-                c[k] = y;
-            }
+            write_point(step, k, values, outputs)?;
         }
         Ok(())
     }
@@ -237,4 +229,23 @@ impl Engine {
 pub fn available_threads() -> usize {
     static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// Point `k`'s outputs `values` into the batch's output columns, or its evaluation's error
+/// with the point named.
+#[inline(always)]
+pub(super) fn write_point(
+    evaluated: Result<()>,
+    k: usize,
+    values: &[f64],
+    outputs: &mut [&mut [f64]],
+) -> Result<()> {
+    evaluated.map_err(|e| Error::AtPoint {
+        point: k,
+        error: alloc::boxed::Box::new(e),
+    })?;
+    for (c, &y) in outputs.iter_mut().zip(values) {
+        c[k] = y;
+    }
+    Ok(())
 }

@@ -17,8 +17,9 @@
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
 //! point by point.
 
+use super::batch::write_point;
 use super::{Engine, Scratch};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::math::{fmax, fmin};
 use crate::norm::TNorm;
 use crate::rule::program::{Op, RuleBody};
@@ -386,13 +387,8 @@ impl Engine {
                     s.acts.push((o, t, a));
                 }
             }
-            self.defuzzify(values, s).map_err(|e| Error::AtPoint {
-                point: start + p,
-                error: alloc::boxed::Box::new(e),
-            })?;
-            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
-                c[start + p] = y;
-            }
+            let evaluated = self.defuzzify(values, s);
+            write_point(evaluated, start + p, values, outputs)?;
         }
         Ok(())
     }

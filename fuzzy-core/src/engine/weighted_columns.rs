@@ -10,11 +10,12 @@
 //! read, is read at each point in turn instead, from its activations in the columns
 //! (`Engine::weighted_at`).
 
+use super::batch::write_point;
 use super::columns::{BLOCK, Columns};
 use super::output::{Output, Reader};
 use super::{Engine, Scratch};
 use crate::defuzz::weighted::{ColumnValue, degree_value, linear_value, weighted_from_sums};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::membership::MembershipFunction;
 
 /// Whether every enabled output is weighted (the block's outputs can be read from its
@@ -153,7 +154,7 @@ impl Engine {
                     *x = cols.xs[i * BLOCK + p];
                 }
             }
-            self.defuzzify_from(
+            let evaluated = self.defuzzify_from(
                 values,
                 s,
                 |o, _| fired(&self.outputs[o], o, p, cols),
@@ -164,14 +165,8 @@ impl Engine {
                         cols.readings[o * BLOCK + p]
                     }
                 },
-            )
-            .map_err(|e| Error::AtPoint {
-                point: start + p,
-                error: alloc::boxed::Box::new(e),
-            })?;
-            for (c, &y) in outputs.iter_mut().zip(values.iter()) {
-                c[start + p] = y;
-            }
+            );
+            write_point(evaluated, start + p, values, outputs)?;
         }
         Ok(())
     }
