@@ -212,7 +212,7 @@ pub fn implicate(
             Implication::Clip => clip_into(s.shape, cut, a, b, out),
         }
     }
-    out.drop_empty();
+    // (`Segments::push` keeps no segment of zero width: nothing to drop.)
 }
 
 fn clip_into(shape: Elementary, c: f64, a: f64, b: f64, out: &mut Segments) {
@@ -474,10 +474,15 @@ impl Envelope {
         if n_terms == 0 {
             return true;
         }
+        let (terms, cursor, pieces) = (
+            &self.terms[..n_terms],
+            &mut self.cursor[..n_terms],
+            &mut self.pieces,
+        );
         // Dominant term at lo.
         let mut d = 0;
         let mut best = f64::NEG_INFINITY;
-        for (j, (_, _, segs)) in self.terms[..n_terms].iter().enumerate() {
+        for (j, (_, _, segs)) in terms.iter().enumerate() {
             let v = segs.items[0].shape.value(lo);
             if v > best {
                 best = v;
@@ -487,35 +492,37 @@ impl Envelope {
         let mut dseg = 0usize;
         let mut x = lo;
         let eps = 1e-12 * (hi - lo);
-        let total: usize = self.terms[..n_terms].iter().map(|t| t.2.len).sum();
+        let total: usize = terms.iter().map(|t| t.2.len).sum();
         let mut guard = 4 * total * total + 64;
         loop {
             if guard == 0 {
                 return false;
             }
             guard -= 1;
-            let dshape = self.terms[d].2.items[dseg].shape;
-            let dend = fmin(self.terms[d].2.items[dseg].hi, hi);
-            let mut next = dend;
+            let (dterm, dfactor, dsegs) = &terms[d];
+            let Some(dcur) = dsegs.as_slice().get(dseg) else {
+                return false;
+            };
+            let dshape = &dcur.shape;
+            let mut next = fmin(dcur.hi, hi);
             let mut who: Option<(usize, usize)> = None;
-            for j in 0..n_terms {
+            for (j, ((_, _, segs), cur)) in terms.iter().zip(cursor.iter_mut()).enumerate() {
                 if j == d {
                     continue;
                 }
-                let segs = &self.terms[j].2;
-                let mut c = self.cursor[j];
-                while c + 1 < segs.len && segs.items[c].hi <= x {
+                let items = segs.as_slice();
+                let mut c = *cur;
+                while c + 1 < items.len() && items[c].hi <= x {
                     c += 1;
                 }
-                self.cursor[j] = c;
-                while c < segs.len {
-                    let s = &segs.items[c];
+                *cur = c;
+                while let Some(s) = items.get(c) {
                     let a = fmax(x, s.lo);
                     if a >= next {
                         break;
                     }
                     let b = fmin(next, s.hi);
-                    if let Some(t) = overtake(&s.shape, &dshape, a, b, eps) {
+                    if let Some(t) = overtake(&s.shape, dshape, a, b, eps) {
                         if t < next || who.is_none() && t <= next {
                             next = t;
                             who = Some((j, c));
@@ -526,13 +533,12 @@ impl Envelope {
                 }
             }
             if next > x {
-                let (term, factor) = (self.terms[d].0, self.terms[d].1);
-                self.pieces.push(Piece {
+                pieces.push(Piece {
                     lo: x,
                     hi: next,
-                    shape: dshape,
-                    term,
-                    factor,
+                    shape: *dshape,
+                    term: *dterm,
+                    factor: *dfactor,
                     known: UNKNOWN,
                 });
             }
@@ -546,7 +552,7 @@ impl Envelope {
                     dseg = s;
                 }
                 None => {
-                    if dseg + 1 < self.terms[d].2.len {
+                    if dseg + 1 < dsegs.len {
                         dseg += 1;
                     } else {
                         return false;
