@@ -58,8 +58,6 @@ pub(super) struct Columns {
     /// (`engine::weighted_columns`).
     pub(super) readings: Vec<Option<f64>>,
     pub(super) listed: Vec<bool>,
-    /// Each output that is read at each point of the block instead (a formula term).
-    pub(super) per_point: Vec<bool>,
 }
 
 impl Columns {
@@ -83,7 +81,6 @@ impl Columns {
             stack: vec![0.0; (max_stack + 1) * BLOCK],
             readings: vec![None; n_outputs * BLOCK],
             listed: vec![false; n_outputs * BLOCK],
-            per_point: vec![false; n_outputs],
         }
     }
 }
@@ -360,7 +357,7 @@ impl Engine {
         s: &mut Scratch,
     ) -> Result<()> {
         if self.plan.weighs_by_columns && self.weigh_block(cols, m) {
-            return if cols.per_point.iter().any(|&f| f) {
+            return if self.plan.weighs_formulas {
                 self.read_weighed_block::<true>(outputs, (start, m), values, cols, s)
             } else {
                 self.read_weighed_block::<false>(outputs, (start, m), values, cols, s)

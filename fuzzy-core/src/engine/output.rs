@@ -7,7 +7,7 @@ use crate::aggregate::envelope::Implication;
 use crate::aggregate::equal_width::EqualWidth;
 use crate::aggregate::grid::Grid;
 use crate::aggregate::segment::Segments;
-use crate::defuzz::weighted::{TermValue, term_value};
+use crate::defuzz::weighted::{ColumnValue, TermValue, term_value};
 use crate::defuzz::{Integration, Reading, SetReading, Weighting};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
@@ -41,6 +41,9 @@ pub(super) struct Output {
     pub enabled: bool,
     /// How a number is read off it.
     pub reader: Reader,
+    /// A weighted output with a formula term, which may read the point's other outputs: a
+    /// batch's block reads it at each point in turn (`engine::weighted_columns`).
+    pub weighs_a_formula: bool,
 }
 
 /// How an output's number is read. (The set reader's tables are inline: an engine has few
@@ -138,6 +141,10 @@ impl Output {
                 )?)
             }
         };
+        let weighs_a_formula = match &reader {
+            Reader::Weighted { values, .. } => values.iter().any(|v| ColumnValue::of(v).is_none()),
+            Reader::Set(_) => false,
+        };
         Ok(Output {
             name: Arc::from(v.name.as_str()),
             lo: v.range[0],
@@ -152,6 +159,7 @@ impl Output {
             lock_range: v.lock_range,
             enabled: v.enabled,
             reader,
+            weighs_a_formula,
         })
     }
 

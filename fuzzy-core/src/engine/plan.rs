@@ -90,6 +90,8 @@ pub(super) struct Plan {
     /// By blocks, every enabled output is weighted (`engine::weighted_columns`): the block's
     /// outputs are read from its columns.
     pub weighs_by_columns: bool,
+    /// And an enabled output among them weighs a formula (`Output::weighs_a_formula`).
+    pub weighs_formulas: bool,
 }
 
 impl SetReader {
@@ -195,6 +197,7 @@ impl Plan {
                 by_blocks: rules.activation.is_general(),
                 weighs_by_columns: rules.activation.is_general()
                     && super::weighted_columns::weighs_by_columns(outputs),
+                weighs_formulas: outputs.iter().any(|o| o.enabled && o.weighs_a_formula),
             },
             program,
         )

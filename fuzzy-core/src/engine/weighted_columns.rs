@@ -46,9 +46,9 @@ struct Sums<'a> {
 
 impl Engine {
     /// Every enabled output's reading (`Columns::readings`) and whether a rule fired into it
-    /// (`Columns::listed`), for the block's `m` points; an output with a formula
-    /// term is marked to be read at each point (`Columns::per_point`). `false` if an output
-    /// is not weighted (then the block is read point by point).
+    /// (`Columns::listed`), for the block's `m` points; of an output that weighs a formula
+    /// (read at each point instead), only the latter. `false` if an output is not weighted
+    /// (then the block is read point by point).
     pub(super) fn weigh_block(&self, cols: &mut Columns, m: usize) -> bool {
         let col = |k: usize| k * BLOCK..k * BLOCK + m;
         let consequents = self.program.all_consequents();
@@ -60,7 +60,6 @@ impl Engine {
             rule2,
             listed,
             readings,
-            per_point,
             ..
         } = cols;
         for (o, out) in self.outputs.iter().enumerate() {
@@ -70,27 +69,6 @@ impl Engine {
             let Reader::Weighted { weighting, values } = &out.reader else {
                 return false;
             };
-            let formula = values.iter().any(|v| ColumnValue::of(v).is_none());
-            if let Some(f) = per_point.get_mut(o) {
-                *f = formula;
-            }
-            if formula {
-                // Only whether an activation of it is listed (`fired`), under fuzzylite 6.0.
-                let listed = &mut listed[col(o)];
-                listed.fill(false);
-                if self.fuzzylite6 {
-                    for (k, _) in consequents
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, c)| c.0 as usize == o)
-                    {
-                        for (f, a) in listed.iter_mut().zip(&acts[col(k)]) {
-                            *f |= !a.is_nan();
-                        }
-                    }
-                }
-                continue;
-            }
             let mut sums = Sums {
                 sw: &mut rule[..m],
                 swz: &mut rule2[..m],
@@ -106,6 +84,13 @@ impl Engine {
                     if to as usize != o {
                         continue;
                     }
+                    if out.weighs_a_formula {
+                        // Read at each point: here only whether it is listed (`fired`).
+                        for (f, &w) in sums.any.iter_mut().zip(&acts[col(k)]) {
+                            *f |= !w.is_nan();
+                        }
+                        continue;
+                    }
                     let t = t as usize;
                     let (Some(v), Some(term)) = (values.get(t), out.terms.get(t)) else {
                         return false;
@@ -116,7 +101,7 @@ impl Engine {
                     let in_list = |w: f64| !w.is_nan();
                     self.add_term(v, term, range, (&acts[col(k)], in_list), xs, &mut sums);
                 }
-            } else {
+            } else if !out.weighs_a_formula {
                 // `weighted::value`: the output's terms with a positive cut, in order.
                 for (t, term) in out.terms.iter().enumerate() {
                     let Some(v) = values.get(t).and_then(ColumnValue::of) else {
@@ -125,6 +110,9 @@ impl Engine {
                     let ws = &cuts[col(out.cut_offset + t)];
                     self.add_term(v, term, range, (ws, |w: f64| w > 0.0), xs, &mut sums);
                 }
+            }
+            if out.weighs_a_formula {
+                continue;
             }
             for (r, ((&a, &sw), &swz)) in readings[col(o)]
                 .iter_mut()
@@ -159,7 +147,7 @@ impl Engine {
                 s,
                 |o, _| fired(&self.outputs[o], o, p, cols),
                 |o, s| {
-                    if PER_POINT && cols.per_point[o] {
+                    if PER_POINT && self.outputs[o].weighs_a_formula {
                         self.weighted_at(o, p, cols, s)
                     } else {
                         cols.readings[o * BLOCK + p]
