@@ -216,6 +216,21 @@ impl SNorm {
         });
     }
 
+    /// `acc[i] = S(acc[i], T(a, xs[i]))` within `eps` for every `i`, both norms chosen once
+    /// for the slice: an activated term (`a` its activation, `xs` the term on a grid, `T` the
+    /// implication) aggregated into a set in one pass, the same operations as
+    /// [`TNorm::apply_slice`] then [`SNorm::accumulate_slice`].
+    #[inline]
+    pub fn accumulate_implied(self, t: TNorm, a: f64, acc: &mut [f64], xs: &[f64], eps: f64) {
+        each_snorm!(self, |s| {
+            each_tnorm!(t, |t| {
+                for (v, &b) in acc.iter_mut().zip(xs) {
+                    *v = s.apply_within(*v, t.apply_within(a, b, eps), eps);
+                }
+            })
+        });
+    }
+
     /// `S(a, b)` with fuzzylite's comparisons (see [`TNorm::apply_within`]).
     #[inline]
     pub fn apply_within(self, a: f64, b: f64, eps: f64) -> f64 {

@@ -8,6 +8,7 @@
 //! [`equal_width`] does so in linear time for Gaussians of one width, [`grid`] sums a walked set
 //! on an integration grid from running sums, and [`quadrature`] integrates any other set.
 
+pub(crate) mod cells;
 pub(crate) mod envelope;
 pub(crate) mod equal_width;
 pub(crate) mod grid;
@@ -152,18 +153,11 @@ impl AggregatedSet<'_> {
                 acts,
                 aggregation,
             } => {
-                // The implication, then the aggregation, each over a block of the grid with its
-                // norm chosen once (the same operations per point as one loop of both).
-                const BLOCK: usize = 64;
-                let mut shaped = [0.0; BLOCK];
+                // The implication and the aggregation in one pass, both norms chosen once.
                 for &(o, t, a) in acts {
                     if o == output {
                         let row = row(t as usize);
-                        for (e, row) in e.chunks_mut(BLOCK).zip(row.chunks(BLOCK)) {
-                            let shaped = &mut shaped[..row.len()];
-                            self.implication.apply_slice(a, row, shaped, self.tolerance);
-                            aggregation.accumulate_slice(e, shaped, self.tolerance);
-                        }
+                        aggregation.accumulate_implied(self.implication, a, e, row, self.tolerance);
                     }
                 }
             }

@@ -3,6 +3,7 @@
 //! walk's tables, the sampled grid) or weighted term values (Takagi-Sugeno).
 
 use super::validate::{param, refuse_consequents};
+use crate::aggregate::cells::{CellNorm, Cells};
 use crate::aggregate::envelope::Implication;
 use crate::aggregate::equal_width::EqualWidth;
 use crate::aggregate::grid::Grid;
@@ -77,6 +78,10 @@ pub(super) struct SetReader {
     pub lazy_cuts: bool,
     /// The terms sampled on the integration grid.
     pub grid: Option<Grid>,
+    /// A centroid on a grid under max aggregation and min or product implication, which no
+    /// equal-width walk reads, where summing it cell by cell costs less than walking the
+    /// envelope (or the envelope cannot be walked): `aggregate::cells`.
+    pub cells: Option<Cells>,
 }
 
 impl Output {
@@ -251,6 +256,21 @@ impl SetReader {
         } else {
             None
         };
+        let cells = match (reading, d.integration, &grid) {
+            (
+                SetReading::Centroid,
+                Integration::Midpoint { .. }
+                | Integration::Trapezoid { .. }
+                | Integration::Samples { .. },
+                Some(g),
+            ) if per_term && equal_width.is_none() => {
+                let walked = segments
+                    .as_ref()
+                    .map(|s| s.iter().map(|t| t.len).sum::<usize>());
+                CellNorm::of(implication).and_then(|norm| Cells::new(g, terms.len(), norm, walked))
+            }
+            _ => None,
+        };
         Ok(SetReader {
             reading,
             integration: d.integration,
@@ -259,6 +279,7 @@ impl SetReader {
             equal_width,
             lazy_cuts: false,
             grid,
+            cells,
         })
     }
 }
