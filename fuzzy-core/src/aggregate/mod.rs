@@ -138,14 +138,23 @@ impl AggregatedSet<'_> {
     /// The set on the whole grid, into `e` (one pass over the grid per activation).
     pub fn fill_grid(&self, g: &Grid, e: &mut [f64]) {
         let n = g.n;
-        e.fill(0.0);
         let row = |k: usize| &g.tab[k * n..(k + 1) * n];
         match self.activated {
             Activated::PerTerm(cuts) => {
+                // The first active term writes the set (max with 0), the others fold into it.
+                let mut empty = true;
                 for (k, &c) in cuts.iter().enumerate() {
                     if c > 0.0 {
-                        max_of_shaped(e, row(k), c, self.implication, self.tolerance);
+                        if empty {
+                            max_of_shaped::<true>(e, row(k), c, self.implication, self.tolerance);
+                        } else {
+                            max_of_shaped::<false>(e, row(k), c, self.implication, self.tolerance);
+                        }
+                        empty = false;
                     }
+                }
+                if empty {
+                    e.fill(0.0);
                 }
             }
             Activated::Each {
@@ -153,6 +162,7 @@ impl AggregatedSet<'_> {
                 acts,
                 aggregation,
             } => {
+                e.fill(0.0);
                 // The implication and the aggregation in one pass, both norms chosen once.
                 for &(o, t, a) in acts {
                     if o == output {
@@ -195,23 +205,31 @@ impl AggregatedSet<'_> {
     }
 }
 
-/// `e = max(e, T(c, row))`, point by point, with the usual t-norms' loops written out.
+/// `e = max(e, T(c, row))`, point by point, with the usual t-norms' loops written out; with
+/// `FIRST`, `e = max(0, T(c, row))` (the set so far is empty: `e` is not read).
 #[inline]
-fn max_of_shaped(e: &mut [f64], row: &[f64], c: f64, implication: TNorm, tolerance: f64) {
+fn max_of_shaped<const FIRST: bool>(
+    e: &mut [f64],
+    row: &[f64],
+    c: f64,
+    implication: TNorm,
+    tolerance: f64,
+) {
+    let before = |v: f64| if FIRST { 0.0 } else { v };
     match implication {
         TNorm::Minimum => {
             for (v, &m) in e.iter_mut().zip(row) {
-                *v = fmax(*v, fmin(c, m));
+                *v = fmax(before(*v), fmin(c, m));
             }
         }
         TNorm::Product => {
             for (v, &m) in e.iter_mut().zip(row) {
-                *v = fmax(*v, c * m);
+                *v = fmax(before(*v), c * m);
             }
         }
         t => {
             for (v, &m) in e.iter_mut().zip(row) {
-                *v = fmax(*v, t.apply_within(c, m, tolerance));
+                *v = fmax(before(*v), t.apply_within(c, m, tolerance));
             }
         }
     }
