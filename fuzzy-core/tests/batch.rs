@@ -62,7 +62,7 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
     };
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 18);
-    let (mut checked, mut weighed) = (0, 0);
+    let (mut checked, mut weighed, mut hybrid, mut cells) = (0, 0, 0, 0);
     for name in &names {
         let rows = fld::read_file(dir.join(format!("{name}.fld")))
             .unwrap()
@@ -85,13 +85,25 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
                     .unwrap_or_else(|e| panic!("{name}.{format} {semantics:?}: {e}"));
                 checked += 1;
                 weighed += usize::from(engine.batch_weighs_by_columns());
+                hybrid += usize::from(engine.batch_weighs_some_by_columns());
+                cells += usize::from((0..engine.output_count()).any(|o| engine.sums_cells(o)));
             }
         }
     }
-    eprintln!("{checked} engines checked, {weighed} of them weighed by columns");
+    eprintln!(
+        "{checked} engines checked, {weighed} of them weighed by columns, {hybrid} in part, \
+         {cells} with an output summed cell by cell"
+    );
     assert!(checked >= 100, "{checked} engines checked");
     // The Takagi-Sugeno and Tsukamoto engines (8, in 3 formats and 3 semantics).
     assert!(weighed >= 60, "only {weighed} engines weighed by columns");
+    // The two hybrids; the grids that cost less cell by cell (hybrid tipper, AllTerms,
+    // SimpleDimmer and its chained and inverse variants) under the two grid semantics.
+    assert!(
+        hybrid >= 8,
+        "only {hybrid} engines weighed by columns in part"
+    );
+    assert!(cells >= 20, "only {cells} engines summed cell by cell");
 }
 
 #[test]
@@ -278,6 +290,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 600);
     let (mut checked, mut by_blocks, mut checked_or_refused, mut weighed) = (0, 0, 0, 0);
+    let (mut hybrid, mut cells) = (0, 0);
     for name in &names {
         let text = std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap();
         let rows: Vec<Vec<f64>> = text
@@ -306,10 +319,13 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
             checked += 1;
             by_blocks += usize::from(engine.batch_runs_by_blocks());
             weighed += usize::from(engine.batch_weighs_by_columns());
+            hybrid += usize::from(engine.batch_weighs_some_by_columns());
+            cells += usize::from((0..engine.output_count()).any(|o| engine.sums_cells(o)));
         }
     }
     eprintln!(
-        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns"
+        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns, \
+         {hybrid} in part, {cells} with an output summed cell by cell"
     );
     assert!(weighed >= 20, "only {weighed} engines weighed by columns");
     assert!(checked >= 500, "{checked} engines checked");
@@ -423,6 +439,13 @@ fn batch_is_evaluate_bit_for_bit_on_every_weighted_output_option() {
             with != without,
             "{semantics:?}: lock-previous changed nothing"
         );
+        // A hybrid: the set output enabled beside them, read point by point, the weighted
+        // ones still from the columns (but the formula's).
+        let mut hybrid = spec.clone();
+        hybrid.outputs[5].enabled = true;
+        let hybrid = Engine::new(hybrid).unwrap();
+        assert!(hybrid.batch_weighs_some_by_columns(), "{semantics:?}");
+        same_bits(&hybrid, &rows).unwrap_or_else(|e| panic!("{semantics:?}, hybrid: {e}"));
     }
     assert_eq!(built, 5, "every semantics builds the engine");
 }

@@ -125,6 +125,24 @@ impl Engine {
         self.plan.weighs_by_columns
     }
 
+    /// Whether [`Engine::evaluate_batch`], running this engine by blocks, reads some of its
+    /// outputs from the block's columns and the others point by point: a hybrid engine, its
+    /// weighted outputs without a formula term summed over the whole block. The same
+    /// numbers, bit for bit.
+    pub fn batch_weighs_some_by_columns(&self) -> bool {
+        self.plan.weighs_some_by_columns
+    }
+
+    /// Whether output `o`'s centroid is summed cell by cell over its grid rather than by
+    /// walking the envelope of its terms (chosen when the engine is built, by what each would
+    /// cost; the same either way but for rounding, and the same in `evaluate` and a batch).
+    pub fn sums_cells(&self, o: usize) -> bool {
+        self.outputs
+            .get(o)
+            .and_then(|out| out.set_reader())
+            .is_some_and(|r| r.cells.is_some())
+    }
+
     /// Whether every evaluation's numbers are independent of the evaluations before it: no
     /// output with lock-previous, and no formula term (which may name an output's last value).
     /// Then a batch may be split anywhere and give the same numbers.

@@ -8,7 +8,8 @@
 //! each consequent's update in the rule base's order), only interleaved with other points. The
 //! outputs are then read point by point by the same defuzzification, from the point's cuts and
 //! activated terms gathered out of the columns; or, when every output is weighted, from sums
-//! taken over the columns (`engine::weighted_columns`).
+//! taken over the columns (`engine::weighted_columns`), as a hybrid engine's weighted outputs
+//! are too, its others read point by point.
 //!
 //! A rule base runs by blocks when its activation method is `general` (the others look at
 //! every rule of a point before firing any; `Plan::by_blocks`), the all-Gaussian path
@@ -18,6 +19,7 @@
 //! point by point.
 
 use super::batch::write_point;
+use super::weighted_columns::weighs_by_columns_alone;
 use super::{Engine, Scratch};
 use crate::error::Result;
 use crate::math::{fmax, fmin};
@@ -58,6 +60,8 @@ pub(super) struct Columns {
     /// (`engine::weighted_columns`).
     pub(super) readings: Vec<Option<f64>>,
     pub(super) listed: Vec<bool>,
+    /// Per output, whether its `readings` are the block's (`Plan::weighs_some_by_columns`).
+    pub(super) weighed: Vec<bool>,
 }
 
 impl Columns {
@@ -81,6 +85,7 @@ impl Columns {
             stack: vec![0.0; (max_stack + 1) * BLOCK],
             readings: vec![None; n_outputs * BLOCK],
             listed: vec![false; n_outputs * BLOCK],
+            weighed: vec![false; n_outputs],
         }
     }
 }
@@ -347,7 +352,8 @@ impl Engine {
 
     /// Each point's outputs: weighted by columns where the outputs allow it
     /// (`Plan::weighs_by_columns`), else read by `Engine::defuzzify` from the point's inputs,
-    /// cuts and activated terms gathered out of the columns.
+    /// cuts and activated terms gathered out of the columns, a hybrid engine's weighted outputs
+    /// from the block's columns all the same (`Plan::weighs_some_by_columns`).
     fn read_block(
         &self,
         outputs: &mut [&mut [f64]],
@@ -362,6 +368,11 @@ impl Engine {
             } else {
                 self.read_weighed_block::<false>(outputs, (start, m), values, cols, s)
             };
+        }
+        if self.plan.weighs_some_by_columns {
+            for (o, out) in self.outputs.iter().enumerate() {
+                cols.weighed[o] = weighs_by_columns_alone(out) && self.weigh_output(o, cols, m);
+            }
         }
         let consequents = self.program.all_consequents();
         for p in 0..m {
@@ -384,7 +395,23 @@ impl Engine {
                     s.acts.push((o, t, a));
                 }
             }
-            let evaluated = self.defuzzify(values, s);
+            let evaluated = if self.plan.weighs_some_by_columns {
+                // A hybrid engine: its weighted outputs read what `weigh_output` left.
+                self.defuzzify_from(
+                    values,
+                    s,
+                    |o, s| self.fired(o, s),
+                    |o, s| {
+                        if cols.weighed[o] {
+                            cols.readings[o * BLOCK + p]
+                        } else {
+                            self.read(o, s)
+                        }
+                    },
+                )
+            } else {
+                self.defuzzify(values, s)
+            };
             write_point(evaluated, start + p, values, outputs)?;
         }
         Ok(())

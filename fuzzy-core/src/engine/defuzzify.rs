@@ -139,7 +139,7 @@ impl Engine {
     }
 
     /// Whether any rule fired into output `o` (fuzzylite's non-empty fuzzy output).
-    fn fired(&self, o: usize, s: &Scratch) -> bool {
+    pub(super) fn fired(&self, o: usize, s: &Scratch) -> bool {
         let out = &self.outputs[o];
         let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
         if let Reader::Set(r) = &out.reader {
@@ -218,7 +218,7 @@ impl Engine {
     }
 
     /// Output `o`'s value, `None` when no rule fired or the set has no value (an empty set).
-    fn read(&self, o: usize, s: &mut Scratch) -> Option<f64> {
+    pub(super) fn read(&self, o: usize, s: &mut Scratch) -> Option<f64> {
         let out = &self.outputs[o];
         let cut_range = out.cut_offset..out.cut_offset + out.terms.len();
         let r = match &out.reader {

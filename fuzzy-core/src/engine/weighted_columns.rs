@@ -30,6 +30,12 @@ pub(super) fn weighs_by_columns(outputs: &[Output]) -> bool {
         })
 }
 
+/// Whether an output is read from a block's columns whatever the other outputs are: enabled,
+/// weighted, and without a formula term (which may read them).
+pub(super) fn weighs_by_columns_alone(out: &Output) -> bool {
+    out.enabled && matches!(out.reader, Reader::Weighted { .. }) && !out.weighs_a_formula
+}
+
 /// Whether a rule fired into output `o` at point `p` of the block (`Engine::fired`, which
 /// fuzzylite 6.0's options read): an activation of it listed, or a cut raised.
 pub(super) fn fired(out: &Output, o: usize, p: usize, cols: &Columns) -> bool {
@@ -50,6 +56,17 @@ impl Engine {
     /// (read at each point instead), only the latter. `false` if an output is not weighted
     /// (then the block is read point by point).
     pub(super) fn weigh_block(&self, cols: &mut Columns, m: usize) -> bool {
+        self.outputs
+            .iter()
+            .enumerate()
+            .filter(|(_, out)| out.enabled)
+            .all(|(o, _)| self.weigh_output(o, cols, m))
+    }
+
+    /// Output `o`'s reading and whether a rule fired into it at each of the block's `m` points,
+    /// as `weigh_block` takes them: `false` if it is not weighted (nothing is written), or
+    /// not by columns (a formula output: only whether a rule fired).
+    pub(super) fn weigh_output(&self, o: usize, cols: &mut Columns, m: usize) -> bool {
         let col = |k: usize| k * BLOCK..k * BLOCK + m;
         let consequents = self.program.all_consequents();
         let Columns {
@@ -62,64 +79,60 @@ impl Engine {
             readings,
             ..
         } = cols;
-        for (o, out) in self.outputs.iter().enumerate() {
-            if !out.enabled {
-                continue;
-            }
-            let Reader::Weighted { weighting, values } = &out.reader else {
-                return false;
-            };
-            let mut sums = Sums {
-                sw: &mut rule[..m],
-                swz: &mut rule2[..m],
-                any: &mut listed[col(o)],
-            };
-            sums.sw.fill(0.0);
-            sums.swz.fill(0.0);
-            sums.any.fill(false);
-            let range = (out.lo, out.hi);
-            if self.fuzzylite6 {
-                // `weighted::value_per_rule`: every activation listed, in the rule base's order.
-                for (k, &(to, t)) in consequents.iter().enumerate() {
-                    if to as usize != o {
-                        continue;
-                    }
-                    if out.weighs_a_formula {
-                        // Read at each point: here only whether it is listed (`fired`).
-                        for (f, &w) in sums.any.iter_mut().zip(&acts[col(k)]) {
-                            *f |= !w.is_nan();
-                        }
-                        continue;
-                    }
-                    let t = t as usize;
-                    let (Some(v), Some(term)) = (values.get(t), out.terms.get(t)) else {
-                        return false;
-                    };
-                    let Some(v) = ColumnValue::of(v) else {
-                        return false;
-                    };
-                    let in_list = |w: f64| !w.is_nan();
-                    self.add_term(v, term, range, (&acts[col(k)], in_list), xs, &mut sums);
+        let out = &self.outputs[o];
+        let Reader::Weighted { weighting, values } = &out.reader else {
+            return false;
+        };
+        let mut sums = Sums {
+            sw: &mut rule[..m],
+            swz: &mut rule2[..m],
+            any: &mut listed[col(o)],
+        };
+        sums.sw.fill(0.0);
+        sums.swz.fill(0.0);
+        sums.any.fill(false);
+        let range = (out.lo, out.hi);
+        if self.fuzzylite6 {
+            // `weighted::value_per_rule`: every activation listed, in the rule base's order.
+            for (k, &(to, t)) in consequents.iter().enumerate() {
+                if to as usize != o {
+                    continue;
                 }
-            } else if !out.weighs_a_formula {
-                // `weighted::value`: the output's terms with a positive cut, in order.
-                for (t, term) in out.terms.iter().enumerate() {
-                    let Some(v) = values.get(t).and_then(ColumnValue::of) else {
-                        return false;
-                    };
-                    let ws = &cuts[col(out.cut_offset + t)];
-                    self.add_term(v, term, range, (ws, |w: f64| w > 0.0), xs, &mut sums);
+                if out.weighs_a_formula {
+                    // Read at each point: here only whether it is listed (`fired`).
+                    for (f, &w) in sums.any.iter_mut().zip(&acts[col(k)]) {
+                        *f |= !w.is_nan();
+                    }
+                    continue;
                 }
+                let t = t as usize;
+                let (Some(v), Some(term)) = (values.get(t), out.terms.get(t)) else {
+                    return false;
+                };
+                let Some(v) = ColumnValue::of(v) else {
+                    return false;
+                };
+                let in_list = |w: f64| !w.is_nan();
+                self.add_term(v, term, range, (&acts[col(k)], in_list), xs, &mut sums);
             }
-            if out.weighs_a_formula {
-                continue;
+        } else if !out.weighs_a_formula {
+            // `weighted::value`: the output's terms with a positive cut, in order.
+            for (t, term) in out.terms.iter().enumerate() {
+                let Some(v) = values.get(t).and_then(ColumnValue::of) else {
+                    return false;
+                };
+                let ws = &cuts[col(out.cut_offset + t)];
+                self.add_term(v, term, range, (ws, |w: f64| w > 0.0), xs, &mut sums);
             }
-            for (r, ((&a, &sw), &swz)) in readings[col(o)]
-                .iter_mut()
-                .zip(sums.any.iter().zip(sums.sw.iter()).zip(sums.swz.iter()))
-            {
-                *r = self.weighted_reading(weighted_from_sums(*weighting, a, sw, swz));
-            }
+        }
+        if out.weighs_a_formula {
+            return true;
+        }
+        for (r, ((&a, &sw), &swz)) in readings[col(o)]
+            .iter_mut()
+            .zip(sums.any.iter().zip(sums.sw.iter()).zip(sums.swz.iter()))
+        {
+            *r = self.weighted_reading(weighted_from_sums(*weighting, a, sw, swz));
         }
         true
     }
