@@ -103,12 +103,20 @@ fn check(spec: &EngineSpec, x: &[f64]) -> std::result::Result<(), TestCaseError>
         let (mut up, mut down) = (p.clone(), p.clone());
         up[i] += h;
         down[i] -= h;
-        let numeric = (eval(&selection.apply(spec, &up).unwrap(), x)
-            - eval(&selection.apply(spec, &down).unwrap(), x))
-            / (2.0 * h);
+        let (f_up, f_down) = (
+            eval(&selection.apply(spec, &up).unwrap(), x),
+            eval(&selection.apply(spec, &down).unwrap(), x),
+        );
+        let numeric = (f_up - f_down) / (2.0 * h);
+        let close = |d: f64, rel: f64| {
+            (d - grad[i]).abs() <= rel * grad[i].abs() + 1e-8 * largest.max(1e-3)
+        };
+        // At a kink (the point on a term's corner, which a parameter moves), the exact
+        // gradient is the derivative on one side of it, and the central difference their mean.
+        let one_sided = [(f_up - y) / h, (y - f_down) / h];
         prop_assert!(
-            (numeric - grad[i]).abs() <= 1e-6 * grad[i].abs() + 1e-8 * largest.max(1e-3),
-            "{} at {x:?}: central differences {numeric}, exact {}",
+            close(numeric, 1e-6) || one_sided.iter().any(|&d| close(d, 1e-4)),
+            "{} at {x:?}: central differences {numeric}, one-sided {one_sided:?}, exact {}",
             selection.parameters[i].path,
             grad[i]
         );
