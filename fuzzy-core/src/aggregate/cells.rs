@@ -13,7 +13,7 @@
 //! `max(e, T(c, +0))` is `e` for any `e >= +0` but for the sign of a zero, which no sum sees.
 
 use super::grid::Grid;
-use crate::math::{fmax, fmin};
+use super::max_of_shaped;
 use crate::norm::TNorm;
 use alloc::vec::Vec;
 
@@ -30,82 +30,34 @@ const PER_CELL: usize = 4;
 const ONCE: usize = 250;
 const PER_SEGMENT: usize = 150;
 
-/// The implications the cells apply (a term is `T(c, mu)` under it).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CellNorm {
-    /// `min(c, mu)`.
-    Minimum,
-    /// `c mu`.
-    Product,
+/// An output's terms on its grid, cell by cell.
+#[derive(Clone, Debug)]
+pub struct Cells {
+    /// Minimum or product (`max(e, T(c, +0)) = e` holds for both).
+    implication: TNorm,
+    /// Per term, the cells from its first to its last that is not `+0`, and the term's
+    /// degrees on them (empty when it is `+0` everywhere).
+    bands: Vec<(usize, Vec<f64>)>,
 }
 
-impl CellNorm {
-    /// The cells' form of `t`, if they have one.
-    pub fn of(t: TNorm) -> Option<CellNorm> {
-        match t {
-            TNorm::Minimum => Some(CellNorm::Minimum),
-            TNorm::Product => Some(CellNorm::Product),
+impl Cells {
+    /// The cells of grid `g` (of `terms` terms) under min or product `implication`, when they
+    /// cost less than walking the envelope of terms made of `segments` elementary segments in
+    /// all (`None`: the envelope cannot be walked) and every tabulated degree is finite.
+    pub fn new(
+        g: &Grid,
+        terms: usize,
+        implication: TNorm,
+        segments: Option<usize>,
+    ) -> Option<Cells> {
+        match implication {
+            TNorm::Minimum | TNorm::Product => {}
             TNorm::BoundedDifference
             | TNorm::DrasticProduct
             | TNorm::EinsteinProduct
             | TNorm::HamacherProduct
-            | TNorm::NilpotentMinimum => None,
+            | TNorm::NilpotentMinimum => return None,
         }
-    }
-}
-
-/// A cell's shaping of a term, chosen once per output (monomorphised: no test per cell).
-trait Shape {
-    fn apply(c: f64, mu: f64) -> f64;
-}
-
-struct Min;
-struct Prod;
-
-impl Shape for Min {
-    #[inline(always)]
-    fn apply(c: f64, mu: f64) -> f64 {
-        fmin(c, mu)
-    }
-}
-
-impl Shape for Prod {
-    #[inline(always)]
-    fn apply(c: f64, mu: f64) -> f64 {
-        c * mu
-    }
-}
-
-/// One point's sums over the cells: `sum e_i`, `sum x_i e_i`, and the set at the first and
-/// last cell (the trapezoid rule halves them).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CellSums {
-    /// `sum e_i`.
-    pub m0: f64,
-    /// `sum x_i e_i`.
-    pub m1: f64,
-    /// `e_0`.
-    pub first: f64,
-    /// `e_{n-1}`.
-    pub last: f64,
-}
-
-/// An output's terms on its grid, cell by cell.
-#[derive(Clone, Debug)]
-pub struct Cells {
-    norm: CellNorm,
-    /// Per term, the cells from its first to its last that is not `+0`, and the term's
-    /// degrees on them (empty when it is `+0` everywhere).
-    bands: Vec<(usize, Vec<f64>)>,
-    /// The grid's abscissae.
-    xs: Vec<f64>,
-}
-
-impl Cells {
-    /// The cells of grid `g` (of `terms` terms) under `norm`, when they cost less than
-    /// walking the envelope of terms made of `segments` elementary segments in all (`None`:
-    /// the envelope cannot be walked) and every tabulated degree is finite.
-    pub fn new(g: &Grid, terms: usize, norm: CellNorm, segments: Option<usize>) -> Option<Cells> {
         let n = g.n;
         if n == 0 || g.tab.len() != n * terms || g.tab.iter().any(|m| !m.is_finite()) {
             return None;
@@ -129,51 +81,32 @@ impl Cells {
         if segments.is_some_and(|s| cost >= PER_SEGMENT * s) {
             return None;
         }
-        Some(Cells {
-            norm,
-            bands,
-            xs: g.xs[..n].to_vec(),
-        })
+        Some(Cells { implication, bands })
     }
 
-    /// The first and last cell's abscissae.
-    pub fn ends(&self) -> (f64, f64) {
-        (
-            self.xs.first().copied().unwrap_or(f64::NAN),
-            self.xs.last().copied().unwrap_or(f64::NAN),
-        )
-    }
-
-    /// One point's sums from its `cuts` (one per term; a term is activated when its cut is
-    /// positive), the set at each cell into `e` (at least one per cell).
-    pub fn point(&self, cuts: &[f64], e: &mut [f64]) -> CellSums {
-        match self.norm {
-            CellNorm::Minimum => self.sums::<Min>(cuts, e),
-            CellNorm::Product => self.sums::<Prod>(cuts, e),
-        }
-    }
-
-    #[inline(always)]
-    fn sums<S: Shape>(&self, cuts: &[f64], e: &mut [f64]) -> CellSums {
-        let n = self.xs.len();
-        let Some(e) = e.get_mut(..n) else {
-            return CellSums::default();
+    /// One point's `(sum e_i, sum x_i e_i)` from its `cuts` (one per term; a term is activated
+    /// when its cut is positive) on the grid `xs` the cells were made from, the set at each
+    /// cell into `e` (at least one per cell).
+    pub fn point(&self, cuts: &[f64], xs: &[f64], e: &mut [f64]) -> (f64, f64) {
+        let Some(e) = e.get_mut(..xs.len()) else {
+            return (0.0, 0.0);
         };
         e.fill(0.0);
         for (&c, (start, band)) in cuts.iter().zip(&self.bands) {
-            if !(c > 0.0) {
-                continue;
-            }
-            for (e, &mu) in e.iter_mut().skip(*start).zip(band) {
-                *e = fmax(*e, S::apply(c, mu));
+            if c > 0.0 {
+                if let Some(e) = e.get_mut(*start..start + band.len()) {
+                    // (No tolerance: min and product compare nothing.)
+                    max_of_shaped::<false>(e, band, c, self.implication, 0.0);
+                }
             }
         }
-        lane_sums(e, &self.xs)
+        lane_sums(e, xs)
     }
 }
 
-/// The sums of a set `e` on the grid `xs` (as many), cell `i` into pair `i % LANES`.
-pub fn lane_sums(e: &[f64], xs: &[f64]) -> CellSums {
+/// `(sum e_i, sum x_i e_i)` of a set `e` on the grid `xs` (as many), cell `i` into pair
+/// `i % LANES`.
+pub fn lane_sums(e: &[f64], xs: &[f64]) -> (f64, f64) {
     let n = e.len().min(xs.len());
     let (e, xs) = (&e[..n], &xs[..n]);
     let mut s0 = [0.0; LANES];
@@ -194,12 +127,10 @@ pub fn lane_sums(e: &[f64], xs: &[f64]) -> CellSums {
         s0[lane] += e;
         s1[lane] += e * x;
     }
-    CellSums {
-        m0: (s0[0] + s0[1]) + (s0[2] + s0[3]),
-        m1: (s1[0] + s1[1]) + (s1[2] + s1[3]),
-        first: e.first().copied().unwrap_or(0.0),
-        last: e.last().copied().unwrap_or(0.0),
-    }
+    (
+        (s0[0] + s0[1]) + (s0[2] + s0[3]),
+        (s1[0] + s1[1]) + (s1[2] + s1[3]),
+    )
 }
 
 #[cfg(test)]
@@ -242,12 +173,8 @@ mod tests {
                 Integration::Midpoint { cells: n }
             };
             let g = Grid::new(integration, 0.0, 1.0, n, &terms, 0.0);
-            let (norm, implication) = if product {
-                (CellNorm::Product, TNorm::Product)
-            } else {
-                (CellNorm::Minimum, TNorm::Minimum)
-            };
-            let cells = Cells::new(&g, terms.len(), norm, None).expect("finite degrees");
+            let implication = if product { TNorm::Product } else { TNorm::Minimum };
+            let cells = Cells::new(&g, terms.len(), implication, None).expect("finite degrees");
             let cuts = &cuts[..terms.len()];
             let set = AggregatedSet {
                 terms: &terms,
@@ -258,10 +185,12 @@ mod tests {
             let mut filled = vec![0.0; n];
             set.fill_grid(&g, &mut filled);
             let want = lane_sums(&filled, &g.xs);
-            let got = cells.point(cuts, &mut vec![f64::NAN; n]);
-            prop_assert_eq!(got.m0.to_bits(), want.m0.to_bits());
-            prop_assert_eq!(got.m1.to_bits(), want.m1.to_bits());
-            prop_assert!(got.first == want.first && got.last == want.last);
+            let mut e = vec![f64::NAN; n];
+            let got = cells.point(cuts, &g.xs, &mut e);
+            prop_assert_eq!(got.0.to_bits(), want.0.to_bits());
+            prop_assert_eq!(got.1.to_bits(), want.1.to_bits());
+            // The set itself, cell by cell (but for the sign of a zero).
+            prop_assert!(e.iter().zip(&filled).all(|(a, b)| a == b), "{e:?} {filled:?}");
         }
     }
 
@@ -270,8 +199,8 @@ mod tests {
     fn lane_sums_add_in_their_lanes() {
         let e = [1.0, 1e-17, 2.0, 3.0, 1e-17, 5.0];
         let xs = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-        let s = lane_sums(&e, &xs);
-        assert_eq!(s.m0, ((1.0 + 1e-17) + (1e-17 + 5.0)) + (2.0 + 3.0));
-        assert_eq!((s.first, s.last), (1.0, 5.0));
+        let (m0, m1) = lane_sums(&e, &xs);
+        assert_eq!(m0, ((1.0 + 1e-17) + (1e-17 + 5.0)) + (2.0 + 3.0));
+        assert_eq!(m1, ((1.0 + 5e-17) + (2e-17 + 30.0)) + (6.0 + 12.0));
     }
 }

@@ -208,7 +208,7 @@ impl AggregatedSet<'_> {
 /// `e = max(e, T(c, row))`, point by point, with the usual t-norms' loops written out; with
 /// `FIRST`, `e = max(0, T(c, row))` (the set so far is empty: `e` is not read).
 #[inline]
-fn max_of_shaped<const FIRST: bool>(
+pub(super) fn max_of_shaped<const FIRST: bool>(
     e: &mut [f64],
     row: &[f64],
     c: f64,

@@ -7,7 +7,7 @@
 
 use super::output::{Output, Reader, SetReader};
 use super::{Engine, Scratch};
-use crate::aggregate::cells::{CellSums, Cells, lane_sums};
+use crate::aggregate::cells::lane_sums;
 use crate::aggregate::envelope::{Envelope, MomentSum, Piece, PieceSink};
 use crate::aggregate::equal_width::{LOG_TINY, Levels};
 use crate::aggregate::grid::GridSum;
@@ -290,16 +290,15 @@ impl Engine {
                 | Integration::Trapezoid { .. }
                 | Integration::Samples { .. }),
             ) => {
-                if let Some(cells) = &r.cells {
-                    let sums = cells.point(cuts, buf);
-                    return self.set_reading(cells_centroid(integration, cells, sums));
-                }
                 let g = r.grid.as_ref()?;
                 let (mut m0, mut m1);
                 let sum = GridSum::new(g, out.lo, out.hi);
-                // Walk the envelope when the shapes allow it (constant cost in the grid size);
-                // else sum the tabulated grid.
-                if let Some(ew) = &r.equal_width {
+                // Cell by cell where that costs less (`SetReader::cells`); else walk the
+                // envelope when the shapes allow it (constant cost in the grid size); else sum
+                // the tabulated grid.
+                if let Some(cells) = &r.cells {
+                    (m0, m1) = cells.point(cuts, &g.xs, buf);
+                } else if let Some(ew) = &r.equal_width {
                     let mut sum = sum;
                     let levels = levels(r, cuts, lcuts);
                     ew.visible_terms(env, levels, range, |v| sum.term(v));
@@ -309,7 +308,7 @@ impl Engine {
                 } else {
                     let e = &mut buf[..g.n];
                     set.fill_grid(g, e);
-                    CellSums { m0, m1, .. } = lane_sums(e, &g.xs);
+                    (m0, m1) = lane_sums(e, &g.xs);
                 }
                 if integration.halves_the_ends() {
                     let n = g.n;
@@ -377,18 +376,6 @@ impl Engine {
     fn set_reading(&self, v: Option<f64>) -> Option<f64> {
         v.filter(|v| v.is_finite() || (self.fuzzylite && !v.is_nan()))
     }
-}
-
-/// The centroid from an output's sums over its cells: the trapezoid rule's ends halved.
-#[inline]
-fn cells_centroid(integration: Integration, cells: &Cells, s: CellSums) -> Option<f64> {
-    let (mut m0, mut m1) = (s.m0, s.m1);
-    if integration.halves_the_ends() {
-        let (x0, x1) = cells.ends();
-        m0 -= 0.5 * (s.first + s.last);
-        m1 -= 0.5 * (s.first * x0 + s.last * x1);
-    }
-    ratio(m1, m0)
 }
 
 impl Engine {

@@ -3,7 +3,7 @@
 //! walk's tables, the sampled grid) or weighted term values (Takagi-Sugeno).
 
 use super::validate::{param, refuse_consequents};
-use crate::aggregate::cells::{CellNorm, Cells};
+use crate::aggregate::cells::Cells;
 use crate::aggregate::envelope::Implication;
 use crate::aggregate::equal_width::EqualWidth;
 use crate::aggregate::grid::Grid;
@@ -267,7 +267,7 @@ impl SetReader {
                 let walked = segments
                     .as_ref()
                     .map(|s| s.iter().map(|t| t.len).sum::<usize>());
-                CellNorm::of(implication).and_then(|norm| Cells::new(g, terms.len(), norm, walked))
+                Cells::new(g, terms.len(), implication, walked)
             }
             _ => None,
         };
