@@ -496,6 +496,121 @@ impl Expression {
     pub fn eval(&self, value: &dyn Fn(usize) -> f64) -> f64 {
         eval(&self.root, value)
     }
+
+    /// How many columns of work space [`Expression::eval_columns`] needs (the right operands
+    /// waiting on the way down; a left-deep sum of many terms needs one).
+    pub fn work_columns(&self) -> usize {
+        work_columns(&self.root)
+    }
+
+    /// The value at each of `out.len()` points at once, into `out`: `column(i)` is
+    /// `variables()[i]`'s values (as long as `out`, or a constant). The same numbers as
+    /// [`Expression::eval`] at each point, bit for bit (each node's operation on each point's
+    /// operands), with the tree walked once for all the points. `work` holds the right
+    /// operands' columns, `out.len()` values for each of [`Expression::work_columns`]; where
+    /// it is shorter, the rest is evaluated point by point (the same numbers, slower).
+    pub fn eval_columns<'c>(
+        &self,
+        column: &dyn Fn(usize) -> Column<'c>,
+        out: &mut [f64],
+        work: &mut [f64],
+    ) {
+        eval_columns(&self.root, column, out, work);
+    }
+}
+
+/// A variable's values over the points of [`Expression::eval_columns`].
+#[derive(Clone, Copy, Debug)]
+pub enum Column<'a> {
+    /// One value per point.
+    Values(&'a [f64]),
+    /// The same value at every point.
+    Constant(f64),
+}
+
+impl Column<'_> {
+    /// The value at point `p` (NaN past the end, which `eval_columns` never asks).
+    #[inline]
+    fn at(self, p: usize) -> f64 {
+        match self {
+            Column::Values(v) => v.get(p).copied().unwrap_or(f64::NAN),
+            Column::Constant(c) => c,
+        }
+    }
+}
+
+fn work_columns(n: &Node) -> usize {
+    match n {
+        Node::Num(_) | Node::Var(_) => 0,
+        Node::Neg(a) | Node::Not(a) | Node::Call1(_, a) => work_columns(a),
+        Node::Bin(_, a, b) | Node::Call2(_, a, b) => work_columns(a).max(1 + work_columns(b)),
+    }
+}
+
+fn eval_columns<'c>(
+    n: &Node,
+    column: &dyn Fn(usize) -> Column<'c>,
+    out: &mut [f64],
+    work: &mut [f64],
+) {
+    match n {
+        Node::Num(v) => out.fill(*v),
+        Node::Var(i) => match column(*i as usize) {
+            Column::Values(v) => {
+                for (p, y) in out.iter_mut().enumerate() {
+                    *y = v.get(p).copied().unwrap_or(f64::NAN);
+                }
+            }
+            Column::Constant(c) => out.fill(c),
+        },
+        Node::Neg(a) => {
+            eval_columns(a, column, out, work);
+            for y in out.iter_mut() {
+                *y = -*y;
+            }
+        }
+        Node::Not(a) => {
+            eval_columns(a, column, out, work);
+            for y in out.iter_mut() {
+                *y = if *y == 0.0 { 1.0 } else { 0.0 };
+            }
+        }
+        Node::Call1(f, a) => {
+            eval_columns(a, column, out, work);
+            for y in out.iter_mut() {
+                *y = f.apply(*y);
+            }
+        }
+        Node::Bin(op, a, b) => {
+            binary_columns(n, (a, b), column, (out, work), |x, y| op.apply(x, y))
+        }
+        Node::Call2(f, a, b) => {
+            binary_columns(n, (a, b), column, (out, work), |x, y| f.apply(x, y))
+        }
+    }
+}
+
+/// A binary node `n` over columns: its left operand into `out`, its right into the first
+/// column of `work`, then `apply` point by point.
+fn binary_columns<'c>(
+    n: &Node,
+    (a, b): (&Node, &Node),
+    column: &dyn Fn(usize) -> Column<'c>,
+    (out, work): (&mut [f64], &mut [f64]),
+    apply: impl Fn(f64, f64) -> f64,
+) {
+    let Some((right, rest)) = work.split_at_mut_checked(out.len()) else {
+        // Too little work space: point by point.
+        for (p, y) in out.iter_mut().enumerate() {
+            *y = eval(n, &|i| column(i).at(p));
+        }
+        return;
+    };
+    eval_columns(a, column, out, rest);
+    eval_columns(b, column, right, rest);
+    for (y, &r) in out.iter_mut().zip(&*right) {
+        *y = apply(*y, r);
+    }
 }
 
 fn eval(n: &Node, value: &dyn Fn(usize) -> f64) -> f64 {
@@ -634,6 +749,65 @@ mod tests {
                 &[("outputFx", 0.25), ("trueFx", 1.0)]
             ),
             0.75
+        );
+    }
+
+    /// Over columns, each point's value is `eval`'s bit for bit, with enough work space or
+    /// too little (point by point then), constants and variables mixed.
+    #[test]
+    fn columns_are_eval_at_each_point() {
+        let texts = [
+            "sin(inputX)/inputX",
+            "fabs(outputFx-trueFx)",
+            "a - (b - (c - (a * b)))",
+            "pow(a, 2) + atan2(b, c) * -a % 0.7",
+            "!(a < b) or c >= 0.5 and hypot(a, c) != 1",
+            "((a + b) * (c - a)) / ((b + 1) * (a + 2)) ^ 2",
+            "3",
+            "x",
+        ];
+        let xs: Vec<Vec<f64>> = (0..3)
+            .map(|v| {
+                (0..37)
+                    .map(|p| match (v + p) % 11 {
+                        0 => 0.0,
+                        1 => f64::NAN,
+                        2 => -0.0,
+                        k => (k as f64 * 0.37 + v as f64).sin() * 3.0,
+                    })
+                    .collect()
+            })
+            .collect();
+        for text in texts {
+            let e = Expression::parse(text).unwrap();
+            // The first variable a constant, the others columns.
+            let column = |i: usize| match i {
+                0 if e.variables().len() > 2 => Column::Constant(0.25),
+                i => Column::Values(&xs[i % 3]),
+            };
+            let value = |i: usize, p: usize| match column(i) {
+                Column::Values(v) => v[p],
+                Column::Constant(c) => c,
+            };
+            for work in [e.work_columns(), 0] {
+                let mut out = vec![0.0; 37];
+                let mut space = vec![0.0; work * 37];
+                e.eval_columns(&column, &mut out, &mut space);
+                for (p, &y) in out.iter().enumerate() {
+                    let want = e.eval(&|i| value(i, p));
+                    assert_eq!(y.to_bits(), want.to_bits(), "{text} at {p}, {work} columns");
+                }
+            }
+        }
+        assert_eq!(
+            Expression::parse("a - (b - (c - d))")
+                .unwrap()
+                .work_columns(),
+            3
+        );
+        assert_eq!(
+            Expression::parse("a + b + c + d").unwrap().work_columns(),
+            1
         );
     }
 

@@ -63,6 +63,7 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 18);
     let (mut checked, mut weighed, mut hybrid, mut cells) = (0, 0, 0, 0);
+    let mut by_outputs = 0;
     for name in &names {
         let rows = fld::read_file(dir.join(format!("{name}.fld")))
             .unwrap()
@@ -85,18 +86,24 @@ fn batch_is_evaluate_bit_for_bit_on_fuzzylites_examples() {
                     .unwrap_or_else(|e| panic!("{name}.{format} {semantics:?}: {e}"));
                 checked += 1;
                 weighed += usize::from(engine.batch_weighs_by_columns());
+                by_outputs += usize::from(engine.batch_reads_by_outputs());
                 hybrid += usize::from(engine.batch_weighs_some_by_columns());
                 cells += usize::from((0..engine.output_count()).any(|o| engine.sums_cells(o)));
             }
         }
     }
     eprintln!(
-        "{checked} engines checked, {weighed} of them weighed by columns, {hybrid} in part, \
-         {cells} with an output summed cell by cell"
+        "{checked} engines checked, {weighed} of them weighed by columns ({by_outputs} read \
+         output by output), {hybrid} in part, {cells} with an output summed cell by cell"
     );
     assert!(checked >= 100, "{checked} engines checked");
     // The Takagi-Sugeno and Tsukamoto engines (8, in 3 formats and 3 semantics).
     assert!(weighed >= 60, "only {weighed} engines weighed by columns");
+    // All of them, approximation's formulas too (they read only the outputs before theirs).
+    assert!(
+        by_outputs >= 60,
+        "only {by_outputs} engines read output by output"
+    );
     // The two hybrids; the grids that cost less cell by cell (hybrid tipper, AllTerms,
     // SimpleDimmer and its chained and inverse variants) under the two grid semantics.
     assert!(
@@ -290,7 +297,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 600);
     let (mut checked, mut by_blocks, mut checked_or_refused, mut weighed) = (0, 0, 0, 0);
-    let (mut hybrid, mut cells) = (0, 0);
+    let (mut hybrid, mut cells, mut by_outputs) = (0, 0, 0);
     for name in &names {
         let text = std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap();
         let rows: Vec<Vec<f64>> = text
@@ -319,13 +326,15 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
             checked += 1;
             by_blocks += usize::from(engine.batch_runs_by_blocks());
             weighed += usize::from(engine.batch_weighs_by_columns());
+            by_outputs += usize::from(engine.batch_reads_by_outputs());
             hybrid += usize::from(engine.batch_weighs_some_by_columns());
             cells += usize::from((0..engine.output_count()).any(|o| engine.sums_cells(o)));
         }
     }
     eprintln!(
-        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns, \
-         {hybrid} in part, {cells} with an output summed cell by cell"
+        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns \
+         ({by_outputs} read output by output), {hybrid} in part, {cells} with an output summed \
+         cell by cell"
     );
     assert!(weighed >= 20, "only {weighed} engines weighed by columns");
     assert!(checked >= 500, "{checked} engines checked");
@@ -446,8 +455,123 @@ fn batch_is_evaluate_bit_for_bit_on_every_weighted_output_option() {
         let hybrid = Engine::new(hybrid).unwrap();
         assert!(hybrid.batch_weighs_some_by_columns(), "{semantics:?}");
         same_bits(&hybrid, &rows).unwrap_or_else(|e| panic!("{semantics:?}, hybrid: {e}"));
+        // Its formula reads an output after its own (`late`): read point by point. Reading
+        // only outputs before it, and the rule's activation, it is read by columns, output
+        // after output.
+        let has_formula = text.contains("sum + late * 0.5 + a");
+        assert_eq!(
+            engine.batch_reads_by_outputs(),
+            !has_formula,
+            "{semantics:?}"
+        );
+        if has_formula {
+            let mut in_order = fuzzy_core::io::yaml::parse(
+                &text.replace("sum + late * 0.5 + a", "sum * 0.5 + a / (1 + deg) - x * b"),
+            )
+            .unwrap();
+            in_order.use_semantics(semantics);
+            let in_order = Engine::new(in_order).unwrap();
+            assert!(in_order.batch_reads_by_outputs(), "{semantics:?}");
+            same_bits(&in_order, &rows).unwrap_or_else(|e| panic!("{semantics:?}, in order: {e}"));
+        }
     }
     assert_eq!(built, 5, "every semantics builds the engine");
+}
+
+/// Read output by output, a block where an output has no value (no rule fired, no default,
+/// the exact semantics) is read again point by point: the batch names the first such point,
+/// and leaves what the engine remembers as single evaluations leave it there (the next
+/// points, evaluated on, give the same numbers).
+#[test]
+fn an_output_without_a_value_inside_a_block_read_by_outputs() {
+    let engine = Engine::from_yaml_str(
+        r#"
+name: gaps
+inputs:
+  - name: a
+    range: [0, 1]
+    terms:
+      - { name: lo, type: trapezoid, a: -1, b: 0, c: 0.1, d: 0.4 }
+      - { name: hi, type: trapezoid, a: 0.6, b: 0.9, c: 1, d: 2 }
+  - name: b
+    range: [0, 1]
+    terms:
+      - { name: lo, type: trapezoid, a: -1, b: 0, c: 0.1, d: 0.4 }
+      - { name: hi, type: trapezoid, a: 0.6, b: 0.9, c: 1, d: 2 }
+outputs:
+  - name: held
+    range: [0, 1]
+    defuzzifier: weighted_average
+    lock_previous: true
+    terms:
+      - { name: c, type: constant, value: 0.2 }
+      - { name: l, type: linear, coefficients: [0.5, 0.3, 0.1] }
+  - name: bare
+    range: [0, 10]
+    defuzzifier: weighted_average
+    terms:
+      - { name: f, type: function, expression: "held * 2 + x - a" }
+rules:
+  text:
+    - if a is lo then held is c
+    - if a is hi then held is l
+    - if b is lo or b is hi then bare is f
+"#,
+    )
+    .unwrap();
+    assert!(engine.batch_reads_by_outputs());
+    // `held` keeps its last value where `a` is in the gap between its terms (at the start of
+    // a block, where the block read output by output has moved it on); `bare` has no value
+    // where `b` is (the 41st and 70th points).
+    let fires = |k: usize| (0.5 + 0.618_034 * k as f64) % 0.4 + 0.6 * (k % 2) as f64;
+    let rows: Vec<[f64; 2]> = (0..100)
+        .map(|k| {
+            let a = if [32, 41, 73].contains(&k) {
+                0.5
+            } else {
+                fires(k)
+            };
+            let b = if [40, 69].contains(&k) {
+                0.5
+            } else {
+                fires(k + 7)
+            };
+            [a, b]
+        })
+        .collect();
+    let (mut single, mut out) = (engine.scratch(), vec![0.0; 2]);
+    let mut batch = engine.scratch();
+    let mut start = 0;
+    for gap in [Some(40), Some(69), None] {
+        let inputs: Vec<Vec<f64>> = (0..2)
+            .map(|i| rows[start..].iter().map(|r| r[i]).collect())
+            .collect();
+        let inputs: Vec<&[f64]> = inputs.iter().map(Vec::as_slice).collect();
+        let mut columns = vec![vec![0.0; rows.len() - start]; 2];
+        let mut outputs: Vec<&mut [f64]> = columns.iter_mut().map(Vec::as_mut_slice).collect();
+        let result = engine.evaluate_batch(&inputs, &mut outputs, &mut batch);
+        let end = gap.map_or(rows.len(), |g| g + 1);
+        let mut first = None;
+        for (k, row) in rows.iter().enumerate().take(end).skip(start) {
+            match engine.evaluate(row, &mut out, &mut single) {
+                Ok(()) => {
+                    for o in 0..2 {
+                        assert_eq!(out[o].to_bits(), columns[o][k - start].to_bits(), "{k}");
+                    }
+                }
+                Err(e) => first = first.or(Some((k, e.to_string()))),
+            }
+        }
+        match (result, first) {
+            (Ok(()), None) => assert_eq!(gap, None),
+            (Err(fuzzy_core::Error::AtPoint { point, error }), Some(first)) => {
+                assert_eq!((point + start, error.to_string()), first);
+                assert_eq!(Some(first.0), gap);
+            }
+            other => panic!("{other:?}"),
+        }
+        start = end;
+    }
 }
 
 /// Output 1 (`sum`) at every row, one evaluation at a time.

@@ -32,6 +32,20 @@ pub(crate) enum TermValue {
     Inverse(Inverse),
 }
 
+impl TermValue {
+    /// The work columns its value needs over a block of points: a formula's
+    /// (`Expression::work_columns`), else none.
+    pub(crate) fn work_columns(&self) -> usize {
+        match self {
+            TermValue::Function { expression, .. } => expression.work_columns(),
+            TermValue::Constant(_)
+            | TermValue::Degree
+            | TermValue::Linear { .. }
+            | TermValue::Inverse(_) => 0,
+        }
+    }
+}
+
 /// A monotonic shape's inverse at height `h`, as fuzzylite 7's `Term::tsukamoto(y)`: exact, no
 /// clamping (a sigmoid reaches its height only at infinity).
 #[derive(Clone, Copy, Debug)]
@@ -354,28 +368,30 @@ pub(crate) fn linear_value(
         + constant
 }
 
-/// A term's value as a block of points reads it (`engine::weighted_columns`): every
-/// [`TermValue`] but a formula, which may read the outputs of the point being read.
+/// A term's value as a block of points reads it (`engine::weighted_columns`): a formula's
+/// names read the block's columns, where it may read only outputs already read at each point
+/// (`Plan::reads_by_outputs`).
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum ColumnValue<'a> {
     Constant(f64),
     Linear(&'a [f64], f64),
     Degree,
     Inverse(Inverse),
+    Formula(&'a Expression, &'a [Slot]),
 }
 
 impl<'a> ColumnValue<'a> {
-    /// The value as a block reads it, `None` for a formula.
-    pub(crate) fn of(value: &'a TermValue) -> Option<ColumnValue<'a>> {
+    /// The value as a block reads it.
+    pub(crate) fn of(value: &'a TermValue) -> ColumnValue<'a> {
         match value {
-            TermValue::Constant(c) => Some(ColumnValue::Constant(*c)),
+            TermValue::Constant(c) => ColumnValue::Constant(*c),
             TermValue::Linear {
                 coefficients,
                 constant,
-            } => Some(ColumnValue::Linear(coefficients, *constant)),
-            TermValue::Degree => Some(ColumnValue::Degree),
-            TermValue::Inverse(inverse) => Some(ColumnValue::Inverse(*inverse)),
-            TermValue::Function { .. } => None,
+            } => ColumnValue::Linear(coefficients, *constant),
+            TermValue::Degree => ColumnValue::Degree,
+            TermValue::Inverse(inverse) => ColumnValue::Inverse(*inverse),
+            TermValue::Function { expression, slots } => ColumnValue::Formula(expression, slots),
         }
     }
 }

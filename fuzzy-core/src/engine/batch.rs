@@ -125,6 +125,16 @@ impl Engine {
         self.plan.weighs_by_columns
     }
 
+    /// Whether [`Engine::evaluate_batch`], weighing this engine's outputs by columns, reads
+    /// them one after the other, each over a whole block: its options at each point in turn,
+    /// its formulas (which may read the outputs before their own) over the block's columns.
+    /// Not where an output may be left without a value (outside fuzzylite's semantics, without
+    /// a default) or a formula reads an output not read before its own. Either way the numbers
+    /// are the same, bit for bit.
+    pub fn batch_reads_by_outputs(&self) -> bool {
+        self.plan.reads_by_outputs
+    }
+
     /// Whether [`Engine::evaluate_batch`], running this engine by blocks, reads some of its
     /// outputs from the block's columns and the others point by point: a hybrid engine, its
     /// weighted outputs without a formula term summed over the whole block. The same

@@ -253,6 +253,7 @@ impl Engine {
             max_stack: program
                 .max_stack
                 .max(explain.as_ref().map_or(0, |e| e.max_stack)),
+            formula_work: outputs.iter().map(Output::formula_work).max().unwrap_or(0),
             n_consequents: program.consequent_count(),
             n_inputs: inputs.len(),
             n_outputs: outputs.len(),

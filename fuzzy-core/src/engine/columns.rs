@@ -62,15 +62,23 @@ pub(super) struct Columns {
     pub(super) listed: Vec<bool>,
     /// Per output, whether its `readings` are the block's (`Plan::weighs_some_by_columns`).
     pub(super) weighed: Vec<bool>,
+    /// A formula's values over the block, and the work space of its evaluation
+    /// (`Expression::eval_columns`), when outputs are read by columns.
+    pub(super) zs: Vec<f64>,
+    pub(super) work: Vec<f64>,
+    /// What the scratch remembers (`values`, then `previous`) before a block read output by
+    /// output.
+    pub(super) remembered: Vec<f64>,
 }
 
 impl Columns {
     /// Columns for `n_inputs` inputs, `n_mu` input terms, `n_cuts` output terms,
-    /// `n_outputs` outputs and `n_consequents` consequents.
+    /// `n_outputs` outputs and `n_consequents` consequents, a stack of `max_stack` and
+    /// `formula_work` columns for the formulas.
     pub fn new(
         (n_inputs, n_mu, n_cuts, n_outputs): (usize, usize, usize, usize),
         n_consequents: usize,
-        max_stack: usize,
+        (max_stack, formula_work): (usize, usize),
     ) -> Columns {
         Columns {
             xs: vec![0.0; n_inputs * BLOCK],
@@ -86,6 +94,9 @@ impl Columns {
             readings: vec![None; n_outputs * BLOCK],
             listed: vec![false; n_outputs * BLOCK],
             weighed: vec![false; n_outputs],
+            zs: vec![0.0; BLOCK],
+            work: vec![0.0; formula_work * BLOCK],
+            remembered: Vec::with_capacity(2 * n_outputs),
         }
     }
 }
@@ -362,6 +373,22 @@ impl Engine {
         cols: &mut Columns,
         s: &mut Scratch,
     ) -> Result<()> {
+        if self.plan.reads_by_outputs {
+            // What the engine remembers, kept: if an output has no value at a point, the block
+            // is read again point by point from here, for the error to name that point.
+            cols.remembered.clear();
+            cols.remembered.extend_from_slice(&s.values);
+            cols.remembered.extend_from_slice(&s.previous);
+            if self
+                .read_by_outputs(outputs, (start, m), values, cols, s)
+                .is_ok()
+            {
+                return Ok(());
+            }
+            let (v, p) = cols.remembered.split_at(s.values.len());
+            s.values.copy_from_slice(v);
+            s.previous.copy_from_slice(p);
+        }
         if self.plan.weighs_by_columns && self.weigh_block(cols, m) {
             return if self.plan.weighs_formulas {
                 self.read_weighed_block::<true>(outputs, (start, m), values, cols, s)
@@ -371,7 +398,8 @@ impl Engine {
         }
         if self.plan.weighs_some_by_columns {
             for (o, out) in self.outputs.iter().enumerate() {
-                cols.weighed[o] = weighs_by_columns_alone(out) && self.weigh_output(o, cols, m);
+                cols.weighed[o] =
+                    weighs_by_columns_alone(out) && self.weigh_output(o, cols, m, None);
             }
         }
         let consequents = self.program.all_consequents();

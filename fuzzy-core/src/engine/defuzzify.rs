@@ -42,54 +42,67 @@ impl Engine {
         mut read: impl FnMut(usize, &mut Scratch) -> Option<f64>,
     ) -> Result<()> {
         for (o, y) in outputs.iter_mut().enumerate() {
-            let out = &self.outputs[o];
-            if !out.enabled {
-                s.values[o] = f64::NAN;
-                *y = f64::NAN;
-                continue;
-            }
-            if self.fuzzylite6 {
-                let reading = if fired(o, s) {
-                    Some(read(o, s).unwrap_or(f64::NAN))
+            *y = self.output_value(o, s, |s| fired(o, s), |s| read(o, s))?;
+        }
+        Ok(())
+    }
+
+    /// Output `o`'s value at one point, from its reading (`read`) and, under fuzzylite 6.0,
+    /// whether a rule fired into it (`fired`), by its options (default, lock-previous,
+    /// lock-range), and remembered in the scratch: what `defuzzify_from` does for each output
+    /// in turn, and a block read output by output for each point in turn
+    /// (`engine::weighted_columns`). The error names the output that has no value.
+    #[inline(always)]
+    pub(super) fn output_value(
+        &self,
+        o: usize,
+        s: &mut Scratch,
+        fired: impl FnOnce(&Scratch) -> bool,
+        read: impl FnOnce(&mut Scratch) -> Option<f64>,
+    ) -> Result<f64> {
+        let out = &self.outputs[o];
+        if !out.enabled {
+            s.values[o] = f64::NAN;
+            return Ok(f64::NAN);
+        }
+        if self.fuzzylite6 {
+            let reading = if fired(s) {
+                Some(read(s).unwrap_or(f64::NAN))
+            } else {
+                None
+            };
+            return Ok(self.fuzzylite6_value(o, reading, s));
+        }
+        let reading = read(s);
+        if self.fuzzylite {
+            return Ok(self.fuzzylite_value(o, reading, s));
+        }
+        let mut v = match reading {
+            Some(v) => v,
+            None => {
+                let prev = s.previous[o];
+                if out.lock_previous && !prev.is_nan() {
+                    prev
                 } else {
-                    None
-                };
-                *y = self.fuzzylite6_value(o, reading, s);
-                continue;
-            }
-            let reading = read(o, s);
-            if self.fuzzylite {
-                *y = self.fuzzylite_value(o, reading, s);
-                continue;
-            }
-            let mut v = match reading {
-                Some(v) => v,
-                None => {
-                    let prev = s.previous[o];
-                    if out.lock_previous && !prev.is_nan() {
-                        prev
-                    } else {
-                        match out.default {
-                            Some(d) => d,
-                            None => {
-                                return Err(Error::NoRuleFired {
-                                    variable: out.name.clone(),
-                                });
-                            }
+                    match out.default {
+                        Some(d) => d,
+                        None => {
+                            return Err(Error::NoRuleFired {
+                                variable: out.name.clone(),
+                            });
                         }
                     }
                 }
-            };
-            if out.lock_range && !v.is_nan() {
-                v = fmin(fmax(v, out.lo), out.hi);
             }
-            s.values[o] = v;
-            if v.is_finite() {
-                s.previous[o] = v;
-            }
-            *y = v;
+        };
+        if out.lock_range && !v.is_nan() {
+            v = fmin(fmax(v, out.lo), out.hi);
         }
-        Ok(())
+        s.values[o] = v;
+        if v.is_finite() {
+            s.previous[o] = v;
+        }
+        Ok(v)
     }
 
     /// Output `o`'s value as fuzzylite 7's `OutputVariable::defuzzify` makes it from its

@@ -8,7 +8,7 @@ use crate::aggregate::envelope::Implication;
 use crate::aggregate::equal_width::EqualWidth;
 use crate::aggregate::grid::Grid;
 use crate::aggregate::segment::Segments;
-use crate::defuzz::weighted::{ColumnValue, TermValue, term_value};
+use crate::defuzz::weighted::{TermValue, term_value};
 use crate::defuzz::{Integration, Reading, SetReading, Weighting};
 use crate::error::{Error, Result};
 use crate::membership::MembershipFunction;
@@ -147,7 +147,9 @@ impl Output {
             }
         };
         let weighs_a_formula = match &reader {
-            Reader::Weighted { values, .. } => values.iter().any(|v| ColumnValue::of(v).is_none()),
+            Reader::Weighted { values, .. } => values
+                .iter()
+                .any(|v| matches!(v, TermValue::Function { .. })),
             Reader::Set(_) => false,
         };
         Ok(Output {
@@ -166,6 +168,19 @@ impl Output {
             reader,
             weighs_a_formula,
         })
+    }
+
+    /// The most work columns a formula term of it needs to be read over a block
+    /// (`Expression::work_columns`), 0 without one.
+    pub fn formula_work(&self) -> usize {
+        match &self.reader {
+            Reader::Weighted { values, .. } => values
+                .iter()
+                .map(TermValue::work_columns)
+                .max()
+                .unwrap_or(0),
+            Reader::Set(_) => 0,
+        }
     }
 
     /// The set reader, for a Mamdani output.

@@ -92,6 +92,9 @@ pub(super) struct Plan {
     pub weighs_by_columns: bool,
     /// And an enabled output among them weighs a formula (`Output::weighs_a_formula`).
     pub weighs_formulas: bool,
+    /// And they are read one after the other, each over the whole block, a formula's from
+    /// the outputs before it (`weighted_columns::reads_by_outputs`).
+    pub reads_by_outputs: bool,
     /// By blocks, not every enabled output is weighted, but some are, without a formula
     /// (a hybrid engine): those are read from the block's columns, the others point by point.
     pub weighs_some_by_columns: bool,
@@ -201,6 +204,8 @@ impl Plan {
                 weighs_by_columns: rules.activation.is_general()
                     && super::weighted_columns::weighs_by_columns(outputs),
                 weighs_formulas: outputs.iter().any(|o| o.enabled && o.weighs_a_formula),
+                reads_by_outputs: rules.activation.is_general()
+                    && super::weighted_columns::reads_by_outputs(outputs),
                 weighs_some_by_columns: rules.activation.is_general()
                     && !super::weighted_columns::weighs_by_columns(outputs)
                     && outputs

@@ -18,6 +18,8 @@ pub(super) struct ScratchShape {
     pub max_terms: usize,
     pub max_grid: usize,
     pub max_stack: usize,
+    /// The most work columns a formula term needs (`Expression::work_columns`).
+    pub formula_work: usize,
     pub n_consequents: usize,
     pub n_inputs: usize,
     pub n_outputs: usize,
@@ -70,6 +72,7 @@ impl Engine {
             max_terms,
             max_grid,
             max_stack,
+            formula_work,
             n_consequents,
             n_inputs,
             n_outputs,
@@ -100,7 +103,7 @@ impl Engine {
                 Columns::new(
                     (n_inputs, n_mu, n_cuts, n_outputs),
                     n_consequents,
-                    max_stack,
+                    (max_stack, formula_work),
                 )
             } else {
                 Columns::default()

@@ -1,21 +1,31 @@
 //! Takagi-Sugeno and Tsukamoto outputs read a block of points at a time: each output's sums
 //! `sum(w)` and `sum(w z)` over the block's columns of activations, term by term, then each
-//! point's options (default, lock-previous, lock-range) by the same `defuzzify_from` as a
-//! single evaluation, without gathering the point out of the columns.
+//! point's options (default, lock-previous, lock-range) by the same `output_value` as a single
+//! evaluation, without gathering the point out of the columns.
 //!
 //! The numbers are `weighted::value`'s and `weighted::value_per_rule`'s, bit for bit: each
 //! point adds the same terms' `w` and `w z` in the same order (the output's terms in order, or
 //! under fuzzylite 6.0 every rule's activation in the rule base's order), each `z` by the same
-//! function. An output with a formula term, which may read the outputs of the point being
-//! read, is read at each point in turn instead, from its activations in the columns
+//! function.
+//!
+//! Where it can (`reads_by_outputs`), the block is read output after output, each over all the
+//! points: an output's options remember only its own last value, and a formula term that reads
+//! only outputs before its own reads their final columns, evaluated over the block at once
+//! (`Expression::eval_columns`). Else (a formula that reads a later output's last value), and
+//! for a block where an output is left without a value (whose error must name the first such
+//! point, with what the engine remembers as it was there), the sums are taken first and the
+//! points read in turn, a formula output at each point from its activations in the columns
 //! (`Engine::weighted_at`).
 
 use super::batch::write_point;
 use super::columns::{BLOCK, Columns};
 use super::output::{Output, Reader};
 use super::{Engine, Scratch};
-use crate::defuzz::weighted::{ColumnValue, degree_value, linear_value, weighted_from_sums};
-use crate::error::Result;
+use crate::defuzz::weighted::{
+    ColumnValue, Slot, TermValue, degree_value, linear_value, weighted_from_sums,
+};
+use crate::error::{Error, Result};
+use crate::expression::{Column, Expression};
 use crate::membership::MembershipFunction;
 
 /// Whether every enabled output is weighted (the block's outputs can be read from its
@@ -28,6 +38,31 @@ pub(super) fn weighs_by_columns(outputs: &[Output]) -> bool {
             Reader::Weighted { .. } => true,
             Reader::Set(_) => false,
         })
+}
+
+/// Whether a block's outputs are read one after the other, each over all the block's points
+/// (`Plan::reads_by_outputs`): every enabled output weighted, and no formula that reads an
+/// output not read before its own at each point (its own, or one after it, whose last point's
+/// value it would read).
+pub(super) fn reads_by_outputs(outputs: &[Output]) -> bool {
+    let reads_only_before = |o: usize, v: &TermValue| match v {
+        TermValue::Function { slots, .. } => slots
+            .iter()
+            .all(|s| !matches!(s, Slot::Output(j) if *j as usize >= o)),
+        TermValue::Constant(_)
+        | TermValue::Linear { .. }
+        | TermValue::Degree
+        | TermValue::Inverse(_) => true,
+    };
+    weighs_by_columns(outputs)
+        && outputs
+            .iter()
+            .enumerate()
+            .filter(|(_, out)| out.enabled)
+            .all(|(o, out)| match &out.reader {
+                Reader::Weighted { values, .. } => values.iter().all(|v| reads_only_before(o, v)),
+                Reader::Set(_) => false,
+            })
 }
 
 /// Whether an output is read from a block's columns whatever the other outputs are: enabled,
@@ -60,13 +95,22 @@ impl Engine {
             .iter()
             .enumerate()
             .filter(|(_, out)| out.enabled)
-            .all(|(o, _)| self.weigh_output(o, cols, m))
+            .all(|(o, _)| self.weigh_output(o, cols, m, None))
     }
 
     /// Output `o`'s reading and whether a rule fired into it at each of the block's `m` points,
-    /// as `weigh_block` takes them: `false` if it is not weighted (nothing is written), or
-    /// not by columns (a formula output: only whether a rule fired).
-    pub(super) fn weigh_output(&self, o: usize, cols: &mut Columns, m: usize) -> bool {
+    /// as `weigh_block` takes them: `false` if it is not weighted (nothing is written). An
+    /// output with a formula term is read by columns when `before` holds the batch's output
+    /// columns with the block's final values of the outputs before it (from point `start`),
+    /// which its formulas may read (`Plan::reads_by_outputs`); else only whether a rule fired
+    /// into it is written (it is read at each point).
+    pub(super) fn weigh_output(
+        &self,
+        o: usize,
+        cols: &mut Columns,
+        m: usize,
+        before: Option<(&[&mut [f64]], usize)>,
+    ) -> bool {
         let col = |k: usize| k * BLOCK..k * BLOCK + m;
         let consequents = self.program.all_consequents();
         let Columns {
@@ -77,12 +121,15 @@ impl Engine {
             rule2,
             listed,
             readings,
+            zs,
+            work,
             ..
         } = cols;
         let out = &self.outputs[o];
         let Reader::Weighted { weighting, values } = &out.reader else {
             return false;
         };
+        let by_columns = !out.weighs_a_formula || before.is_some();
         let mut sums = Sums {
             sw: &mut rule[..m],
             swz: &mut rule2[..m],
@@ -91,14 +138,20 @@ impl Engine {
         sums.sw.fill(0.0);
         sums.swz.fill(0.0);
         sums.any.fill(false);
-        let range = (out.lo, out.hi);
+        let mut reads = Reads {
+            range: (out.lo, out.hi),
+            xs,
+            before: before.unwrap_or((&[], 0)),
+            zs: &mut zs[..m],
+            work,
+        };
         if self.fuzzylite6 {
             // `weighted::value_per_rule`: every activation listed, in the rule base's order.
             for (k, &(to, t)) in consequents.iter().enumerate() {
                 if to as usize != o {
                     continue;
                 }
-                if out.weighs_a_formula {
+                if !by_columns {
                     // Read at each point: here only whether it is listed (`fired`).
                     for (f, &w) in sums.any.iter_mut().zip(&acts[col(k)]) {
                         *f |= !w.is_nan();
@@ -109,23 +162,21 @@ impl Engine {
                 let (Some(v), Some(term)) = (values.get(t), out.terms.get(t)) else {
                     return false;
                 };
-                let Some(v) = ColumnValue::of(v) else {
-                    return false;
-                };
                 let in_list = |w: f64| !w.is_nan();
-                self.add_term(v, term, range, (&acts[col(k)], in_list), xs, &mut sums);
+                let v = ColumnValue::of(v);
+                self.add_term(v, term, (&acts[col(k)], in_list), &mut reads, &mut sums);
             }
-        } else if !out.weighs_a_formula {
+        } else if by_columns {
             // `weighted::value`: the output's terms with a positive cut, in order.
             for (t, term) in out.terms.iter().enumerate() {
-                let Some(v) = values.get(t).and_then(ColumnValue::of) else {
+                let Some(v) = values.get(t).map(ColumnValue::of) else {
                     return false;
                 };
                 let ws = &cuts[col(out.cut_offset + t)];
-                self.add_term(v, term, range, (ws, |w: f64| w > 0.0), xs, &mut sums);
+                self.add_term(v, term, (ws, |w: f64| w > 0.0), &mut reads, &mut sums);
             }
         }
-        if out.weighs_a_formula {
+        if !by_columns {
             return true;
         }
         for (r, ((&a, &sw), &swz)) in readings[col(o)]
@@ -135,6 +186,48 @@ impl Engine {
             *r = self.weighted_reading(weighted_from_sums(*weighting, a, sw, swz));
         }
         true
+    }
+
+    /// Each output of the block in turn, over all its points (`Plan::reads_by_outputs`): its
+    /// reading by `weigh_output` (a formula's from the outputs before it, final in `outputs`
+    /// already), then its options at each point in order by the same `Engine::output_value`
+    /// as a single evaluation, into `outputs`. An output's options remember only its own
+    /// last values, so the numbers are those of reading the block point by point, output
+    /// after output, bit for bit. `values` is left with the last point's outputs. An error
+    /// when an output has no value at a point (outside fuzzylite's semantics): the caller then
+    /// reads the block again point by point, from what the engine remembered before it, for
+    /// the error to name the first such point.
+    pub(super) fn read_by_outputs(
+        &self,
+        outputs: &mut [&mut [f64]],
+        (start, m): (usize, usize),
+        values: &mut [f64],
+        cols: &mut Columns,
+        s: &mut Scratch,
+    ) -> Result<()> {
+        for (o, out) in self.outputs.iter().enumerate() {
+            if out.enabled && !self.weigh_output(o, cols, m, Some((&*outputs, start))) {
+                return Err(Error::Unsupported(alloc::format!(
+                    "output `{}` is read by columns but is not weighted (a bug of fuzzy-core)",
+                    out.name
+                )));
+            }
+            let Some(column) = outputs.get_mut(o).and_then(|c| c.get_mut(start..start + m)) else {
+                return Ok(());
+            };
+            for (p, y) in column.iter_mut().enumerate() {
+                *y = self.output_value(
+                    o,
+                    s,
+                    |_| fired(out, o, p, cols),
+                    |_| cols.readings[o * BLOCK + p],
+                )?;
+            }
+            if let (Some(v), Some(&y)) = (values.get_mut(o), column.last()) {
+                *v = y;
+            }
+        }
+        Ok(())
     }
 
     /// Each point's outputs from the readings `weigh_block` left, by the same
@@ -217,13 +310,13 @@ impl Engine {
         &self,
         v: ColumnValue,
         term: &MembershipFunction,
-        range: (f64, f64),
         (ws, fires): (&[f64], impl Fn(f64) -> bool),
-        xs: &[f64],
+        reads: &mut Reads,
         sums: &mut Sums,
     ) {
         let tolerance = self.tolerance;
         let n = self.inputs.len();
+        let (xs, range) = (reads.xs, reads.range);
         match v {
             ColumnValue::Constant(c) => add(ws, fires, sums, |_, _| c),
             ColumnValue::Linear(coefficients, constant) => add(ws, fires, sums, |p, _| {
@@ -234,7 +327,48 @@ impl Engine {
                 inverse.at_fuzzylite6(w, range, term, tolerance)
             }),
             ColumnValue::Inverse(inverse) => add(ws, fires, sums, |_, w| inverse.at(w)),
+            ColumnValue::Formula(expression, slots) => {
+                reads.formula(expression, slots, ws);
+                let zs = &*reads.zs;
+                add(ws, fires, sums, |p, _| zs[p]);
+            }
         }
+    }
+}
+
+/// What a block's terms read besides their activations: the output's range, the inputs'
+/// columns, and for a formula the outputs read before (the batch's output columns, the
+/// block from `before.1` on), with a column for its values and work space.
+struct Reads<'a> {
+    range: (f64, f64),
+    xs: &'a [f64],
+    before: (&'a [&'a mut [f64]], usize),
+    zs: &'a mut [f64],
+    work: &'a mut [f64],
+}
+
+impl Reads<'_> {
+    /// A formula's value at each point into `zs` (as long as `ws`), its rule's activation
+    /// `ws`. Its names read the columns (`Slot`); an output it reads is one read before it
+    /// at every point (`Plan::reads_by_outputs`).
+    fn formula(&mut self, expression: &Expression, slots: &[Slot], ws: &[f64]) {
+        let m = ws.len();
+        let (xs, (before, start)) = (self.xs, self.before);
+        let column = |i: usize| match slots.get(i) {
+            Some(Slot::Input(j)) => {
+                let j = *j as usize;
+                xs.get(j * BLOCK..j * BLOCK + m)
+                    .map_or(Column::Constant(f64::NAN), Column::Values)
+            }
+            Some(Slot::Output(j)) => before
+                .get(*j as usize)
+                .and_then(|c| c.get(start..start + m))
+                .map_or(Column::Constant(f64::NAN), Column::Values),
+            Some(Slot::Activation) => Column::Values(ws),
+            Some(Slot::Constant(c)) => Column::Constant(*c),
+            None => Column::Constant(f64::NAN),
+        };
+        expression.eval_columns(&column, &mut self.zs[..m], self.work);
     }
 }
 
