@@ -217,34 +217,74 @@ impl Engine {
                 }
                 RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
             }
-            for a in a.iter_mut() {
-                *a *= weight;
+            // Times 1, every activation is itself (a NaN stays NaN, which never fires).
+            if weight != 1.0 {
+                for a in a.iter_mut() {
+                    *a *= weight;
+                }
             }
             // `Engine::trigger`: each consequent's hedges on the rule's activation (fuzzylite
-            // hands the hedged one on to the next), then its cut and the list.
+            // hands the hedged one on to the next), then its cut and the list. Without
+            // hedges, every consequent receives the rule's activation.
+            if self.program.consequents(r).all(|(_, h)| h.is_empty()) {
+                for (&(o, t), _) in self.program.consequents(r) {
+                    let out = &self.outputs[o as usize];
+                    let cut = &mut cuts[col(out.cut_offset + t as usize)];
+                    let listed = &mut acts[col(k)];
+                    k += 1;
+                    self.fire_columns::<false>(out, (a, &mut [], &[]), cut, listed);
+                }
+                continue;
+            }
             carried[..m].copy_from_slice(a);
             for (&(o, t), hedges) in self.program.consequents(r) {
                 let out = &self.outputs[o as usize];
                 let cut = &mut cuts[col(out.cut_offset + t as usize)];
                 let listed = &mut acts[col(k)];
                 k += 1;
-                for (((&a, carried), c), listed) in a
-                    .iter()
-                    .zip(carried.iter_mut())
-                    .zip(cut.iter_mut())
-                    .zip(listed.iter_mut())
-                {
-                    *listed = f64::NAN;
-                    if !self.rule_fires(a) {
-                        continue;
-                    }
-                    let Some(a) = self.consequent_activation(a, carried, hedges, out) else {
-                        continue;
-                    };
-                    if self.fire_into(out, c, a) {
-                        *listed = a;
-                    }
-                }
+                self.fire_columns::<true>(out, (a, &mut carried[..m], hedges), cut, listed);
+            }
+        }
+    }
+
+    /// One consequent of a rule into `out` at each point, as `Engine::trigger` fires it: from
+    /// the rule's activation `a` (`carried` the one fuzzylite hands on, when `HEDGED`, with
+    /// the consequent's `hedges`; else, without hedges, every consequent's is `a`), into its
+    /// term's `cut` and the list (`listed`, NaN where it does not enter).
+    #[inline(always)]
+    fn fire_columns<const HEDGED: bool>(
+        &self,
+        out: &super::output::Output,
+        (a, carried, hedges): (&[f64], &mut [f64], &[crate::hedge::Hedge]),
+        cut: &mut [f64],
+        listed: &mut [f64],
+    ) {
+        let hedges = if HEDGED { hedges } else { &[] };
+        let fire = |a: f64, carried: &mut f64, c: &mut f64, listed: &mut f64| {
+            *listed = f64::NAN;
+            if !self.rule_fires(a) {
+                return;
+            }
+            let Some(a) = self.consequent_activation(a, carried, hedges, out) else {
+                return;
+            };
+            if self.fire_into(out, c, a) {
+                *listed = a;
+            }
+        };
+        if HEDGED {
+            for (((&a, carried), c), listed) in a
+                .iter()
+                .zip(carried.iter_mut())
+                .zip(cut.iter_mut())
+                .zip(listed.iter_mut())
+            {
+                fire(a, carried, c, listed);
+            }
+        } else {
+            // No hedges: what fuzzylite hands on is the rule's activation.
+            for ((&a, c), listed) in a.iter().zip(cut.iter_mut()).zip(listed.iter_mut()) {
+                fire(a, &mut a.clone(), c, listed);
             }
         }
     }
