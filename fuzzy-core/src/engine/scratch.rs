@@ -29,7 +29,9 @@ pub(super) struct ScratchShape {
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
-#[derive(Clone, Debug)]
+/// A clone is a new work space of the same sizes that remembers what this one does (the last
+/// outputs, for lock-previous and formulas).
+#[derive(Debug)]
 pub struct Scratch {
     shape: ScratchShape,
     pub(super) mu: Vec<f64>,
@@ -63,9 +65,34 @@ pub struct Scratch {
     pub(super) cols: Columns,
 }
 
+impl Clone for Scratch {
+    /// Built anew at its full sizes (a derived clone would keep only the buffers' lengths, and
+    /// the lists that must never grow, their capacity, would be too short), then what it
+    /// remembers copied.
+    fn clone(&self) -> Scratch {
+        let mut s = Scratch::new(self.shape);
+        s.values.clone_from(&self.values);
+        s.previous.clone_from(&self.previous);
+        s
+    }
+}
+
 impl Engine {
     /// Work space sized for this engine.
     pub fn scratch(&self) -> Scratch {
+        Scratch::new(self.shape)
+    }
+
+    /// Whether a scratch was made for an engine of this shape (its buffers cannot grow).
+    #[inline]
+    pub(super) fn fits(&self, s: &Scratch) -> bool {
+        s.shape == self.shape
+    }
+}
+
+impl Scratch {
+    /// Work space of the sizes `shape` says, remembering nothing yet.
+    fn new(shape: ScratchShape) -> Scratch {
         let ScratchShape {
             n_mu,
             n_cuts,
@@ -78,9 +105,9 @@ impl Engine {
             n_outputs,
             n_rules,
             by_blocks,
-        } = self.shape;
+        } = shape;
         Scratch {
-            shape: self.shape,
+            shape,
             mu: vec![0.0; n_mu],
             lmu: Box::new([0.0; 256 + GAUSS_BLOCK]),
             lcuts: vec![0.0; n_cuts],
@@ -109,11 +136,5 @@ impl Engine {
                 Columns::default()
             },
         }
-    }
-
-    /// Whether a scratch was made for an engine of this shape (its buffers cannot grow).
-    #[inline]
-    pub(super) fn fits(&self, s: &Scratch) -> bool {
-        s.shape == self.shape
     }
 }
