@@ -581,32 +581,27 @@ fn eval_columns<'c>(
                 *y = f.apply(*y);
             }
         }
-        Node::Bin(op, a, b) => {
-            binary_columns(n, (a, b), column, (out, work), |x, y| op.apply(x, y))
-        }
-        Node::Call2(f, a, b) => {
-            binary_columns(n, (a, b), column, (out, work), |x, y| f.apply(x, y))
-        }
+        Node::Bin(op, a, b) => binary_columns((a, b), column, (out, work), |x, y| op.apply(x, y)),
+        Node::Call2(f, a, b) => binary_columns((a, b), column, (out, work), |x, y| f.apply(x, y)),
     }
 }
 
-/// A binary node `n` over columns: its left operand into `out`, its right into the first
-/// column of `work`, then `apply` point by point.
+/// A binary node over columns: its left operand into `out` (with all of `work`), its right
+/// into the first column of `work` (with the rest), then `apply` point by point.
 fn binary_columns<'c>(
-    n: &Node,
     (a, b): (&Node, &Node),
     column: &dyn Fn(usize) -> Column<'c>,
     (out, work): (&mut [f64], &mut [f64]),
     apply: impl Fn(f64, f64) -> f64,
 ) {
+    eval_columns(a, column, out, work);
     let Some((right, rest)) = work.split_at_mut_checked(out.len()) else {
-        // Too little work space: point by point.
+        // Too little work space: the right operand point by point.
         for (p, y) in out.iter_mut().enumerate() {
-            *y = eval(n, &|i| column(i).at(p));
+            *y = apply(*y, eval(b, &|i| column(i).at(p)));
         }
         return;
     };
-    eval_columns(a, column, out, rest);
     eval_columns(b, column, right, rest);
     for (y, &r) in out.iter_mut().zip(&*right) {
         *y = apply(*y, r);
@@ -780,10 +775,14 @@ mod tests {
             .collect();
         for text in texts {
             let e = Expression::parse(text).unwrap();
-            // The first variable a constant, the others columns.
-            let column = |i: usize| match i {
-                0 if e.variables().len() > 2 => Column::Constant(0.25),
-                i => Column::Values(&xs[i % 3]),
+            // The first variable a constant, the others columns; each asked for counted.
+            let asked = core::cell::Cell::new(0);
+            let column = |i: usize| {
+                asked.set(asked.get() + 1);
+                match i {
+                    0 if e.variables().len() > 2 => Column::Constant(0.25),
+                    i => Column::Values(&xs[i % 3]),
+                }
             };
             let value = |i: usize, p: usize| match column(i) {
                 Column::Values(v) => v[p],
@@ -792,7 +791,13 @@ mod tests {
             for work in [e.work_columns(), 0] {
                 let mut out = vec![0.0; 37];
                 let mut space = vec![0.0; work * 37];
+                asked.set(0);
                 e.eval_columns(&column, &mut out, &mut space);
+                // With the work space it says it needs, each variable's column once per
+                // mention: no part of the tree point by point.
+                if work == e.work_columns() {
+                    assert_eq!(asked.get(), mentions(&e.root), "{text}");
+                }
                 for (p, &y) in out.iter().enumerate() {
                     let want = e.eval(&|i| value(i, p));
                     assert_eq!(y.to_bits(), want.to_bits(), "{text} at {p}, {work} columns");
@@ -809,6 +814,16 @@ mod tests {
             Expression::parse("a + b + c + d").unwrap().work_columns(),
             1
         );
+    }
+
+    /// How many times a tree names a variable.
+    fn mentions(n: &Node) -> usize {
+        match n {
+            Node::Num(_) => 0,
+            Node::Var(_) => 1,
+            Node::Neg(a) | Node::Not(a) | Node::Call1(_, a) => mentions(a),
+            Node::Bin(_, a, b) | Node::Call2(_, a, b) => mentions(a) + mentions(b),
+        }
     }
 
     #[test]

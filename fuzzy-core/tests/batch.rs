@@ -547,7 +547,7 @@ rules:
             .map(|i| rows[start..].iter().map(|r| r[i]).collect())
             .collect();
         let inputs: Vec<&[f64]> = inputs.iter().map(Vec::as_slice).collect();
-        let mut columns = vec![vec![0.0; rows.len() - start]; 2];
+        let mut columns = vec![vec![12345.0; rows.len() - start]; 2];
         let mut outputs: Vec<&mut [f64]> = columns.iter_mut().map(Vec::as_mut_slice).collect();
         let result = engine.evaluate_batch(&inputs, &mut outputs, &mut batch);
         let end = gap.map_or(rows.len(), |g| g + 1);
@@ -562,6 +562,12 @@ rules:
                 Err(e) => first = first.or(Some((k, e.to_string()))),
             }
         }
+        // From the failing point on, nothing is written but NaN.
+        for c in &columns {
+            for &y in &c[end - 1 - start..] {
+                assert!(gap.is_none() || y.is_nan() || y == 12345.0, "{y}");
+            }
+        }
         match (result, first) {
             (Ok(()), None) => assert_eq!(gap, None),
             (Err(fuzzy_core::Error::AtPoint { point, error }), Some(first)) => {
@@ -571,6 +577,52 @@ rules:
             other => panic!("{other:?}"),
         }
         start = end;
+    }
+}
+
+/// A cloned scratch is a whole work space that remembers what its original does: after a
+/// few evaluations, evaluating on with the clone or with the original gives the same numbers
+/// (a clone that kept only its lists' lengths would drop activations, or kinks of the exact
+/// centroid's quadrature, silently).
+#[test]
+fn a_cloned_scratch_evaluates_as_its_original() {
+    let Some(dir) = common::workspace_path("testdata/fuzzylite-debian") else {
+        eprintln!("skipped: testdata/fuzzylite-debian is absent");
+        return;
+    };
+    for name in common::stems(&dir, "fll") {
+        let rows = fld::read_file(dir.join(format!("{name}.fld")))
+            .unwrap()
+            .rows;
+        let spec = io::read_file(dir.join(format!("{name}.fll")), None).unwrap();
+        for semantics in [Semantics::Fuzzylite6, Semantics::Exact] {
+            let mut spec = spec.clone();
+            spec.use_semantics(semantics);
+            let Ok(engine) = Engine::new(spec) else {
+                continue;
+            };
+            let (ni, no) = (engine.input_count(), engine.output_count());
+            let (mut original, mut out) = (engine.scratch(), vec![0.0; no]);
+            // From the quietest point on, with as few activations as any.
+            let quiet = rows.len() / 2;
+            for row in &rows[quiet..quiet + 3] {
+                let _ = engine.evaluate(&row[..ni], &mut out, &mut original);
+            }
+            let mut clone = original.clone();
+            let mut theirs = vec![0.0; no];
+            for (k, row) in rows.iter().enumerate().step_by(7) {
+                let a = engine.evaluate(&row[..ni], &mut out, &mut original);
+                let b = engine.evaluate(&row[..ni], &mut theirs, &mut clone);
+                assert_eq!(a.is_ok(), b.is_ok(), "{name} {semantics:?} row {k}");
+                for o in 0..no {
+                    assert_eq!(
+                        out[o].to_bits(),
+                        theirs[o].to_bits(),
+                        "{name} {semantics:?} row {k} output {o}"
+                    );
+                }
+            }
+        }
     }
 }
 

@@ -13,7 +13,9 @@ impl Engine {
     /// (one column per output, each of length `n`). The points are evaluated in order, with
     /// what an engine remembers (lock-previous, formulas reading the last outputs) carried from
     /// one to the next, so the numbers are bit for bit those of [`Engine::evaluate`] called on
-    /// each point in turn. Allocates nothing (but the error, if any).
+    /// each point in turn. Allocates nothing (but the error, if any). On an error the batch
+    /// stops at the point whose evaluation fails and names it: the outputs of the points before
+    /// it are written, those from it on are not (NaN, or as they were).
     ///
     /// ```
     /// let engine = fuzzy_core::Engine::from_yaml_str(fuzzy_core::io::yaml::PAPER_TABLE1)?;
@@ -128,9 +130,10 @@ impl Engine {
     /// Whether [`Engine::evaluate_batch`], weighing this engine's outputs by columns, reads
     /// them one after the other, each over a whole block: its options at each point in turn,
     /// its formulas (which may read the outputs before their own) over the block's columns.
-    /// Not where an output may be left without a value (outside fuzzylite's semantics, without
-    /// a default) or a formula reads an output not read before its own. Either way the numbers
-    /// are the same, bit for bit.
+    /// Not where a formula reads an output not read before its own (its last value); and a
+    /// block where an output is left without a value (outside fuzzylite's semantics, without
+    /// a default) is read again point by point, for the error to name the first such point.
+    /// Either way the numbers are the same, bit for bit.
     pub fn batch_reads_by_outputs(&self) -> bool {
         self.plan.reads_by_outputs
     }

@@ -199,30 +199,38 @@ impl Engine {
         for r in &self.program.rules {
             // `Program::activation`: the antecedent, times the weight.
             let (body, weight) = self.program.body(r);
-            let a = &mut rule[..m];
-            match body {
-                RuleBody::Conjunction(loads) => {
-                    a.copy_from_slice(&mu[col(loads[0] as usize)]);
-                    for &l in &loads[1..] {
-                        let b = &mu[col(l as usize)];
-                        match self.conjunction {
-                            TNorm::Minimum => {
-                                for (a, &b) in a.iter_mut().zip(b) {
-                                    *a = fmin(*a, b);
+            let a: &[f64] = match body {
+                // One antecedent, weight 1: the activation is the degree itself.
+                RuleBody::Conjunction(&[only]) if weight == 1.0 => &mu[col(only as usize)],
+                body => {
+                    let a = &mut rule[..m];
+                    match body {
+                        RuleBody::Conjunction(loads) => {
+                            a.copy_from_slice(&mu[col(loads[0] as usize)]);
+                            for &l in &loads[1..] {
+                                let b = &mu[col(l as usize)];
+                                match self.conjunction {
+                                    TNorm::Minimum => {
+                                        for (a, &b) in a.iter_mut().zip(b) {
+                                            *a = fmin(*a, b);
+                                        }
+                                    }
+                                    t => t.accumulate_slice(a, b, self.tolerance),
                                 }
                             }
-                            t => t.accumulate_slice(a, b, self.tolerance),
+                        }
+                        RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
+                    }
+                    // Times 1, every activation is itself (a NaN stays NaN, which never
+                    // fires).
+                    if weight != 1.0 {
+                        for a in a.iter_mut() {
+                            *a *= weight;
                         }
                     }
+                    a
                 }
-                RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
-            }
-            // Times 1, every activation is itself (a NaN stays NaN, which never fires).
-            if weight != 1.0 {
-                for a in a.iter_mut() {
-                    *a *= weight;
-                }
-            }
+            };
             // `Engine::trigger`: each consequent's hedges on the rule's activation (fuzzylite
             // hands the hedged one on to the next), then its cut and the list. Without
             // hedges, every consequent receives the rule's activation.
@@ -428,6 +436,13 @@ impl Engine {
             let (v, p) = cols.remembered.split_at(s.values.len());
             s.values.copy_from_slice(v);
             s.previous.copy_from_slice(p);
+            // No number of the abandoned reading stays where the points from the failing one
+            // on are not written.
+            for column in outputs.iter_mut() {
+                if let Some(c) = column.get_mut(start..start + m) {
+                    c.fill(f64::NAN);
+                }
+            }
         }
         if self.plan.weighs_by_columns && self.weigh_block(cols, m) {
             return if self.plan.weighs_formulas {
