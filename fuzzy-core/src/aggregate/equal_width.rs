@@ -237,7 +237,8 @@ impl EqualWidth {
                 term: self.order[p],
                 hi: xe,
                 plateau: (clamp(mean - w), clamp(mean + w)),
-                cut: if tc.c.is_nan() { exp(tc.lc) } else { tc.c },
+                known_cut: tc.c,
+                log_cut: tc.lc,
             });
         }
     }
@@ -381,8 +382,22 @@ pub struct VisibleTerm {
     pub hi: f64,
     /// Where the term is clipped, `lo <= plateau.0 <= plateau.1 <= hi`.
     pub plateau: (f64, f64),
-    /// The cut.
-    pub cut: f64,
+    /// The cut, NaN until computed from its log (`VisibleTerm::cut`).
+    known_cut: f64,
+    log_cut: f64,
+}
+
+impl VisibleTerm {
+    /// The cut: as given, or from its log (one `exp`, which a sum that takes no point of the
+    /// plateau never pays).
+    #[inline]
+    pub fn cut(&self) -> f64 {
+        if self.known_cut.is_nan() {
+            exp(self.log_cut)
+        } else {
+            self.known_cut
+        }
+    }
 }
 
 /// The activation levels of an output's terms, as given or as their logs.

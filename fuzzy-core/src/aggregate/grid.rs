@@ -127,7 +127,9 @@ impl<'a> GridSum<'a> {
             self.below(v.hi),
         );
         self.add(1.0, g.rising(v.term, i0, ib));
-        self.add(v.cut, g.constant(ib, ic));
+        // No point on the plateau: its sums are zeros, whatever the cut (never computed).
+        let cut = if ic > ib { v.cut() } else { 0.0 };
+        self.add(cut, g.constant(ib, ic));
         self.add(1.0, g.falling(v.term, ic, ie));
         self.i0 = ie;
     }
