@@ -409,7 +409,8 @@ impl Engine {
         }
     }
 
-    /// Each point's outputs: weighted by columns where the outputs allow it
+    /// Each point's outputs: read output after output over the block where the outputs allow
+    /// it (`Plan::reads_by_outputs`), else weighted by columns where they allow that
     /// (`Plan::weighs_by_columns`), else read by `Engine::defuzzify` from the point's inputs,
     /// cuts and activated terms gathered out of the columns, a hybrid engine's weighted outputs
     /// from the block's columns all the same (`Plan::weighs_some_by_columns`).
