@@ -715,6 +715,79 @@ fn fmt_node(
 mod tests {
     use super::*;
     use alloc::format;
+    use proptest::prelude::*;
+
+    /// Formulas of every kind of node over `a`, `b`, `c` and `x`.
+    fn formula() -> impl Strategy<Value = String> {
+        let leaf = prop_oneof![
+            Just("a".to_string()),
+            Just("b".to_string()),
+            Just("c".to_string()),
+            Just("x".to_string()),
+            Just("0".to_string()),
+            Just("1.5".to_string()),
+            Just("pi".to_string()),
+        ];
+        leaf.prop_recursive(5, 40, 2, |inner| {
+            let unary = ["-", "!", "sin", "sqrt", "fabs", "exp", "floor", "atanh"];
+            let binary = ["+", "-", "*", "/", "%", "^", "==", "<", ">=", "and", "or"];
+            let call2 = ["pow", "atan2", "max", "min", "fmod", "hypot"];
+            prop_oneof![
+                (0..unary.len(), inner.clone())
+                    .prop_map(move |(k, e)| format!("{}({e})", unary[k])),
+                (inner.clone(), 0..binary.len(), inner.clone())
+                    .prop_map(move |(l, k, r)| format!("({l} {} {r})", binary[k])),
+                (0..call2.len(), inner.clone(), inner)
+                    .prop_map(move |(k, l, r)| format!("{}({l}, {r})", call2[k])),
+            ]
+        })
+    }
+
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            Just(0.0),
+            Just(-0.0),
+            Just(f64::NAN),
+            Just(f64::INFINITY),
+            Just(f64::NEG_INFINITY),
+            Just(1.0),
+            -3.0f64..3.0,
+            any::<f64>(),
+        ]
+    }
+
+    proptest! {
+        /// Over columns, each point's value is `eval`'s bit for bit, with the work space
+        /// `work_columns` says (each variable's column then asked for once per mention: no part
+        /// of the tree point by point) and with too little.
+        #[test]
+        fn columns_are_eval_for_any_formula(
+            text in formula(),
+            columns in proptest::collection::vec(proptest::collection::vec(value(), 9), 4),
+            short in 0usize..3,
+        ) {
+            let e = Expression::parse(&text).unwrap();
+            let asked = core::cell::Cell::new(0);
+            let column = |i: usize| {
+                asked.set(asked.get() + 1);
+                Column::Values(&columns[i % 4])
+            };
+            let full = e.work_columns();
+            for work in [full, full.saturating_sub(short + 1)] {
+                let mut out = vec![0.0; 9];
+                let mut space = vec![0.0; work * 9];
+                asked.set(0);
+                e.eval_columns(&column, &mut out, &mut space);
+                if work == full {
+                    prop_assert_eq!(asked.get(), mentions(&e.root));
+                }
+                for (p, &y) in out.iter().enumerate() {
+                    let want = e.eval(&|i| columns[i % 4][p]);
+                    prop_assert_eq!(y.to_bits(), want.to_bits(), "{} at {}", text, p);
+                }
+            }
+        }
+    }
 
     fn ev(text: &str, vars: &[(&str, f64)]) -> f64 {
         let e = Expression::parse(text).unwrap();
