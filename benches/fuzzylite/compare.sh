@@ -13,7 +13,9 @@
 #   benches/fuzzylite/compare.sh [--runs R] [--random N] [--instructions]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-runs=20
+# 100 runs by default: a shared machine's slow spells (tens of milliseconds) can slow a whole run of
+# 30 of a small engine by 2x.
+runs=100
 random=0
 instructions=0
 while [ $# -gt 0 ]; do
