@@ -506,7 +506,9 @@ impl Expression {
     /// The value at each of `out.len()` points at once, into `out`: `column(i)` is
     /// `variables()[i]`'s values (as long as `out`, or a constant). The same numbers as
     /// [`Expression::eval`] at each point, bit for bit (each node's operation on each point's
-    /// operands), with the tree walked once for all the points. `work` holds the right
+    /// operands; only where two NaNs meet may the NaN's sign differ, as a vectorised loop may
+    /// take a sum's or product's operands in the other order), with the tree walked once for
+    /// all the points. `work` holds the right
     /// operands' columns, `out.len()` values for each of [`Expression::work_columns`]; where
     /// it is shorter, the rest is evaluated point by point (the same numbers, slower).
     pub fn eval_columns<'c>(
@@ -757,7 +759,8 @@ mod tests {
     }
 
     proptest! {
-        /// Over columns, each point's value is `eval`'s bit for bit, with the work space
+        /// Over columns, each point's value is `eval`'s bit for bit (a NaN's sign and payload
+        /// aside), with the work space
         /// `work_columns` says (each variable's column then asked for once per mention: no part
         /// of the tree point by point) and with too little.
         #[test]
@@ -783,7 +786,12 @@ mod tests {
                 }
                 for (p, &y) in out.iter().enumerate() {
                     let want = e.eval(&|i| columns[i % 4][p]);
-                    prop_assert_eq!(y.to_bits(), want.to_bits(), "{} at {}", text, p);
+                    // A NaN is NaN either way, its sign and payload aside: of two NaN operands
+                    // x86 returns the first, and a vectorised loop may take `+` and `*`'s
+                    // operands in the other order.
+                    if !(y.is_nan() && want.is_nan()) {
+                        prop_assert_eq!(y.to_bits(), want.to_bits(), "{} at {}", text, p);
+                    }
                 }
             }
         }
