@@ -70,13 +70,25 @@ impl Inverse {
     pub(crate) fn at_fuzzylite6(
         self,
         w: f64,
-        (lo, hi): (f64, f64),
+        range: (f64, f64),
         term: &MembershipFunction,
+        tolerance: f64,
+    ) -> f64 {
+        self.at_fuzzylite6_by(w, range, |x| term.fuzzylite_degree(x, tolerance), tolerance)
+    }
+
+    /// `at_fuzzylite6` with the term's fuzzylite degree `mu` (the shape chosen once for many
+    /// points: `MembershipFunction::with_shape`).
+    #[inline(always)]
+    pub(crate) fn at_fuzzylite6_by(
+        self,
+        w: f64,
+        (lo, hi): (f64, f64),
+        mu: impl Fn(f64) -> f64,
         tolerance: f64,
     ) -> f64 {
         use crate::math::{ln, sqrt};
         let eq = |a: f64, b: f64| a == b || (a - b).abs() < tolerance;
-        let mu = |x: f64| term.fuzzylite_degree(x, tolerance);
         let closer = |a: f64, b: f64| {
             if (w - mu(a)).abs() < (w - mu(b)).abs() {
                 a

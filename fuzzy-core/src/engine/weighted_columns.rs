@@ -11,7 +11,7 @@
 //! Where it can (`reads_by_outputs`), the block is read output after output, each over all the
 //! points: an output's options remember only its own last value, and a formula term that reads
 //! only outputs before its own reads their final columns, evaluated over the block at once
-//! (`Expression::eval_columns`). Else (a formula that reads a later output's last value), and
+//! (`Expression::eval_columns`: the same bits, but for a NaN's sign where two NaNs meet). Else (a formula that reads a later output's last value), and
 //! for a block where an output is left without a value (whose error must name the first such
 //! point, with what the engine remembers as it was there), the sums are taken first and the
 //! points read in turn, a formula output at each point from its activations in the columns
@@ -21,12 +21,13 @@ use super::batch::write_point;
 use super::columns::{BLOCK, Columns};
 use super::output::{Output, Reader};
 use super::{Engine, Scratch};
+use crate::defuzz::weighted::Inverse;
 use crate::defuzz::weighted::{
     ColumnValue, Slot, TermValue, degree_value, linear_value, weighted_from_sums,
 };
 use crate::error::{Error, Result};
 use crate::expression::{Column, Expression};
-use crate::membership::MembershipFunction;
+use crate::membership::{MembershipFunction, Shape, WithShape, fuzzylite_degree_of};
 
 /// Whether every enabled output is weighted (the block's outputs can be read from its
 /// columns).
@@ -323,9 +324,15 @@ impl Engine {
                 linear_value(coefficients, constant, (0..n).map(|i| xs[i * BLOCK + p]))
             }),
             ColumnValue::Degree => add(ws, fires, sums, |_, w| degree_value(term, w, tolerance)),
-            ColumnValue::Inverse(inverse) if self.fuzzylite6 => add(ws, fires, sums, |_, w| {
-                inverse.at_fuzzylite6(w, range, term, tolerance)
-            }),
+            ColumnValue::Inverse(inverse) if self.fuzzylite6 => {
+                term.with_shape(Fuzzylite6Inverse {
+                    inverse,
+                    range,
+                    tolerance,
+                    ws: (ws, fires),
+                    sums,
+                })
+            }
             ColumnValue::Inverse(inverse) => add(ws, fires, sums, |_, w| inverse.at(w)),
             ColumnValue::Formula(expression, slots) => {
                 reads.formula(expression, slots, ws);
@@ -333,6 +340,33 @@ impl Engine {
                 add(ws, fires, sums, |p, _| zs[p]);
             }
         }
+    }
+}
+
+/// fuzzylite 6.0's inverse of a term over a block (`add`), the term's shape chosen once
+/// (`MembershipFunction::with_shape`).
+struct Fuzzylite6Inverse<'s, 'a, F> {
+    inverse: Inverse,
+    range: (f64, f64),
+    tolerance: f64,
+    ws: (&'s [f64], F),
+    sums: &'s mut Sums<'a>,
+}
+
+impl<F: Fn(f64) -> bool> WithShape<()> for Fuzzylite6Inverse<'_, '_, F> {
+    #[inline(always)]
+    fn with<S: Shape>(self, s: &S, constant: bool) {
+        let Fuzzylite6Inverse {
+            inverse,
+            range,
+            tolerance,
+            ws: (ws, fires),
+            sums,
+        } = self;
+        let mu = |x: f64| fuzzylite_degree_of(s, constant, x, tolerance);
+        add(ws, fires, sums, |_, w| {
+            inverse.at_fuzzylite6_by(w, range, mu, tolerance)
+        });
     }
 }
 

@@ -35,6 +35,23 @@ use shape::Inverse;
 
 /// Declares the registry of shapes: the enum [`MembershipFunction`] with one variant per shape,
 /// its dispatch to [`Shape`], the list of names, and the public module `shapes`.
+/// Something done with a term's shape itself (`MembershipFunction::with_shape`).
+pub(crate) trait WithShape<R> {
+    /// With the shape `s`; `constant` when it is a constant term.
+    fn with<S: Shape>(self, s: &S, constant: bool) -> R;
+}
+
+/// The degree of `x` by shape `s` as fuzzylite 7 computes it
+/// (`MembershipFunction::fuzzylite_degree`): NaN gives NaN, but for a constant (`constant`),
+/// its value.
+#[inline(always)]
+pub(crate) fn fuzzylite_degree_of<S: Shape>(s: &S, constant: bool, x: f64, eps: f64) -> f64 {
+    if x.is_nan() && !constant {
+        return f64::NAN;
+    }
+    s.fuzzylite_degree(x, eps)
+}
+
 macro_rules! shapes {
     ($( $name:literal => $variant:ident($($module:ident)::+), )*) => {
         /// A membership function `mu(x)` with values in `[0, 1]` (a `constant`, a discrete
@@ -96,11 +113,20 @@ macro_rules! shapes {
             /// breakpoints to within `eps` (its `macheps`, 1e-6); NaN gives NaN (a constant its
             /// value).
             pub(crate) fn fuzzylite_degree(&self, x: f64, eps: f64) -> f64 {
-                if x.is_nan() && !matches!(self, Self::Constant(_)) {
-                    return f64::NAN;
-                }
+                let constant = matches!(self, Self::Constant(_));
                 match self {
-                    $(Self::$variant(s) => s.fuzzylite_degree(x, eps),)*
+                    $(Self::$variant(s) => fuzzylite_degree_of(s, constant, x, eps),)*
+                }
+            }
+
+            /// `f` with the shape itself, its type known to the compiler (and whether it is a
+            /// constant, for [`fuzzylite_degree_of`]): for a loop that evaluates one term at
+            /// many points, the shape chosen once.
+            #[inline]
+            pub(crate) fn with_shape<R>(&self, f: impl WithShape<R>) -> R {
+                let constant = matches!(self, Self::Constant(_));
+                match self {
+                    $(Self::$variant(s) => f.with(s, constant),)*
                 }
             }
 
