@@ -4,8 +4,8 @@
 use super::Weighting;
 use crate::error::{Error, Result};
 use crate::expression::Expression;
-use crate::membership::MembershipFunction;
 use crate::membership::shapes::{Function, Linear};
+use crate::membership::{MembershipFunction, Shape, WithShape, fuzzylite_degree_of};
 use crate::spec::{EngineSpec, Inference};
 use alloc::format;
 use alloc::vec::Vec;
@@ -358,10 +358,23 @@ fn one_value(
 /// A term's degree at activation `w` (fuzzylite's comparisons with a `tolerance`).
 #[inline]
 pub(crate) fn degree_value(term: &MembershipFunction, w: f64, tolerance: f64) -> f64 {
+    struct At(f64, f64);
+    impl WithShape<f64> for At {
+        #[inline(always)]
+        fn with<S: Shape>(self, s: &S, constant: bool) -> f64 {
+            shape_degree_value(s, constant, self.0, self.1)
+        }
+    }
+    term.with_shape(At(w, tolerance))
+}
+
+/// `degree_value` of the shape `s` itself (`constant` when it is a constant term).
+#[inline(always)]
+pub(crate) fn shape_degree_value<S: Shape>(s: &S, constant: bool, w: f64, tolerance: f64) -> f64 {
     if tolerance > 0.0 {
-        term.fuzzylite_degree(w, tolerance)
+        fuzzylite_degree_of(s, constant, w, tolerance)
     } else {
-        term.degree(w)
+        s.degree(w)
     }
 }
 

@@ -23,7 +23,7 @@ use super::output::{Output, Reader};
 use super::{Engine, Scratch};
 use crate::defuzz::weighted::Inverse;
 use crate::defuzz::weighted::{
-    ColumnValue, Slot, TermValue, degree_value, linear_value, weighted_from_sums,
+    ColumnValue, Slot, TermValue, linear_value, shape_degree_value, weighted_from_sums,
 };
 use crate::error::{Error, Result};
 use crate::expression::{Column, Expression};
@@ -323,16 +323,20 @@ impl Engine {
             ColumnValue::Linear(coefficients, constant) => add(ws, fires, sums, |p, _| {
                 linear_value(coefficients, constant, (0..n).map(|i| xs[i * BLOCK + p]))
             }),
-            ColumnValue::Degree => add(ws, fires, sums, |_, w| degree_value(term, w, tolerance)),
-            ColumnValue::Inverse(inverse) if self.fuzzylite6 => {
-                term.with_shape(Fuzzylite6Inverse {
-                    inverse,
-                    range,
-                    tolerance,
-                    ws: (ws, fires),
-                    sums,
-                })
-            }
+            ColumnValue::Degree => term.with_shape(ShapeColumn {
+                value: ShapeValue::Degree,
+                range,
+                tolerance,
+                ws: (ws, fires),
+                sums,
+            }),
+            ColumnValue::Inverse(inverse) if self.fuzzylite6 => term.with_shape(ShapeColumn {
+                value: ShapeValue::Fuzzylite6Inverse(inverse),
+                range,
+                tolerance,
+                ws: (ws, fires),
+                sums,
+            }),
             ColumnValue::Inverse(inverse) => add(ws, fires, sums, |_, w| inverse.at(w)),
             ColumnValue::Formula(expression, slots) => {
                 reads.formula(expression, slots, ws);
@@ -343,30 +347,44 @@ impl Engine {
     }
 }
 
-/// fuzzylite 6.0's inverse of a term over a block (`add`), the term's shape chosen once
-/// (`MembershipFunction::with_shape`).
-struct Fuzzylite6Inverse<'s, 'a, F> {
-    inverse: Inverse,
+/// A term's value that reads its shape's degree.
+#[derive(Clone, Copy)]
+enum ShapeValue {
+    /// Its degree at the activation (`weighted::degree_value`).
+    Degree,
+    /// fuzzylite 6.0's inverse at the activation (`Inverse::at_fuzzylite6`).
+    Fuzzylite6Inverse(Inverse),
+}
+
+/// A term's value over a block (`add`), its shape chosen once for the column
+/// (`MembershipFunction::with_shape`) rather than at each point's degree.
+struct ShapeColumn<'s, 'a, F> {
+    value: ShapeValue,
     range: (f64, f64),
     tolerance: f64,
     ws: (&'s [f64], F),
     sums: &'s mut Sums<'a>,
 }
 
-impl<F: Fn(f64) -> bool> WithShape<()> for Fuzzylite6Inverse<'_, '_, F> {
+impl<F: Fn(f64) -> bool> WithShape<()> for ShapeColumn<'_, '_, F> {
     #[inline(always)]
     fn with<S: Shape>(self, s: &S, constant: bool) {
-        let Fuzzylite6Inverse {
-            inverse,
+        let ShapeColumn {
+            value,
             range,
             tolerance,
             ws: (ws, fires),
             sums,
         } = self;
-        let mu = |x: f64| fuzzylite_degree_of(s, constant, x, tolerance);
-        add(ws, fires, sums, |_, w| {
-            inverse.at_fuzzylite6_by(w, range, mu, tolerance)
-        });
+        let fuzzylite = |x: f64| fuzzylite_degree_of(s, constant, x, tolerance);
+        match value {
+            ShapeValue::Degree => add(ws, fires, sums, |_, w| {
+                shape_degree_value(s, constant, w, tolerance)
+            }),
+            ShapeValue::Fuzzylite6Inverse(inverse) => add(ws, fires, sums, |_, w| {
+                inverse.at_fuzzylite6_by(w, range, fuzzylite, tolerance)
+            }),
+        }
     }
 }
 
