@@ -292,7 +292,8 @@ impl Engine {
         } else {
             // No hedges: what fuzzylite hands on is the rule's activation.
             for ((&a, c), listed) in a.iter().zip(cut.iter_mut()).zip(listed.iter_mut()) {
-                fire(a, &mut a.clone(), c, listed);
+                let mut carried = a;
+                fire(a, &mut carried, c, listed);
             }
         }
     }

@@ -11,19 +11,18 @@
 //! Where it can (`reads_by_outputs`), the block is read output after output, each over all the
 //! points: an output's options remember only its own last value, and a formula term that reads
 //! only outputs before its own reads their final columns, evaluated over the block at once
-//! (`Expression::eval_columns`: the same bits, but for a NaN's sign where two NaNs meet). Else (a formula that reads a later output's last value), and
-//! for a block where an output is left without a value (whose error must name the first such
-//! point, with what the engine remembers as it was there), the sums are taken first and the
-//! points read in turn, a formula output at each point from its activations in the columns
-//! (`Engine::weighted_at`).
+//! (`Expression::eval_columns`: the same bits, but for a NaN's sign where two NaNs meet).
+//! Else (a formula that reads a later output's last value), and for a block where an output is
+//! left without a value (whose error must name the first such point, with what the engine
+//! remembers as it was there), the sums are taken first and the points read in turn, a formula
+//! output at each point from its activations in the columns (`Engine::weighted_at`).
 
 use super::batch::write_point;
 use super::columns::{BLOCK, Columns};
 use super::output::{Output, Reader};
 use super::{Engine, Scratch};
-use crate::defuzz::weighted::Inverse;
 use crate::defuzz::weighted::{
-    ColumnValue, Slot, TermValue, linear_value, shape_degree_value, weighted_from_sums,
+    ColumnValue, Inverse, Slot, TermValue, linear_value, shape_degree_value, weighted_from_sums,
 };
 use crate::error::{Error, Result};
 use crate::expression::{Column, Expression};
