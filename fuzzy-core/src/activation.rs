@@ -71,6 +71,29 @@ impl Activation {
         self != Activation::General
     }
 
+    /// How a block of points runs the rules under this method, one rule after the other,
+    /// each over the whole block (`engine::columns`), if it can: the methods that decide a
+    /// rule's firing from that rule's activation and what the rules before it did, in the rule
+    /// base's order (proportional from all the activations first). `highest` and `lowest` fire
+    /// in the order of a heap and `last` from the last rule back, which would list the
+    /// activated terms in another order than the block's columns keep.
+    pub(crate) fn by_blocks(self) -> Option<BlockActivation> {
+        match self {
+            Activation::General => Some(BlockActivation::General),
+            Activation::Proportional => Some(BlockActivation::Proportional),
+            Activation::Threshold { comparison, value } => {
+                Some(BlockActivation::Threshold { comparison, value })
+            }
+            Activation::First { rules, threshold } => Some(BlockActivation::First {
+                rules: rules as f64,
+                threshold,
+            }),
+            Activation::Last { .. } | Activation::Highest { .. } | Activation::Lowest { .. } => {
+                None
+            }
+        }
+    }
+
     /// Refuses what no engine can run: a method that lets no rule fire, a threshold that is
     /// not a number.
     pub(crate) fn validate(self) -> Result<(), Error> {
@@ -195,6 +218,21 @@ impl Activation {
             }
         }
     }
+}
+
+/// The activation methods a block of points runs rule after rule ([`Activation::by_blocks`]),
+/// as [`Activation::run`] runs them for one point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum BlockActivation {
+    /// Every rule with its activation.
+    General,
+    /// Every activation first, then every rule with its share of their sum, if positive.
+    Proportional,
+    /// The rules whose activation compares true with `value`.
+    Threshold { comparison: Comparison, value: f64 },
+    /// The first `rules` rules (counted in a column of floats) that fire and reach
+    /// `threshold`.
+    First { rules: f64, threshold: f64 },
 }
 
 /// A binary heap of rule indices ordered by their activations, with the sift-up and sift-down

@@ -7,7 +7,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use fuzzy_core::io::{self, fld};
-use fuzzy_core::{Engine, Semantics};
+use fuzzy_core::{Activation, Engine, Semantics};
 
 mod common;
 
@@ -297,7 +297,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
     let names = common::stems(&dir, "fll");
     assert_eq!(names.len(), 600);
     let (mut checked, mut by_blocks, mut checked_or_refused, mut weighed) = (0, 0, 0, 0);
-    let (mut hybrid, mut cells, mut by_outputs) = (0, 0, 0);
+    let (mut hybrid, mut cells, mut by_outputs, mut not_general) = (0, 0, 0, 0);
     for name in &names {
         let text = std::fs::read_to_string(dir.join(format!("{name}.rows"))).unwrap();
         let rows: Vec<Vec<f64>> = text
@@ -316,6 +316,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
             Semantics::Exact,
         ][checked_or_refused % 3];
         checked_or_refused += 1;
+        let general = spec.rules.activation == Activation::General;
         {
             let mut spec = spec.clone();
             spec.use_semantics(semantics);
@@ -325,6 +326,7 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
             same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{name} {semantics:?}: {e}"));
             checked += 1;
             by_blocks += usize::from(engine.batch_runs_by_blocks());
+            not_general += usize::from(engine.batch_runs_by_blocks() && !general);
             weighed += usize::from(engine.batch_weighs_by_columns());
             by_outputs += usize::from(engine.batch_reads_by_outputs());
             hybrid += usize::from(engine.batch_weighs_some_by_columns());
@@ -332,13 +334,18 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
         }
     }
     eprintln!(
-        "{checked} engines checked, {by_blocks} of them by blocks, {weighed} weighed by columns \
+        "{checked} engines checked, {by_blocks} of them by blocks ({not_general} under \
+         proportional, threshold or first activation), {weighed} weighed by columns \
          ({by_outputs} read output by output), {hybrid} in part, {cells} with an output summed \
          cell by cell"
     );
     assert!(weighed >= 20, "only {weighed} engines weighed by columns");
     assert!(checked >= 500, "{checked} engines checked");
-    assert!(by_blocks >= 300, "only {by_blocks} engines run by blocks");
+    assert!(by_blocks >= 440, "only {by_blocks} engines run by blocks");
+    assert!(
+        not_general >= 80,
+        "only {not_general} engines run by blocks under another method than general"
+    );
 }
 
 /// A block holding a non-finite input is evaluated point by point: the batch names the point,

@@ -59,22 +59,28 @@ impl Engine {
         // nothing is allocated).
         let mut point = core::mem::take(&mut scratch.point);
         let mut values = core::mem::take(&mut scratch.point_out);
-        let result = if self.plan.by_blocks {
+        let result = if let Some(method) = self.plan.blocks {
             let mut result = Ok(());
             for start in (0..n).step_by(BLOCK) {
                 let m = BLOCK.min(n - start);
-                result =
-                    match self.evaluate_block(inputs, outputs, (start, m), &mut values, scratch) {
-                        Ok(true) => Ok(()),
-                        // A non-finite input: point by point, to name it.
-                        Ok(false) => self.evaluate_points(
-                            (inputs, outputs),
-                            start..start + m,
-                            (&mut point, &mut values),
-                            scratch,
-                        ),
-                        Err(e) => Err(e),
-                    };
+                result = match self.evaluate_block(
+                    method,
+                    inputs,
+                    outputs,
+                    (start, m),
+                    &mut values,
+                    scratch,
+                ) {
+                    Ok(true) => Ok(()),
+                    // A non-finite input: point by point, to name it.
+                    Ok(false) => self.evaluate_points(
+                        (inputs, outputs),
+                        start..start + m,
+                        (&mut point, &mut values),
+                        scratch,
+                    ),
+                    Err(e) => Err(e),
+                };
                 if result.is_err() {
                     break;
                 }
@@ -113,9 +119,10 @@ impl Engine {
     /// Whether [`Engine::evaluate_batch`] runs this engine a block of points at a time (each
     /// step over a whole block before the next: the inputs, the degrees, the rules, then each
     /// point's outputs), which pays the checks and dispatch of each step once per block: every
-    /// rule base with `general` activation. Either way the numbers are the same, bit for bit.
+    /// rule base whose activation method fires in the rule base's order (`general`,
+    /// `proportional`, `threshold`, `first`). Either way the numbers are the same, bit for bit.
     pub fn batch_runs_by_blocks(&self) -> bool {
-        self.plan.by_blocks
+        self.plan.blocks.is_some()
     }
 
     /// Whether [`Engine::evaluate_batch`], running this engine by blocks, also reads its

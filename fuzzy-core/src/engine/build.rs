@@ -8,6 +8,7 @@ use super::output::{MAX_TABLE, Output};
 use super::plan::Plan;
 use super::scratch::ScratchShape;
 use super::validate::{check_budget, check_toolbox, check_variable, param, refuse_consequents};
+use crate::activation::BlockActivation;
 use crate::error::{Error, Result};
 use crate::hedge::{Hedge, Place};
 use crate::membership::MembershipFunction;
@@ -258,7 +259,12 @@ impl Engine {
             n_inputs: inputs.len(),
             n_outputs: outputs.len(),
             n_rules: program.rules.len(),
-            by_blocks: plan.by_blocks,
+            by_blocks: plan.blocks.is_some(),
+            block_rules: if plan.blocks == Some(BlockActivation::Proportional) {
+                program.rules.len()
+            } else {
+                0
+            },
         };
         let engine = Engine {
             activation: spec.rules.activation,

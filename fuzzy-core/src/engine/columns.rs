@@ -11,8 +11,9 @@
 //! taken over the columns (`engine::weighted_columns`), as a hybrid engine's weighted outputs
 //! are too, its others read point by point.
 //!
-//! A rule base runs by blocks when its activation method is `general` (the others look at
-//! every rule of a point before firing any; `Plan::by_blocks`), the all-Gaussian path
+//! A rule base runs by blocks when its activation method fires in the rule base's order
+//! (`general`, `proportional`, `threshold`, `first`; `highest`, `lowest` and `last` fire in
+//! another order; `Plan::blocks`), the all-Gaussian path
 //! (`Plan::log_cuts`) on the logs of the degrees. (No input term is a formula, which would read
 //! the last outputs before the point before is read: the engine refuses those.) Any other
 //! engine, and any block that holds a non-finite input (whose error must name its point), runs
@@ -21,10 +22,11 @@
 use super::batch::write_point;
 use super::weighted_columns::weighs_by_columns_alone;
 use super::{Engine, Scratch};
+use crate::activation::BlockActivation;
 use crate::error::Result;
 use crate::math::{fmax, fmin};
 use crate::norm::TNorm;
-use crate::rule::program::{Op, RuleBody};
+use crate::rule::program::{Op, ProgramRule, RuleBody};
 use alloc::vec;
 use alloc::vec::Vec;
 
@@ -52,6 +54,13 @@ pub(super) struct Columns {
     pub(super) rule2: Vec<f64>,
     /// The activation a rule's consequent hands on to the next (fuzzylite's hedges).
     pub(super) carried: Vec<f64>,
+    /// The activation a rule fires with under the activation method (0 where it does not).
+    pub(super) picked: Vec<f64>,
+    /// Per point, what the method counts over the rules: the sum of their activations
+    /// (`proportional`), or how many have fired (`first`).
+    pub(super) tally: Vec<f64>,
+    /// Each rule's activation (`proportional`, which looks at all of them first).
+    pub(super) memo: Vec<f64>,
     /// The stack interpreter's columns.
     pub(super) stack: Vec<f64>,
     /// Each weighted output's reading (not written for an output read at each point), and
@@ -73,11 +82,11 @@ pub(super) struct Columns {
 
 impl Columns {
     /// Columns for `n_inputs` inputs, `n_mu` input terms, `n_cuts` output terms,
-    /// `n_outputs` outputs and `n_consequents` consequents, a stack of `max_stack` and
-    /// `formula_work` columns for the formulas.
+    /// `n_outputs` outputs and `n_consequents` consequents, the activations of `memo_rules`
+    /// rules, a stack of `max_stack` and `formula_work` columns for the formulas.
     pub fn new(
         (n_inputs, n_mu, n_cuts, n_outputs): (usize, usize, usize, usize),
-        n_consequents: usize,
+        (n_consequents, memo_rules): (usize, usize),
         (max_stack, formula_work): (usize, usize),
     ) -> Columns {
         Columns {
@@ -90,6 +99,9 @@ impl Columns {
             rule: vec![0.0; BLOCK],
             rule2: vec![0.0; BLOCK],
             carried: vec![0.0; BLOCK],
+            picked: vec![0.0; BLOCK],
+            tally: vec![0.0; BLOCK],
+            memo: vec![0.0; memo_rules * BLOCK],
             stack: vec![0.0; (max_stack + 1) * BLOCK],
             readings: vec![None; n_outputs * BLOCK],
             listed: vec![false; n_outputs * BLOCK],
@@ -102,12 +114,14 @@ impl Columns {
 }
 
 impl Engine {
-    /// Evaluates points `start..start + m` (`m <= BLOCK`) of a batch a block at a time, into
-    /// `outputs` (`values` the point's outputs as the scratch holds them). `Ok(false)`, with
+    /// Evaluates points `start..start + m` (`m <= BLOCK`) of a batch a block at a time, the
+    /// rules under `method` (`Plan::blocks`), into `outputs` (`values` the point's outputs as
+    /// the scratch holds them). `Ok(false)`, with
     /// nothing evaluated, when an input of the block is not finite: the caller then evaluates
     /// the block point by point, which names the point.
     pub(super) fn evaluate_block(
         &self,
+        method: BlockActivation,
         inputs: &[&[f64]],
         outputs: &mut [&mut [f64]],
         (start, m): (usize, usize),
@@ -123,7 +137,7 @@ impl Engine {
         }
         let mut cols = core::mem::take(&mut s.cols);
         self.fuzzify_block(inputs, range, &mut cols, s);
-        self.activate_block(&mut cols, m);
+        self.activate_block(method, &mut cols, m);
         let result = self.read_block(outputs, (start, m), values, &mut cols, s);
         s.cols = cols;
         result.map(|()| true)
@@ -158,9 +172,10 @@ impl Engine {
     }
 
     /// Every cut and activated term of the block, as `Engine::activate` computes them for
-    /// each point: the pair rules first, then the program's rules in order (so that a rule
-    /// reading an output's activation reads, at each point, what the rules before it left).
-    fn activate_block(&self, cols: &mut Columns, m: usize) {
+    /// each point: the pair rules first, then the program's rules in order under the
+    /// activation `method` (so that a rule reading an output's activation reads, at each
+    /// point, what the rules before it left; `Activation::run` for one point).
+    fn activate_block(&self, method: BlockActivation, cols: &mut Columns, m: usize) {
         let Columns {
             mu,
             lmu,
@@ -170,6 +185,9 @@ impl Engine {
             rule,
             rule2,
             carried,
+            picked,
+            tally,
+            memo,
             stack,
             ..
         } = cols;
@@ -195,63 +213,146 @@ impl Engine {
             }
             cuts[col(g.cut as usize)].copy_from_slice(best);
         }
+        let rules = &self.program.rules;
+        // The consequents' columns of activations, in the rule base's order.
         let mut k = 0;
-        for r in &self.program.rules {
-            // `Program::activation`: the antecedent, times the weight.
-            let (body, weight) = self.program.body(r);
-            let a: &[f64] = match body {
-                // One antecedent, weight 1: the activation is the degree itself.
-                RuleBody::Conjunction(&[only]) if weight == 1.0 => &mu[col(only as usize)],
-                body => {
-                    let a = &mut rule[..m];
-                    match body {
-                        RuleBody::Conjunction(loads) => {
-                            a.copy_from_slice(&mu[col(loads[0] as usize)]);
-                            for &l in &loads[1..] {
-                                let b = &mu[col(l as usize)];
-                                match self.conjunction {
-                                    TNorm::Minimum => {
-                                        for (a, &b) in a.iter_mut().zip(b) {
-                                            *a = fmin(*a, b);
-                                        }
+        let mut fire = |r: &ProgramRule, a: &[f64], cuts: &mut [f64], k: &mut usize| {
+            self.fire_rule_columns(r, a, (cuts, acts, carried), k, m);
+        };
+        let (picked, tally) = (&mut picked[..m], &mut tally[..m]);
+        match method {
+            BlockActivation::General => {
+                for r in rules {
+                    let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
+                    fire(r, a, cuts, &mut k);
+                }
+            }
+            BlockActivation::Threshold { comparison, value } => {
+                for r in rules {
+                    let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
+                    for (p, &a) in picked.iter_mut().zip(a) {
+                        *p = if comparison.holds(a, value) { a } else { 0.0 };
+                    }
+                    fire(r, picked, cuts, &mut k);
+                }
+            }
+            BlockActivation::First {
+                rules: most,
+                threshold,
+            } => {
+                tally.fill(0.0);
+                let fires = |a: f64| a > 0.0 && a >= self.firing_threshold;
+                for r in rules {
+                    let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
+                    for ((p, fired), &a) in picked.iter_mut().zip(tally.iter_mut()).zip(a) {
+                        let picks = *fired < most && fires(a) && a >= threshold;
+                        *fired += if picks { 1.0 } else { 0.0 };
+                        *p = if picks { a } else { 0.0 };
+                    }
+                    fire(r, picked, cuts, &mut k);
+                }
+            }
+            BlockActivation::Proportional => {
+                // Every activation first (the rules read the cuts before any fires), summed in
+                // the rule base's order; then each rule with its share, where the sum is
+                // positive (else none fires).
+                tally.fill(0.0);
+                for (i, r) in rules.iter().enumerate() {
+                    let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
+                    let kept = &mut memo[col(i)];
+                    kept.copy_from_slice(a);
+                    for (sum, &a) in tally.iter_mut().zip(&*kept) {
+                        *sum += a;
+                    }
+                }
+                for (i, r) in rules.iter().enumerate() {
+                    for ((p, &a), &sum) in picked.iter_mut().zip(&memo[col(i)]).zip(&*tally) {
+                        *p = if sum > 0.0 { a / sum } else { 0.0 };
+                    }
+                    fire(r, picked, cuts, &mut k);
+                }
+            }
+        }
+    }
+
+    /// Rule `r`'s activation at each of the block's `m` points, as `Program::activation`
+    /// computes it: its antecedent over the degrees (and the cuts so far), times its weight;
+    /// into `rule`, or the degree's own column for one antecedent of weight 1.
+    #[inline(always)]
+    fn rule_columns<'c>(
+        &self,
+        r: &ProgramRule,
+        (mu, cuts): (&'c [f64], &[f64]),
+        stack: &mut [f64],
+        rule: &'c mut [f64],
+        m: usize,
+    ) -> &'c [f64] {
+        let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        let (body, weight) = self.program.body(r);
+        match body {
+            // One antecedent, weight 1: the activation is the degree itself.
+            RuleBody::Conjunction(&[only]) if weight == 1.0 => &mu[col(only as usize)],
+            body => {
+                let a = &mut rule[..m];
+                match body {
+                    RuleBody::Conjunction(loads) => {
+                        a.copy_from_slice(&mu[col(loads[0] as usize)]);
+                        for &l in &loads[1..] {
+                            let b = &mu[col(l as usize)];
+                            match self.conjunction {
+                                TNorm::Minimum => {
+                                    for (a, &b) in a.iter_mut().zip(b) {
+                                        *a = fmin(*a, b);
                                     }
-                                    t => t.accumulate_slice(a, b, self.tolerance),
                                 }
+                                t => t.accumulate_slice(a, b, self.tolerance),
                             }
                         }
-                        RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
                     }
-                    // Times 1, every activation is itself (a NaN stays NaN, which never
-                    // fires).
-                    if weight != 1.0 {
-                        for a in a.iter_mut() {
-                            *a *= weight;
-                        }
+                    RuleBody::Program(ops) => self.run_columns(ops, (mu, cuts), stack, a),
+                }
+                // Times 1, every activation is itself (a NaN stays NaN, which never fires).
+                if weight != 1.0 {
+                    for a in a.iter_mut() {
+                        *a *= weight;
                     }
-                    a
                 }
-            };
-            // `Engine::trigger`: each consequent's hedges on the rule's activation (fuzzylite
-            // hands the hedged one on to the next), then its cut and the list. Without
-            // hedges, every consequent receives the rule's activation.
-            if self.program.consequents(r).all(|(_, h)| h.is_empty()) {
-                for (&(o, t), _) in self.program.consequents(r) {
-                    let out = &self.outputs[o as usize];
-                    let cut = &mut cuts[col(out.cut_offset + t as usize)];
-                    let listed = &mut acts[col(k)];
-                    k += 1;
-                    self.fire_columns::<false>(out, (a, &mut [], &[]), cut, listed);
-                }
-                continue;
+                a
             }
-            carried[..m].copy_from_slice(a);
-            for (&(o, t), hedges) in self.program.consequents(r) {
+        }
+    }
+
+    /// `Engine::trigger` at each point: rule `r`'s consequents fired with activation `a`
+    /// (each one's hedges on it, fuzzylite handing the hedged one on to the next), into their
+    /// cuts and their columns of `acts` from `k` on; without hedges, every consequent
+    /// receives `a`.
+    #[inline(always)]
+    fn fire_rule_columns(
+        &self,
+        r: &ProgramRule,
+        a: &[f64],
+        (cuts, acts, carried): (&mut [f64], &mut [f64], &mut [f64]),
+        k: &mut usize,
+        m: usize,
+    ) {
+        let col = |k: usize| k * BLOCK..k * BLOCK + m;
+        if self.program.consequents(r).all(|(_, h)| h.is_empty()) {
+            for (&(o, t), _) in self.program.consequents(r) {
                 let out = &self.outputs[o as usize];
                 let cut = &mut cuts[col(out.cut_offset + t as usize)];
-                let listed = &mut acts[col(k)];
-                k += 1;
-                self.fire_columns::<true>(out, (a, &mut carried[..m], hedges), cut, listed);
+                let listed = &mut acts[col(*k)];
+                *k += 1;
+                self.fire_columns::<false>(out, (a, &mut [], &[]), cut, listed);
             }
+            return;
+        }
+        carried[..m].copy_from_slice(a);
+        for (&(o, t), hedges) in self.program.consequents(r) {
+            let out = &self.outputs[o as usize];
+            let cut = &mut cuts[col(out.cut_offset + t as usize)];
+            let listed = &mut acts[col(*k)];
+            *k += 1;
+            self.fire_columns::<true>(out, (a, &mut carried[..m], hedges), cut, listed);
         }
     }
 

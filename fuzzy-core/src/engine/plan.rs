@@ -12,6 +12,7 @@
 
 use super::fuzzify::Input;
 use super::output::{Output, Reader, SetReader};
+use crate::activation::BlockActivation;
 use crate::defuzz::{Integration, SetReading};
 use crate::math::{exp, ln};
 use crate::norm::TNorm;
@@ -84,9 +85,9 @@ pub(super) struct Plan {
     /// Every rule is a pair rule and every output term has one: activation writes every cut
     /// (and, with `log_cuts`, its log), so nothing needs clearing first.
     pub sets_every_cut: bool,
-    /// The batch runs a block of points at a time (`engine::columns`): with `general`
-    /// activation (the other methods look at all of a point's rules before firing any).
-    pub by_blocks: bool,
+    /// The batch runs a block of points at a time (`engine::columns`), the rules under this
+    /// method: one that fires in the rule base's order (`Activation::by_blocks`).
+    pub blocks: Option<BlockActivation>,
     /// By blocks, every enabled output is weighted (`engine::weighted_columns`): the block's
     /// outputs are read from its columns.
     pub weighs_by_columns: bool,
@@ -193,6 +194,8 @@ impl Plan {
             g.twos = rules.len().div_ceil(2) as u32;
         }
         let sets_every_cut = program.rules.is_empty() && pair_groups.len() == n_cuts;
+        let blocks = rules.activation.by_blocks();
+        let by_blocks = blocks.is_some();
         (
             Plan {
                 pair_rules,
@@ -200,13 +203,11 @@ impl Plan {
                 pair_index,
                 log_cuts,
                 sets_every_cut,
-                by_blocks: rules.activation.is_general(),
-                weighs_by_columns: rules.activation.is_general()
-                    && super::weighted_columns::weighs_by_columns(outputs),
+                blocks,
+                weighs_by_columns: by_blocks && super::weighted_columns::weighs_by_columns(outputs),
                 weighs_formulas: outputs.iter().any(|o| o.enabled && o.weighs_a_formula),
-                reads_by_outputs: rules.activation.is_general()
-                    && super::weighted_columns::reads_by_outputs(outputs),
-                weighs_some_by_columns: rules.activation.is_general()
+                reads_by_outputs: by_blocks && super::weighted_columns::reads_by_outputs(outputs),
+                weighs_some_by_columns: by_blocks
                     && !super::weighted_columns::weighs_by_columns(outputs)
                     && outputs
                         .iter()

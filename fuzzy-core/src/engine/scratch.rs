@@ -24,8 +24,10 @@ pub(super) struct ScratchShape {
     pub n_inputs: usize,
     pub n_outputs: usize,
     pub n_rules: usize,
-    /// Whether it holds a block's columns (`Plan::by_blocks`).
+    /// Whether it holds a block's columns (`Plan::blocks`).
     pub by_blocks: bool,
+    /// The rules whose activations a block keeps (all, under `proportional`).
+    pub block_rules: usize,
 }
 
 /// Reusable work space for [`Engine::evaluate`]; make one per thread with [`Engine::scratch`].
@@ -61,7 +63,7 @@ pub struct Scratch {
     /// One point of a batch, and its outputs ([`Engine::evaluate_batch`]).
     pub(super) point: Vec<f64>,
     pub(super) point_out: Vec<f64>,
-    /// A block of points' columns, when the batch runs by blocks (`Plan::by_blocks`).
+    /// A block of points' columns, when the batch runs by blocks (`Plan::blocks`).
     pub(super) cols: Columns,
 }
 
@@ -105,6 +107,7 @@ impl Scratch {
             n_outputs,
             n_rules,
             by_blocks,
+            block_rules,
         } = shape;
         Scratch {
             shape,
@@ -129,7 +132,7 @@ impl Scratch {
             cols: if by_blocks {
                 Columns::new(
                     (n_inputs, n_mu, n_cuts, n_outputs),
-                    n_consequents,
+                    (n_consequents, block_rules),
                     (max_stack, formula_work),
                 )
             } else {
