@@ -229,6 +229,14 @@ impl Engine {
             codes.push(RuleCode::new(index, &text, &parsed, &names, &offsets)?);
             rules.push((text, parsed));
         }
+        // The degrees the rules read; no other is computed.
+        let mut read = alloc::vec![false; n_mu];
+        for code in &codes {
+            code.mark_degrees(&mut read);
+        }
+        for input in &mut inputs {
+            input.mark_read(|k| read.get(k).copied().unwrap_or(true));
+        }
         // Every rule in order, for the firing strengths (`Engine::firing_strengths`); `None`
         // when a rule reads an output, whose strength depends on the rules before it.
         let explain = if codes.iter().any(RuleCode::reads_outputs) {

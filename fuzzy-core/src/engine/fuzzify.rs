@@ -27,6 +27,11 @@ pub(super) struct Input {
     /// whole block at a time (the padding's logs land in the next input's slots before they
     /// are written, or in the spare slots of `Scratch::lmu`).
     pub gaussian: Option<Vec<GaussBlock>>,
+    /// Per term, whether a rule reads its degree (`Input::mark_read`; until then every
+    /// term): the degrees no rule reads are never computed (nothing else reads them).
+    pub read: Vec<bool>,
+    /// Whether every term is read.
+    all_read: bool,
 }
 
 impl Input {
@@ -55,6 +60,8 @@ impl Input {
             clamp: v.out_of_range == OutOfRange::Clamp,
             offset,
             partition: GaussianPartition::detect(&terms),
+            read: alloc::vec![true; terms.len()],
+            all_read: true,
             terms,
             gaussian,
         }
@@ -153,6 +160,17 @@ impl GaussianPartition {
     }
 }
 
+impl Input {
+    /// Marks which terms the rules read: `reads(k)` for the term at flat index `k` of the
+    /// memberships.
+    pub fn mark_read(&mut self, reads: impl Fn(usize) -> bool) {
+        for (t, r) in self.read.iter_mut().enumerate() {
+            *r = reads(self.offset + t);
+        }
+        self.all_read = self.read.iter().all(|&r| r);
+    }
+}
+
 impl Engine {
     /// Checks and stores the inputs (`Scratch::xs`) and writes their terms' degrees
     /// (`Scratch::mu`), or their logs (`Scratch::lmu`) when the plan keeps the cuts as logs.
@@ -225,8 +243,10 @@ impl Engine {
             }
             return;
         }
-        for (t, mf) in v.terms.iter().enumerate() {
-            mf.degrees_into(xs, &mut mu[t * block..(t + 1) * block], self.tolerance);
+        for (t, (mf, &read)) in v.terms.iter().zip(&v.read).enumerate() {
+            if read {
+                mf.degrees_into(xs, &mut mu[t * block..(t + 1) * block], self.tolerance);
+            }
         }
     }
 
@@ -254,13 +274,23 @@ impl Engine {
         let v = &self.inputs[i];
         let mu = &mut s.mu[v.offset..v.offset + v.terms.len()];
         if !v.partition.is_some_and(|p| p.degrees(x, mu)) {
-            if self.tolerance > 0.0 {
+            let eps = self.tolerance;
+            let degree = |mf: &MembershipFunction| {
+                if eps > 0.0 {
+                    mf.fuzzylite_degree(x, eps)
+                } else {
+                    mf.degree(x)
+                }
+            };
+            if v.all_read {
                 for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                    *m = mf.fuzzylite_degree(x, self.tolerance);
+                    *m = degree(mf);
                 }
             } else {
-                for (m, mf) in mu.iter_mut().zip(&v.terms) {
-                    *m = mf.degree(x);
+                for ((m, mf), &read) in mu.iter_mut().zip(&v.terms).zip(&v.read) {
+                    if read {
+                        *m = degree(mf);
+                    }
                 }
             }
         }

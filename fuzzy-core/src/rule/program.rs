@@ -249,6 +249,17 @@ impl RuleCode {
         })
     }
 
+    /// Marks in `read` the degrees the antecedent reads (by flat index of the memberships).
+    pub fn mark_degrees(&self, read: &mut [bool]) {
+        for op in &self.ops {
+            if let Op::Load(k) = *op {
+                if let Some(r) = read.get_mut(k as usize) {
+                    *r = true;
+                }
+            }
+        }
+    }
+
     /// Whether the antecedent reads an output's activation (the rules must then run in order).
     pub fn reads_outputs(&self) -> bool {
         self.ops.iter().any(|op| matches!(op, Op::LoadCut(_)))
