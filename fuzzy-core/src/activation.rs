@@ -71,13 +71,15 @@ impl Activation {
         self != Activation::General
     }
 
-    /// How a block of points runs the rules under this method, one rule after the other,
-    /// each over the whole block (`engine::columns`), if it can: the methods that decide a
-    /// rule's firing from that rule's activation and what the rules before it did, in the rule
-    /// base's order (proportional from all the activations first). `highest` and `lowest` fire
-    /// in the order of a heap and `last` from the last rule back, which would list the
-    /// activated terms in another order than the block's columns keep.
-    pub(crate) fn by_blocks(self) -> Option<BlockActivation> {
+    /// How a block of points runs the rules under this method (`engine::columns`), given
+    /// whether a rule reads an output's activation. The methods that decide a rule's firing
+    /// from that rule's activation and what the rules before it did run rule after rule,
+    /// each over the whole block (`proportional` from all the activations first). `highest`
+    /// and `lowest`, which fire in the order of a heap, and `last`, from the last rule back,
+    /// have every activation computed over the block, then pick and fire at each point; an
+    /// activation that reads an output would then read it before the rules that `last`
+    /// fires first, so those run point by point.
+    pub(crate) fn by_blocks(self, reads_outputs: bool) -> Option<BlockActivation> {
         match self {
             Activation::General => Some(BlockActivation::General),
             Activation::Proportional => Some(BlockActivation::Proportional),
@@ -89,7 +91,7 @@ impl Activation {
                 threshold,
             }),
             Activation::Last { .. } | Activation::Highest { .. } | Activation::Lowest { .. } => {
-                None
+                (!reads_outputs).then_some(BlockActivation::AtEachPoint)
             }
         }
     }
@@ -233,6 +235,33 @@ pub(crate) enum BlockActivation {
     /// The first `rules` rules (counted in a column of floats) that fire and reach
     /// `threshold`.
     First { rules: f64, threshold: f64 },
+    /// Every activation over the block, then at each point the engine's method picks the
+    /// rules and fires them (`highest`, `lowest`, `last`; no rule reads an output).
+    AtEachPoint,
+}
+
+impl BlockActivation {
+    /// Whether the block's rules fire over its columns, leaving its cuts and activated terms
+    /// there (every method but `AtEachPoint`, which fires at each point).
+    pub(crate) fn fires_by_columns(self) -> bool {
+        match self {
+            BlockActivation::General
+            | BlockActivation::Proportional
+            | BlockActivation::Threshold { .. }
+            | BlockActivation::First { .. } => true,
+            BlockActivation::AtEachPoint => false,
+        }
+    }
+
+    /// Whether the block keeps every rule's activation (`Columns::memo`).
+    pub(crate) fn keeps_activations(self) -> bool {
+        match self {
+            BlockActivation::Proportional | BlockActivation::AtEachPoint => true,
+            BlockActivation::General
+            | BlockActivation::Threshold { .. }
+            | BlockActivation::First { .. } => false,
+        }
+    }
 }
 
 /// A binary heap of rule indices ordered by their activations, with the sift-up and sift-down

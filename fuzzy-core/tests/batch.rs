@@ -335,15 +335,15 @@ fn batch_is_evaluate_bit_for_bit_on_the_random_engines() {
     }
     eprintln!(
         "{checked} engines checked, {by_blocks} of them by blocks ({not_general} under \
-         proportional, threshold or first activation), {weighed} weighed by columns \
+         another activation method than general), {weighed} weighed by columns \
          ({by_outputs} read output by output), {hybrid} in part, {cells} with an output summed \
          cell by cell"
     );
     assert!(weighed >= 20, "only {weighed} engines weighed by columns");
     assert!(checked >= 500, "{checked} engines checked");
-    assert!(by_blocks >= 440, "only {by_blocks} engines run by blocks");
+    assert!(by_blocks >= 500, "only {by_blocks} engines run by blocks");
     assert!(
-        not_general >= 80,
+        not_general >= 140,
         "only {not_general} engines run by blocks under another method than general"
     );
 }
@@ -397,10 +397,11 @@ rules:
   activation: {activation}
   text:
     - if a is lo or a is hi then y is lo
-    - if a is hi then y is hi
+    - if a is hi or y is lo then y is hi
 "#
         )
     };
+    // `highest`, `lowest` and `last` run point by point when a rule reads an output.
     let general = Engine::from_yaml_str(&yaml("general")).unwrap();
     let highest = Engine::from_yaml_str(&yaml("highest 2")).unwrap();
     assert!(general.batch_runs_by_blocks() && !highest.batch_runs_by_blocks());

@@ -61,6 +61,21 @@ impl Engine {
             });
     }
 
+    /// [`Engine::activate`] from the rules' activations in `s.rule_acts`, which a block of
+    /// points computed (`BlockActivation::AtEachPoint`: no pair rules, no rule reading an
+    /// output): the activation method picks the rules and fires them, as it does from
+    /// activations it computes.
+    pub(super) fn activate_kept(&self, s: &mut Scratch) {
+        s.cuts.fill(0.0);
+        s.lcuts.fill(f64::NEG_INFINITY);
+        s.acts.clear();
+        let threshold = self.firing_threshold;
+        self.activation
+            .run(&mut KeptRules { engine: self, s }, |a| {
+                a > 0.0 && a >= threshold
+            });
+    }
+
     /// A rule's activation: its antecedent times its weight.
     #[inline]
     fn rule_activation(&self, r: &ProgramRule, s: &mut Scratch) -> f64 {
@@ -154,6 +169,36 @@ impl Rules for EngineRules<'_> {
     fn activation(&mut self, i: usize) -> f64 {
         self.engine
             .rule_activation(&self.engine.program.rules[i], self.s)
+    }
+    #[inline(always)]
+    fn fire(&mut self, i: usize, a: f64) {
+        self.engine
+            .trigger(&self.engine.program.rules[i], a, self.s)
+    }
+    #[inline(always)]
+    fn memo(&mut self) -> &mut [f64] {
+        &mut self.s.rule_acts
+    }
+    #[inline(always)]
+    fn memo_and_heap(&mut self) -> (&mut [f64], &mut [u32]) {
+        (&mut self.s.rule_acts, &mut self.s.rule_heap)
+    }
+}
+
+/// The engine's rules with their activations already computed (`Scratch::rule_acts`).
+struct KeptRules<'a> {
+    engine: &'a Engine,
+    s: &'a mut Scratch,
+}
+
+impl Rules for KeptRules<'_> {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.engine.program.rules.len()
+    }
+    #[inline(always)]
+    fn activation(&mut self, i: usize) -> f64 {
+        self.s.rule_acts.get(i).copied().unwrap_or(f64::NAN)
     }
     #[inline(always)]
     fn fire(&mut self, i: usize, a: f64) {

@@ -268,7 +268,7 @@ impl Engine {
             n_outputs: outputs.len(),
             n_rules: program.rules.len(),
             by_blocks: plan.blocks.is_some(),
-            block_rules: if plan.blocks == Some(BlockActivation::Proportional) {
+            block_rules: if plan.blocks.is_some_and(BlockActivation::keeps_activations) {
                 program.rules.len()
             } else {
                 0

@@ -11,13 +11,14 @@
 //! taken over the columns (`engine::weighted_columns`), as a hybrid engine's weighted outputs
 //! are too, its others read point by point.
 //!
-//! A rule base runs by blocks when its activation method fires in the rule base's order
-//! (`general`, `proportional`, `threshold`, `first`; `highest`, `lowest` and `last` fire in
-//! another order; `Plan::blocks`), the all-Gaussian path
-//! (`Plan::log_cuts`) on the logs of the degrees. (No input term is a formula, which would read
-//! the last outputs before the point before is read: the engine refuses those.) Any other
-//! engine, and any block that holds a non-finite input (whose error must name its point), runs
-//! point by point.
+//! A rule base whose activation method fires in the rule base's order (`general`,
+//! `proportional`, `threshold`, `first`) fires by blocks, the all-Gaussian path
+//! (`Plan::log_cuts`) on the logs of the degrees. Under `highest`, `lowest` and `last`, which
+//! fire in another order, the block computes every rule's activation and each point picks and
+//! fires its rules, unless a rule reads an output (`Plan::blocks`). (No input term is a
+//! formula, which would read the last outputs before the point before is read: the engine
+//! refuses those.) Any other engine, and any block that holds a non-finite input (whose error
+//! must name its point), runs point by point.
 
 use super::batch::write_point;
 use super::weighted_columns::weighs_by_columns_alone;
@@ -138,7 +139,7 @@ impl Engine {
         let mut cols = core::mem::take(&mut s.cols);
         self.fuzzify_block(inputs, range, &mut cols, s);
         self.activate_block(method, &mut cols, m);
-        let result = self.read_block(outputs, (start, m), values, &mut cols, s);
+        let result = self.read_block(method, outputs, (start, m), values, &mut cols, s);
         s.cols = cols;
         result.map(|()| true)
     }
@@ -250,6 +251,13 @@ impl Engine {
                         *p = if picks { a } else { 0.0 };
                     }
                     fire(r, picked, cuts, &mut k);
+                }
+            }
+            BlockActivation::AtEachPoint => {
+                // Fired at each point (`Engine::activate_kept`).
+                for (i, r) in rules.iter().enumerate() {
+                    let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
+                    memo[col(i)].copy_from_slice(a);
                 }
             }
             BlockActivation::Proportional => {
@@ -518,6 +526,7 @@ impl Engine {
     /// from the block's columns all the same (`Plan::weighs_some_by_columns`).
     fn read_block(
         &self,
+        method: BlockActivation,
         outputs: &mut [&mut [f64]],
         (start, m): (usize, usize),
         values: &mut [f64],
@@ -561,9 +570,20 @@ impl Engine {
             }
         }
         let consequents = self.program.all_consequents();
+        let fired_by_columns = method.fires_by_columns();
         for p in 0..m {
             for (i, x) in s.xs.iter_mut().enumerate() {
                 *x = cols.xs[i * BLOCK + p];
+            }
+            if !fired_by_columns {
+                // The point's rules picked and fired from their activations.
+                for (i, a) in s.rule_acts.iter_mut().enumerate() {
+                    *a = cols.memo[i * BLOCK + p];
+                }
+                self.activate_kept(s);
+                let evaluated = self.defuzzify(values, s);
+                write_point(evaluated, start + p, values, outputs)?;
+                continue;
             }
             for (c, v) in s.cuts.iter_mut().enumerate() {
                 *v = cols.cuts[c * BLOCK + p];

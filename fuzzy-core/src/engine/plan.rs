@@ -86,7 +86,8 @@ pub(super) struct Plan {
     /// (and, with `log_cuts`, its log), so nothing needs clearing first.
     pub sets_every_cut: bool,
     /// The batch runs a block of points at a time (`engine::columns`), the rules under this
-    /// method: one that fires in the rule base's order (`Activation::by_blocks`).
+    /// method (`Activation::by_blocks`): every method but `highest`, `lowest` and `last` with
+    /// a rule that reads an output.
     pub blocks: Option<BlockActivation>,
     /// By blocks, every enabled output is weighted (`engine::weighted_columns`): the block's
     /// outputs are read from its columns.
@@ -126,7 +127,8 @@ impl Plan {
     ) -> (Plan, Program) {
         // Rules that read outputs, and activation methods other than `general`, need the rules
         // evaluated one by one in their order.
-        let ordered = rules.activation.is_ordered() || codes.iter().any(RuleCode::reads_outputs);
+        let reads_outputs = codes.iter().any(RuleCode::reads_outputs);
+        let ordered = rules.activation.is_ordered() || reads_outputs;
         let mut program = Program::new();
         let mut pair_rules = Vec::new();
         for code in codes {
@@ -194,8 +196,9 @@ impl Plan {
             g.twos = rules.len().div_ceil(2) as u32;
         }
         let sets_every_cut = program.rules.is_empty() && pair_groups.len() == n_cuts;
-        let blocks = rules.activation.by_blocks();
-        let by_blocks = blocks.is_some();
+        let blocks = rules.activation.by_blocks(reads_outputs);
+        // The weighted outputs read by columns read the block's cuts and activated terms.
+        let by_blocks = blocks.is_some_and(BlockActivation::fires_by_columns);
         (
             Plan {
                 pair_rules,
