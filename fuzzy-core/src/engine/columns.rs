@@ -333,8 +333,9 @@ impl Engine {
     /// `Engine::trigger` at each point: rule `r`'s consequents fired with activation `a`
     /// (each one's hedges on it, fuzzylite handing the hedged one on to the next), into their
     /// cuts and their columns of `acts` from `k` on; without hedges, every consequent
-    /// receives `a`.
-    #[inline(always)]
+    /// receives `a`. (Not inlined: one copy for every activation method, in which the
+    /// consequents' loops inline their firing, where in each method's loop they would not.)
+    #[inline(never)]
     fn fire_rule_columns(
         &self,
         r: &ProgramRule,
