@@ -54,9 +54,15 @@ impl Engine {
                 cuts[g.cut as usize] = best;
             }
         }
+        self.run_rules::<false>(s);
+    }
+
+    /// The activation method over the rules, their activations computed or (`KEPT`) kept.
+    #[inline(always)]
+    fn run_rules<const KEPT: bool>(&self, s: &mut Scratch) {
         let threshold = self.firing_threshold;
         self.activation
-            .run(&mut EngineRules { engine: self, s }, |a| {
+            .run(&mut EngineRules::<KEPT> { engine: self, s }, |a| {
                 a > 0.0 && a >= threshold
             });
     }
@@ -69,11 +75,7 @@ impl Engine {
         s.cuts.fill(0.0);
         s.lcuts.fill(f64::NEG_INFINITY);
         s.acts.clear();
-        let threshold = self.firing_threshold;
-        self.activation
-            .run(&mut KeptRules { engine: self, s }, |a| {
-                a > 0.0 && a >= threshold
-            });
+        self.run_rules::<true>(s);
     }
 
     /// A rule's activation: its antecedent times its weight.
@@ -154,51 +156,27 @@ impl Engine {
     }
 }
 
-/// The engine's rules over one evaluation's scratch, as the activation methods run them.
-struct EngineRules<'a> {
+/// The engine's rules over one evaluation's scratch, as the activation methods run them:
+/// each activation computed, or (`KEPT`) read from `Scratch::rule_acts`, where a block of
+/// points left them.
+struct EngineRules<'a, const KEPT: bool> {
     engine: &'a Engine,
     s: &'a mut Scratch,
 }
 
-impl Rules for EngineRules<'_> {
+impl<const KEPT: bool> Rules for EngineRules<'_, KEPT> {
     #[inline(always)]
     fn len(&self) -> usize {
         self.engine.program.rules.len()
     }
     #[inline(always)]
     fn activation(&mut self, i: usize) -> f64 {
-        self.engine
-            .rule_activation(&self.engine.program.rules[i], self.s)
-    }
-    #[inline(always)]
-    fn fire(&mut self, i: usize, a: f64) {
-        self.engine
-            .trigger(&self.engine.program.rules[i], a, self.s)
-    }
-    #[inline(always)]
-    fn memo(&mut self) -> &mut [f64] {
-        &mut self.s.rule_acts
-    }
-    #[inline(always)]
-    fn memo_and_heap(&mut self) -> (&mut [f64], &mut [u32]) {
-        (&mut self.s.rule_acts, &mut self.s.rule_heap)
-    }
-}
-
-/// The engine's rules with their activations already computed (`Scratch::rule_acts`).
-struct KeptRules<'a> {
-    engine: &'a Engine,
-    s: &'a mut Scratch,
-}
-
-impl Rules for KeptRules<'_> {
-    #[inline(always)]
-    fn len(&self) -> usize {
-        self.engine.program.rules.len()
-    }
-    #[inline(always)]
-    fn activation(&mut self, i: usize) -> f64 {
-        self.s.rule_acts.get(i).copied().unwrap_or(f64::NAN)
+        if KEPT {
+            self.s.rule_acts.get(i).copied().unwrap_or(f64::NAN)
+        } else {
+            self.engine
+                .rule_activation(&self.engine.program.rules[i], self.s)
+        }
     }
     #[inline(always)]
     fn fire(&mut self, i: usize, a: f64) {
