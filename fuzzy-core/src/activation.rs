@@ -76,9 +76,10 @@ impl Activation {
     /// from that rule's activation and what the rules before it did run rule after rule,
     /// each over the whole block (`proportional` from all the activations first). `highest`
     /// and `lowest`, which fire in the order of a heap, and `last`, from the last rule back,
-    /// have every activation computed over the block, then pick and fire at each point; an
-    /// activation that reads an output would then read it before the rules that `last`
-    /// fires first, so those run point by point.
+    /// have every activation computed over the block, then pick and fire at each point.
+    /// `highest` and `lowest` compute every activation before any rule fires anyway; `last`
+    /// fires as it goes, so a rule of it that reads an output must read what the rules after
+    /// it fired: those rule bases run point by point.
     pub(crate) fn by_blocks(self, reads_outputs: bool) -> Option<BlockActivation> {
         match self {
             Activation::General => Some(BlockActivation::General),
@@ -90,9 +91,10 @@ impl Activation {
                 rules: rules as f64,
                 threshold,
             }),
-            Activation::Last { .. } | Activation::Highest { .. } | Activation::Lowest { .. } => {
-                (!reads_outputs).then_some(BlockActivation::AtEachPoint)
+            Activation::Highest { .. } | Activation::Lowest { .. } => {
+                Some(BlockActivation::AtEachPoint)
             }
+            Activation::Last { .. } => (!reads_outputs).then_some(BlockActivation::AtEachPoint),
         }
     }
 
@@ -236,7 +238,7 @@ pub(crate) enum BlockActivation {
     /// `threshold`.
     First { rules: f64, threshold: f64 },
     /// Every activation over the block, then at each point the engine's method picks the
-    /// rules and fires them (`highest`, `lowest`, `last`; no rule reads an output).
+    /// rules and fires them (`highest`, `lowest`, and `last` when no rule reads an output).
     AtEachPoint,
 }
 

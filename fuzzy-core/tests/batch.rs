@@ -401,12 +401,19 @@ rules:
 "#
         )
     };
-    // `highest`, `lowest` and `last` run point by point when a rule reads an output.
+    // `last` runs point by point when a rule reads an output; `highest` and `lowest`, which
+    // compute every activation before firing any, by blocks, bit for bit.
     let general = Engine::from_yaml_str(&yaml("general")).unwrap();
-    let highest = Engine::from_yaml_str(&yaml("highest 2")).unwrap();
-    assert!(general.batch_runs_by_blocks() && !highest.batch_runs_by_blocks());
+    let last = Engine::from_yaml_str(&yaml("last 2")).unwrap();
+    assert!(general.batch_runs_by_blocks() && !last.batch_runs_by_blocks());
+    let rows: Vec<Vec<f64>> = (0..100).map(|k| vec![k as f64 / 99.0]).collect();
+    for method in ["highest 1", "lowest 1", "highest 2"] {
+        let engine = Engine::from_yaml_str(&yaml(method)).unwrap();
+        assert!(engine.batch_runs_by_blocks(), "{method}");
+        same_bits(&engine, &rows).unwrap_or_else(|e| panic!("{method}: {e}"));
+    }
     let xs: Vec<f64> = (0..100).map(|k| k as f64 / 99.0).collect();
-    for (engine, other) in [(&general, &highest), (&highest, &general)] {
+    for (engine, other) in [(&general, &last), (&last, &general)] {
         let (mut own, mut foreign) = (vec![0.0; xs.len()], vec![0.0; xs.len()]);
         engine
             .evaluate_batch(&[&xs], &mut [&mut own], &mut engine.scratch())

@@ -68,9 +68,9 @@ impl Engine {
     }
 
     /// [`Engine::activate`] from the rules' activations in `s.rule_acts`, which a block of
-    /// points computed (`BlockActivation::AtEachPoint`: no pair rules, no rule reading an
-    /// output): the activation method picks the rules and fires them, as it does from
-    /// activations it computes.
+    /// points computed (`BlockActivation::AtEachPoint`: no pair rules, and the activations
+    /// read no cut the rules fire before them): the activation method picks the rules and
+    /// fires them, as it does from activations it computes.
     pub(super) fn activate_kept(&self, s: &mut Scratch) {
         s.cuts.fill(0.0);
         s.lcuts.fill(f64::NEG_INFINITY);

@@ -119,10 +119,9 @@ impl Engine {
     /// Whether [`Engine::evaluate_batch`] runs this engine a block of points at a time (each
     /// step over a whole block before the next: the inputs, the degrees, the rules, then each
     /// point's outputs), which pays the checks and dispatch of each step once per block: every
-    /// rule base but one under `highest`, `lowest` or `last` activation with a rule that reads
-    /// an output (those methods otherwise have every activation computed over the block, then
-    /// pick and fire the rules at each point). Either way the numbers are the same, bit for
-    /// bit.
+    /// rule base but one under `last` activation with a rule that reads an output (`highest`,
+    /// `lowest` and `last` have every activation computed over the block, then pick and fire
+    /// the rules at each point). Either way the numbers are the same, bit for bit.
     pub fn batch_runs_by_blocks(&self) -> bool {
         self.plan.blocks.is_some()
     }

@@ -15,7 +15,7 @@
 //! `proportional`, `threshold`, `first`) fires by blocks, the all-Gaussian path
 //! (`Plan::log_cuts`) on the logs of the degrees. Under `highest`, `lowest` and `last`, which
 //! fire in another order, the block computes every rule's activation and each point picks and
-//! fires its rules, unless a rule reads an output (`Plan::blocks`). (No input term is a
+//! fires its rules (under `last` unless a rule reads an output: `Plan::blocks`). (No input term is a
 //! formula, which would read the last outputs before the point before is read: the engine
 //! refuses those.) Any other engine, and any block that holds a non-finite input (whose error
 //! must name its point), runs point by point.
@@ -60,7 +60,8 @@ pub(super) struct Columns {
     /// Per point, what the method counts over the rules: the sum of their activations
     /// (`proportional`), or how many have fired (`first`).
     pub(super) tally: Vec<f64>,
-    /// Each rule's activation (`proportional`, which looks at all of them first).
+    /// Each rule's activation (`proportional`, which looks at all of them first, and the
+    /// methods that pick at each point: `BlockActivation::keeps_activations`).
     pub(super) memo: Vec<f64>,
     /// The stack interpreter's columns.
     pub(super) stack: Vec<f64>,
@@ -144,7 +145,8 @@ impl Engine {
         result.map(|()| true)
     }
 
-    /// The inputs (clamped where the input says so) and every term's degree, for the block.
+    /// The inputs (clamped where the input says so) and every term's degree that a rule reads,
+    /// for the block.
     fn fuzzify_block(
         &self,
         inputs: &[&[f64]],
@@ -175,7 +177,9 @@ impl Engine {
     /// Every cut and activated term of the block, as `Engine::activate` computes them for
     /// each point: the pair rules first, then the program's rules in order under the
     /// activation `method` (so that a rule reading an output's activation reads, at each
-    /// point, what the rules before it left; `Activation::run` for one point).
+    /// point, what the rules before it left; `Activation::run` for one point). Under
+    /// `BlockActivation::AtEachPoint`, only every rule's activation (`Columns::memo`): each
+    /// point then fires its own (`Engine::activate_kept`).
     fn activate_block(&self, method: BlockActivation, cols: &mut Columns, m: usize) {
         let Columns {
             mu,

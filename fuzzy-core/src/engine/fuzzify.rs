@@ -1,5 +1,6 @@
 //! The first step of an evaluation: each input's value (checked, clamped where the input says
-//! so) and the membership degree of each of its terms, with two fast paths for Gaussian terms:
+//! so) and the membership degree of each of its terms that a rule reads (`Input::read`; the
+//! others are never read), with two fast paths for Gaussian terms:
 //! a partition of equally spaced Gaussians of one width follows from two exponentials, and all
 //! Gaussian inputs give the logs of their degrees without any (see `Plan::log_cuts`).
 
@@ -172,8 +173,9 @@ impl Input {
 }
 
 impl Engine {
-    /// Checks and stores the inputs (`Scratch::xs`) and writes their terms' degrees
-    /// (`Scratch::mu`), or their logs (`Scratch::lmu`) when the plan keeps the cuts as logs.
+    /// Checks and stores the inputs (`Scratch::xs`) and writes their terms' degrees that a
+    /// rule reads (`Scratch::mu`), or their logs (`Scratch::lmu`) when the plan keeps the cuts
+    /// as logs.
     #[inline]
     pub(super) fn fuzzify(&self, inputs: &[f64], s: &mut Scratch) -> Result<()> {
         self.fuzzify_into(inputs, s, self.plan.log_cuts)
@@ -222,9 +224,10 @@ impl Engine {
     }
 
     /// Input `i`'s terms' degrees at every point of a block, `xs` its (checked, clamped)
-    /// values: term `t`'s into `mu[t * block..][..xs.len()]`, each what [`Engine::fuzzify`]
-    /// writes for that point, bit for bit (a Gaussian partition point by point through its
-    /// recurrence, any other input a term at a time; `s.mu` is overwritten).
+    /// values: term `t`'s into `mu[t * block..][..xs.len()]` if a rule reads it, each what
+    /// [`Engine::fuzzify`] writes for that point, bit for bit (a Gaussian partition, every
+    /// term, point by point through its recurrence; any other input a term at a time;
+    /// `s.mu` is overwritten).
     pub(super) fn degree_columns(
         &self,
         i: usize,

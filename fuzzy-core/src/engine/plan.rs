@@ -86,8 +86,8 @@ pub(super) struct Plan {
     /// (and, with `log_cuts`, its log), so nothing needs clearing first.
     pub sets_every_cut: bool,
     /// The batch runs a block of points at a time (`engine::columns`), the rules under this
-    /// method (`Activation::by_blocks`): every method but `highest`, `lowest` and `last` with
-    /// a rule that reads an output.
+    /// method (`Activation::by_blocks`): every rule base but one under `last` with a rule that
+    /// reads an output.
     pub blocks: Option<BlockActivation>,
     /// By blocks, every enabled output is weighted (`engine::weighted_columns`): the block's
     /// outputs are read from its columns.

@@ -26,7 +26,8 @@ pub(super) struct ScratchShape {
     pub n_rules: usize,
     /// Whether it holds a block's columns (`Plan::blocks`).
     pub by_blocks: bool,
-    /// The rules whose activations a block keeps (all, under `proportional`).
+    /// The rules whose activations a block keeps (all, under `proportional`, `highest`,
+    /// `lowest` and `last`: `BlockActivation::keeps_activations`).
     pub block_rules: usize,
 }
 
