@@ -15,11 +15,7 @@ impl Engine {
     #[inline]
     pub(super) fn activate(&self, s: &mut Scratch) {
         let plan = &self.plan;
-        if !plan.sets_every_cut {
-            s.cuts.fill(0.0);
-            s.lcuts.fill(f64::NEG_INFINITY);
-        }
-        s.acts.clear();
+        self.clear_activation(s);
         let mu: &[f64] = &s.mu;
         // Pair rules are sorted by the cut they raise: each cut is a running max in a register.
         let (lmu, cuts, lcuts): (&[f64; 256 + GAUSS_BLOCK], &mut [f64], &mut [f64]) =
@@ -57,14 +53,31 @@ impl Engine {
         self.run_rules::<false>(s);
     }
 
+    /// No cut raised and no term activated yet (the cuts need no clearing when the pair rules
+    /// write every one).
+    #[inline(always)]
+    fn clear_activation(&self, s: &mut Scratch) {
+        if !self.plan.sets_every_cut {
+            s.cuts.fill(0.0);
+            s.lcuts.fill(f64::NEG_INFINITY);
+        }
+        s.acts.clear();
+    }
+
     /// The activation method over the rules, their activations computed or (`KEPT`) kept.
     #[inline(always)]
     fn run_rules<const KEPT: bool>(&self, s: &mut Scratch) {
-        let threshold = self.firing_threshold;
         self.activation
             .run(&mut EngineRules::<KEPT> { engine: self, s }, |a| {
-                a > 0.0 && a >= threshold
+                self.reaches_firing_threshold(a)
             });
+    }
+
+    /// Whether activation `a` counts for the methods that pick rules by it (`first`, `last`,
+    /// `highest`, `lowest`): positive and at least the firing threshold.
+    #[inline(always)]
+    pub(super) fn reaches_firing_threshold(&self, a: f64) -> bool {
+        a > 0.0 && a >= self.firing_threshold
     }
 
     /// [`Engine::activate`] from the rules' activations in `s.rule_acts`, which a block of
@@ -72,9 +85,7 @@ impl Engine {
     /// read no cut the rules fire before them): the activation method picks the rules and
     /// fires them, as it does from activations it computes.
     pub(super) fn activate_kept(&self, s: &mut Scratch) {
-        s.cuts.fill(0.0);
-        s.lcuts.fill(f64::NEG_INFINITY);
-        s.acts.clear();
+        self.clear_activation(s);
         self.run_rules::<true>(s);
     }
 

@@ -246,11 +246,11 @@ impl Engine {
                 threshold,
             } => {
                 tally.fill(0.0);
-                let fires = |a: f64| a > 0.0 && a >= self.firing_threshold;
                 for r in rules {
                     let a = self.rule_columns(r, (mu, cuts), stack, rule, m);
                     for ((p, fired), &a) in picked.iter_mut().zip(tally.iter_mut()).zip(a) {
-                        let picks = *fired < most && fires(a) && a >= threshold;
+                        let picks =
+                            *fired < most && self.reaches_firing_threshold(a) && a >= threshold;
                         *fired += if picks { 1.0 } else { 0.0 };
                         *p = if picks { a } else { 0.0 };
                     }

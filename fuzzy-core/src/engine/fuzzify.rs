@@ -31,8 +31,6 @@ pub(super) struct Input {
     /// Per term, whether a rule reads its degree (`Input::mark_read`; until then every
     /// term): the degrees no rule reads are never computed (nothing else reads them).
     pub read: Vec<bool>,
-    /// Whether every term is read.
-    all_read: bool,
 }
 
 impl Input {
@@ -62,7 +60,6 @@ impl Input {
             offset,
             partition: GaussianPartition::detect(&terms),
             read: alloc::vec![true; terms.len()],
-            all_read: true,
             terms,
             gaussian,
         }
@@ -168,7 +165,6 @@ impl Input {
         for (t, r) in self.read.iter_mut().enumerate() {
             *r = reads(self.offset + t);
         }
-        self.all_read = self.read.iter().all(|&r| r);
     }
 }
 
@@ -285,15 +281,9 @@ impl Engine {
                     mf.degree(x)
                 }
             };
-            if v.all_read {
-                for (m, mf) in mu.iter_mut().zip(&v.terms) {
+            for ((m, mf), &read) in mu.iter_mut().zip(&v.terms).zip(&v.read) {
+                if read {
                     *m = degree(mf);
-                }
-            } else {
-                for ((m, mf), &read) in mu.iter_mut().zip(&v.terms).zip(&v.read) {
-                    if read {
-                        *m = degree(mf);
-                    }
                 }
             }
         }

@@ -198,7 +198,7 @@ impl Plan {
         let sets_every_cut = program.rules.is_empty() && pair_groups.len() == n_cuts;
         let blocks = rules.activation.by_blocks(reads_outputs);
         // The weighted outputs read by columns read the block's cuts and activated terms.
-        let by_blocks = blocks.is_some_and(BlockActivation::fires_by_columns);
+        let fires_by_columns = blocks.is_some_and(BlockActivation::fires_by_columns);
         (
             Plan {
                 pair_rules,
@@ -207,10 +207,12 @@ impl Plan {
                 log_cuts,
                 sets_every_cut,
                 blocks,
-                weighs_by_columns: by_blocks && super::weighted_columns::weighs_by_columns(outputs),
+                weighs_by_columns: fires_by_columns
+                    && super::weighted_columns::weighs_by_columns(outputs),
                 weighs_formulas: outputs.iter().any(|o| o.enabled && o.weighs_a_formula),
-                reads_by_outputs: by_blocks && super::weighted_columns::reads_by_outputs(outputs),
-                weighs_some_by_columns: by_blocks
+                reads_by_outputs: fires_by_columns
+                    && super::weighted_columns::reads_by_outputs(outputs),
+                weighs_some_by_columns: fires_by_columns
                     && !super::weighted_columns::weighs_by_columns(outputs)
                     && outputs
                         .iter()

@@ -33,8 +33,6 @@ use alloc::vec::Vec;
 use serde::{Deserialize, Serialize};
 use shape::Inverse;
 
-/// Declares the registry of shapes: the enum [`MembershipFunction`] with one variant per shape,
-/// its dispatch to [`Shape`], the list of names, and the public module `shapes`.
 /// Something done with a term's shape itself (`MembershipFunction::with_shape`).
 pub(crate) trait WithShape<R> {
     /// With the shape `s`; `constant` when it is a constant term.
@@ -52,6 +50,8 @@ pub(crate) fn fuzzylite_degree_of<S: Shape>(s: &S, constant: bool, x: f64, eps: 
     s.fuzzylite_degree(x, eps)
 }
 
+/// Declares the registry of shapes: the enum [`MembershipFunction`] with one variant per shape,
+/// its dispatch to [`Shape`], the list of names, and the public module `shapes`.
 macro_rules! shapes {
     ($( $name:literal => $variant:ident($($module:ident)::+), )*) => {
         /// A membership function `mu(x)` with values in `[0, 1]` (a `constant`, a discrete
